@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.20)
+project(beadpack VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(BEADPACK_WERROR "Treat warnings as errors" OFF)
+option(BEADPACK_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(BEADPACK_GUI "Build beadpack-gui when GLFW and OpenGL are found" ON)
+option(BEADPACK_BENCHMARKS "Build the Google Benchmark microbenchmarks in bench/" OFF)
+option(BEADPACK_NATIVE "Optimise for the build machine (-march=native)" OFF)
+
+add_library(beadpack_warnings INTERFACE)
+target_compile_options(beadpack_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-unknown-pragmas
+  $<$<BOOL:${BEADPACK_WERROR}>:-Werror>)
+if(BEADPACK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(BEADPACK_NATIVE)
+  add_compile_options(-march=native)
+endif()
+# Release: -O3 without -ffast-math (the engine relies on IEEE semantics for determinism).
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+find_package(OpenMP REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(engine)
+# Layers above the engine; each is added when present (they are built up issue by issue).
+foreach(layer toymodel io render app)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+    add_subdirectory(${layer})
+  endif()
+endforeach()
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
+if(BEADPACK_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,79 @@
+// beadpack collide: a head-on binary collision, e_N independent of the impact speed.
+#include <cstdio>
+#include <memory>
+
+#include "beadpack/collision.h"
+#include "cli.h"
+
+namespace bp::app {
+
+namespace {
+struct CollideOptions {
+  double zeta = 0.98;
+  double kappa = 8400;
+  double velocity = 0.01;
+  double delta = 0.005;
+  std::string damping = "secant";
+  bool clamp = false;
+  bool json = false;
+};
+
+int runCollide(const CollideOptions& o) {
+  CollisionDef def;
+  def.material.stiffnessNumber = o.kappa;
+  def.material.viscousDamping = o.zeta;
+  def.material.dampingForm = o.damping == "tangent" ? DampingForm::Tangent : DampingForm::Secant;
+  def.material.clampTensile = o.clamp;
+  def.impactVelocity = o.velocity;
+  def.timeStepFactor = o.delta;
+  CollisionResult r = simulateCollision(def);
+  if (o.json) {
+    cli::printJson({{"restitution", r.restitution},
+                    {"contact_time", r.contactTime},
+                    {"separated", r.separated},
+                    {"max_deflection", r.maxDeflection},
+                    {"peak_force", r.peakForce},
+                    {"energy_loss", r.energyLoss},
+                    {"time_step", r.timeStep},
+                    {"steps", r.steps},
+                    {"zeta", o.zeta},
+                    {"kappa", o.kappa},
+                    {"velocity", o.velocity},
+                    {"damping", o.damping}});
+    return 0;
+  }
+  std::printf("Head-on collision of two beads (kappa = %g, zeta = %g, %s damping, impact speed %g)\n",
+              o.kappa, o.zeta, o.damping.c_str(), o.velocity);
+  std::printf("  restitution coefficient e_N  %.6g\n", r.restitution);
+  if (r.separated)
+    std::printf("  contact duration             %.6g  (units of sqrt(m/(aP)))\n", r.contactTime);
+  else
+    std::printf("  contact duration             > %.6g: the beads did not separate\n", r.contactTime);
+  std::printf("  maximum deflection h/a       %.6g\n", r.maxDeflection);
+  std::printf("  peak normal force            %.6g  (P a^2)\n", r.peakForce);
+  std::printf("  kinetic energy dissipated    %.2f %%\n", 100.0 * r.energyLoss);
+  std::printf("  time step %.3g, %llu steps\n", r.timeStep, (unsigned long long)r.steps);
+  std::printf("e_N does not depend on the impact speed: try --velocity %g.\n", o.velocity * 100);
+  return 0;
+}
+}  // namespace
+
+void addCollide(CLI::App& app, cli::CommandBody& body) {
+  auto opts = std::make_shared<CollideOptions>();
+  auto* sub = app.add_subcommand("collide", "Head-on collision of two beads: restitution coefficient e_N");
+  sub->add_option("--zeta", opts->zeta, "viscous damping ζ (fraction of critical), >= 0")
+      ->check(cli::nonNegative())->capture_default_str();
+  sub->add_option("--kappa", opts->kappa, "stiffness number κ = (Ẽ/P)^(2/3), > 0")
+      ->check(cli::positive())->capture_default_str();
+  sub->add_option("--velocity", opts->velocity, "impact (relative normal) velocity, in sqrt(P a/m)... reduced units, > 0")
+      ->check(cli::positive())->capture_default_str();
+  sub->add_option("--delta", opts->delta, "time-step factor δ of Eq. 4 (0 < δ <= 0.2)")
+      ->check(cli::inRange(1e-5, 0.2))->capture_default_str();
+  sub->add_option("--damping", opts->damping, "stiffness in Eq. 3: secant (paper's quoted e_N) or tangent (as printed)")
+      ->check(CLI::IsMember({"secant", "tangent"}))->capture_default_str();
+  sub->add_flag("--clamp-tensile", opts->clamp, "clamp tensile end-of-contact forces to zero");
+  sub->add_flag("--json", opts->json, "print results as JSON on stdout");
+  sub->callback([opts, &body] { body = [opts] { return runCollide(*opts); }; });
+}
+
+}  // namespace bp::app

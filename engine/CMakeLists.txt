@@ -1,0 +1,10 @@
+# beadpack_engine: the DEM physics. Links no GL, GLFW, ImGui or HDF5.
+add_library(beadpack_engine STATIC
+  src/cell.cpp
+  src/neighbor_list.cpp
+  src/system.cpp
+  src/scene.cpp
+  src/collision.cpp
+)
+target_include_directories(beadpack_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(beadpack_engine PUBLIC OpenMP::OpenMP_CXX PRIVATE beadpack_warnings)

@@ -1,0 +1,37 @@
+// Verlet neighbour list with a skin, built from cell lists (binning), correct across the
+// Lees-Edwards boundary. Half list in CSR form: each pair once, under its smaller row.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "beadpack/cell.h"
+
+namespace bp {
+
+class NeighborList {
+ public:
+  /// Pairs (i, j) within `cutoff` (centre distance, nearest image), positions given in
+  /// real coordinates inside the primary cell. Uses bins of size >= cutoff when every edge
+  /// holds at least 3 of them, a brute-force O(N²) search otherwise.
+  /// Requires min(L) > 2 cutoff (one image per pair) and |Δ| <= L1/2 (see
+  /// PeriodicCell::withCanonicalOffset); throws std::invalid_argument otherwise.
+  void build(const double* x, const double* y, const double* z, uint32_t n, const PeriodicCell& cell,
+             double cutoff);
+
+  uint32_t size() const { return n_; }
+  uint64_t pairCount() const { return neighbor.size(); }
+  /// true if the last build used bins (false: brute force).
+  bool usedBins() const { return usedBins_; }
+
+  std::vector<uint32_t> start;     ///< CSR row offsets, size N + 1
+  std::vector<uint32_t> neighbor;  ///< j of each pair (row i)
+  std::vector<uint8_t> image;      ///< Image::code() of j's image nearest to i
+
+ private:
+  uint32_t n_ = 0;
+  bool usedBins_ = false;
+  std::vector<uint32_t> binStart_, binBeads_;  // scratch for the cell list
+};
+
+}  // namespace bp

@@ -1,0 +1,663 @@
+#include "beadpack/system.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <numeric>
+#include <stdexcept>
+
+namespace bp {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+constexpr double kMass = 1.0;      // bead mass m (reduced units)
+constexpr double kDiameter = 1.0;  // bead diameter a (reduced units)
+}  // namespace
+
+System::System(const SystemDef& def, const PeriodicCell& cell, const std::vector<Vec3>& positions,
+               const std::vector<Vec3>& velocities)
+    : def_(def), law_(def.material) {
+  if (positions.size() < 2) throw std::invalid_argument("a system needs at least 2 beads");
+  if (!velocities.empty() && velocities.size() != positions.size())
+    throw std::invalid_argument("velocities and positions differ in length");
+  n_ = uint32_t(positions.size());
+  id_.resize(n_);
+  std::iota(id_.begin(), id_.end(), 0u);
+  for (int a = 0; a < 3; ++a) {
+    s_[a].assign(n_, 0.0);
+    s1_[a].assign(n_, 0.0);
+    s2_[a].assign(n_, 0.0);
+    s3_[a].assign(n_, 0.0);
+  }
+  for (int a = 0; a < 3; ++a) {
+    edge_[a] = gear::Scalar{};
+    edge_[a].x[0] = cell.L[a];
+  }
+  offset_ = gear::Scalar{};
+  offset_.x[0] = cell.offset;
+  init(cell);  // sets dt
+  for (int a = 0; a < 3; ++a) {
+    edge_[a].x[1] = cell.Ldot[a] * dt_;
+  }
+  offset_.x[1] = cell.offsetRate * dt_;
+  // s = L⁻¹ r, ṡ = L⁻¹ (v - L̇ s).
+  for (uint32_t i = 0; i < n_; ++i) {
+    for (int a = 0; a < 3; ++a) {
+      double s = positions[i][a] / cell.L[a];
+      s_[a][i] = s;
+      if (!velocities.empty()) s1_[a][i] = dt_ * (velocities[i][a] - cell.Ldot[a] * s) / cell.L[a];
+    }
+  }
+  rebuild();
+  evaluate();
+}
+
+System::System(const SystemDef& def, const SystemState& st) : def_(def), law_(def.material) {
+  n_ = st.n;
+  if (n_ < 2 || st.id.size() != n_) throw std::invalid_argument("invalid saved state");
+  for (auto& g : st.gear)
+    if (g.size() != n_) throw std::invalid_argument("invalid saved state (array sizes)");
+  id_ = st.id;
+  for (int a = 0; a < 3; ++a) {
+    s_[a] = st.gear[a];
+    s1_[a] = st.gear[3 + a];
+    s2_[a] = st.gear[6 + a];
+    s3_[a] = st.gear[9 + a];
+  }
+  edge_ = st.edges;
+  offset_ = st.offset;
+  time_ = st.time;
+  strain_ = st.strain;
+  steps_ = st.steps;
+  control_ = st.control;
+  PeriodicCell c;
+  for (int a = 0; a < 3; ++a) c.L[a] = edge_[a].x[0];
+  c.offset = offset_.x[0];
+  init(c);
+  // The saved Δt is authoritative (it matches the saved scaled derivatives).
+  dt_ = st.dt;
+  for (auto& g : st.listPositions)
+    if (g.size() != n_) throw std::invalid_argument("invalid saved state (list positions)");
+  sb_ = st.listPositions;
+  Lbuild_ = st.listEdges;
+  offsetBuild_ = st.listOffset;
+  maxDisp2_ = st.listMaxDisp2;
+  rebuilds_ = st.rebuilds;
+  buildList();
+  evaluate();
+}
+
+void System::init(const PeriodicCell& cell) {
+  for (int a = 0; a < 3; ++a)
+    if (!(cell.L[a] > 0) || !std::isfinite(cell.L[a])) throw std::invalid_argument("cell edges must be > 0");
+  if (!(def_.timeStepFactor > 0) || !(def_.skin > 0) || !(def_.cellMassFactor > 0))
+    throw std::invalid_argument("time-step factor, skin and cell-mass factor must be > 0");
+  threads_ = std::max(1, def_.threads);
+  cellMass_ = def_.cellMassFactor * n_ * kMass;
+  x_ = v_ = f_ = sb_ = s_;
+  fbuf_.assign(threads_ - 1, {});
+  for (auto& b : fbuf_)
+    for (auto& c : b) c.assign(n_, 0.0);
+  if (dt_ == 0) {
+    // First Δt (no derivatives to rescale yet); setControl() re-evaluates it.
+    const double fref = def_.referenceForce > 0 ? def_.referenceForce : 1.0;
+    dt_ = def_.timeStepFactor * std::sqrt(kMass / law_.tangentStiffnessAtForce(fref));
+  }
+}
+
+// Δt = δ √(m / K_N(F_ref)) (Eq. 4), F_ref the typical largest contact force: by default
+// the largest imposed stress times a² (contact forces in a packing at pressure P are of
+// order P a²). Changing Δt rescales every Gear derivative.
+void System::updateTimeStep() {
+  double fref = def_.referenceForce;
+  if (!(fref > 0)) {
+    fref = 0;
+    for (int a = 0; a < 3; ++a)
+      if (control_.stressControlled[a]) fref = std::max(fref, std::abs(control_.targetStress[a]));
+    if (control_.shear == ShearControl::Stress) fref = std::max(fref, std::abs(control_.shearStress));
+    if (fref == 0) fref = 1.0;
+    fref *= kDiameter * kDiameter;
+  }
+  setTimeStep(def_.timeStepFactor * std::sqrt(kMass / law_.tangentStiffnessAtForce(fref)));
+}
+
+void System::setTimeStep(double dt) {
+  if (dt == dt_) return;
+  const double r = dt / dt_, r2 = r * r, r3 = r2 * r;
+  for (int a = 0; a < 3; ++a) {
+    for (uint32_t i = 0; i < n_; ++i) {
+      s1_[a][i] *= r;
+      s2_[a][i] *= r2;
+      s3_[a][i] *= r3;
+    }
+    edge_[a].rescale(r);
+  }
+  offset_.rescale(r);
+  dt_ = dt;
+}
+
+void System::setControl(const ControlDef& control) {
+  for (int a = 0; a < 3; ++a)
+    if (control.stressControlled[a] && !std::isfinite(control.targetStress[a]))
+      throw std::invalid_argument("target stress must be finite");
+  if (!std::isfinite(control.shearRate) || !std::isfinite(control.shearStress))
+    throw std::invalid_argument("shear rate and stress must be finite");
+  control_ = control;
+  // Edges that are not controlled keep their length: zero their rates.
+  for (int a = 0; a < 3; ++a)
+    if (!control_.stressControlled[a]) edge_[a].x[1] = edge_[a].x[2] = edge_[a].x[3] = 0;
+  updateTimeStep();
+  if (control_.shear == ShearControl::None) {
+    offset_.x[1] = offset_.x[2] = offset_.x[3] = 0;
+  } else if (control_.shear == ShearControl::Rate) {
+    offset_.x[1] = control_.shearRate * edge_[1].x[0] * dt_;
+    offset_.x[2] = offset_.x[3] = 0;
+  }
+}
+
+PeriodicCell System::cell() const {
+  PeriodicCell c;
+  for (int a = 0; a < 3; ++a) {
+    c.L[a] = edge_[a].x[0];
+    c.Ldot[a] = edge_[a].x[1] / dt_;
+  }
+  c.offset = offset_.x[0];
+  c.offsetRate = offset_.x[1] / dt_;
+  return c;
+}
+
+double System::packingFraction() const {
+  PeriodicCell c = cell();
+  return n_ * M_PI * kDiameter * kDiameter * kDiameter / (6.0 * c.volume());
+}
+
+// Real positions and velocities from the scaled variables (Eq. A3): r = L s,
+// v = L ṡ + L̇ s. The fluctuating velocity ṽ used in the kinetic stress and energy removes
+// the affine flow: ṽ = L ṡ - γ̇ (x2 - L2/2) e1, then the mean.
+void System::kinematics(const PeriodicCell& c, SymTensor& kinetic, double& ke) {
+  const double idt = 1.0 / dt_;
+  const double gd = c.shearRate();
+  const double L0 = c.L[0], L1 = c.L[1], L2 = c.L[2];
+  const double D0 = c.Ldot[0], D1 = c.Ldot[1], D2 = c.Ldot[2];
+  struct Acc { double u[3] = {0, 0, 0}; double uu[6] = {0, 0, 0, 0, 0, 0}; char pad[64]; };
+  std::vector<Acc> acc(threads_);
+#pragma omp parallel num_threads(threads_) if (threads_ > 1)
+  {
+    const int t = omp_get_thread_num(), T = omp_get_num_threads();
+    const uint32_t b = uint32_t(uint64_t(n_) * t / T), e = uint32_t(uint64_t(n_) * (t + 1) / T);
+    Acc a;
+    const double* sx = s_[0].data(); const double* sy = s_[1].data(); const double* sz = s_[2].data();
+    const double* qx = s1_[0].data(); const double* qy = s1_[1].data(); const double* qz = s1_[2].data();
+    double* xx = x_[0].data(); double* xy = x_[1].data(); double* xz = x_[2].data();
+    double* vx = v_[0].data(); double* vy = v_[1].data(); double* vz = v_[2].data();
+    for (uint32_t i = b; i < e; ++i) {
+      const double X = L0 * sx[i], Y = L1 * sy[i], Z = L2 * sz[i];
+      const double ux = L0 * qx[i] * idt, uy = L1 * qy[i] * idt, uz = L2 * qz[i] * idt;
+      xx[i] = X; xy[i] = Y; xz[i] = Z;
+      vx[i] = ux + D0 * sx[i]; vy[i] = uy + D1 * sy[i]; vz[i] = uz + D2 * sz[i];
+      const double fx = ux - gd * (Y - 0.5 * L1);
+      a.u[0] += fx; a.u[1] += uy; a.u[2] += uz;
+      a.uu[0] += fx * fx; a.uu[1] += uy * uy; a.uu[2] += uz * uz;
+      a.uu[3] += fx * uy; a.uu[4] += fx * uz; a.uu[5] += uy * uz;
+    }
+    acc[t] = a;
+  }
+  Acc tot;
+  for (auto& a : acc) {
+    for (int k = 0; k < 3; ++k) tot.u[k] += a.u[k];
+    for (int k = 0; k < 6; ++k) tot.uu[k] += a.uu[k];
+  }
+  const double in = 1.0 / n_;
+  const double m = kMass;
+  kinetic.xx = m * (tot.uu[0] - tot.u[0] * tot.u[0] * in);
+  kinetic.yy = m * (tot.uu[1] - tot.u[1] * tot.u[1] * in);
+  kinetic.zz = m * (tot.uu[2] - tot.u[2] * tot.u[2] * in);
+  kinetic.xy = m * (tot.uu[3] - tot.u[0] * tot.u[1] * in);
+  kinetic.xz = m * (tot.uu[4] - tot.u[0] * tot.u[2] * in);
+  kinetic.yz = m * (tot.uu[5] - tot.u[1] * tot.u[2] * in);
+  ke = 0.5 * kinetic.trace();
+}
+
+// Contact forces (Eqs. 1-3) over the half Verlet list, with the stress sum of Eq. 5.
+// For the pair (i, j) with j's image k: r_ij = x_j - x_i + S_k, relative velocity
+// v_j - v_i + V_k (V_k: image velocity from L̇ and the Lees-Edwards rate), n = r_ij/r,
+// h = a - r, ḣ = -(v_ij · n), F_N = (Ẽ/3) h^{3/2} + ζ√(2 m c Ẽ) h^{1/4} ḣ; j gets +F_N n.
+// Stress: F_ij ⊗ r_ij = F_N r n ⊗ n = (F_N / r) r_ij ⊗ r_ij. No pow(): h^{3/2} = h√h,
+// h^{1/4} = √√h. Each thread accumulates into its own force buffer (no atomics); buffers
+// are summed in thread order, so results are bit-identical for a given thread count.
+void System::computeForces(const PeriodicCell& c) {
+  std::array<Vec3, 27> S, V;
+  c.shiftTables(S, V);
+  const double el = law_.elastic, vi = law_.viscous;
+  const bool clamp = law_.clampTensile;
+  struct Acc { double s[6] = {0, 0, 0, 0, 0, 0}; uint64_t contacts = 0; char pad[64]; };
+  std::vector<Acc> acc(threads_);
+  const uint32_t* start = list_.start.data();
+  const uint32_t* nbr = list_.neighbor.data();
+  const uint8_t* img = list_.image.data();
+#pragma omp parallel num_threads(threads_) if (threads_ > 1)
+  {
+    const int t = omp_get_thread_num();
+    double* fx = t == 0 ? f_[0].data() : fbuf_[t - 1][0].data();
+    double* fy = t == 0 ? f_[1].data() : fbuf_[t - 1][1].data();
+    double* fz = t == 0 ? f_[2].data() : fbuf_[t - 1][2].data();
+    std::memset(fx, 0, sizeof(double) * n_);
+    std::memset(fy, 0, sizeof(double) * n_);
+    std::memset(fz, 0, sizeof(double) * n_);
+    const double* X = x_[0].data(); const double* Y = x_[1].data(); const double* Z = x_[2].data();
+    const double* VX = v_[0].data(); const double* VY = v_[1].data(); const double* VZ = v_[2].data();
+    Acc a;
+    const uint32_t rb = rowBegin_[t], re = rowBegin_[t + 1];
+    for (uint32_t i = rb; i < re; ++i) {
+      const double xi = X[i], yi = Y[i], zi = Z[i];
+      const double vxi = VX[i], vyi = VY[i], vzi = VZ[i];
+      double fxi = 0, fyi = 0, fzi = 0;
+      for (uint32_t p = start[i]; p < start[i + 1]; ++p) {
+        const uint32_t j = nbr[p];
+        const Vec3& sk = S[img[p]];
+        const double dx = X[j] - xi + sk[0], dy = Y[j] - yi + sk[1], dz = Z[j] - zi + sk[2];
+        const double r2 = dx * dx + dy * dy + dz * dz;
+        if (r2 >= kDiameter * kDiameter) continue;
+        const Vec3& vk = V[img[p]];
+        const double r = std::sqrt(r2), ir = 1.0 / r;
+        const double h = kDiameter - r;
+        const double hdot = -((VX[j] - vxi + vk[0]) * dx + (VY[j] - vyi + vk[1]) * dy +
+                              (VZ[j] - vzi + vk[2]) * dz) * ir;
+        const double sh = std::sqrt(h);
+        double F = el * h * sh + vi * std::sqrt(sh) * hdot;
+        if (clamp && F < 0) F = 0;
+        const double fr = F * ir;
+        const double gx = fr * dx, gy = fr * dy, gz = fr * dz;
+        fx[j] += gx; fy[j] += gy; fz[j] += gz;
+        fxi -= gx; fyi -= gy; fzi -= gz;
+        a.s[0] += gx * dx; a.s[1] += gy * dy; a.s[2] += gz * dz;
+        a.s[3] += gx * dy; a.s[4] += gx * dz; a.s[5] += gy * dz;
+        ++a.contacts;
+      }
+      fx[i] += fxi; fy[i] += fyi; fz[i] += fzi;
+    }
+    acc[t] = a;
+#pragma omp barrier
+    if (threads_ > 1) {
+      const int T = omp_get_num_threads();
+      const uint32_t b = uint32_t(uint64_t(n_) * t / T), e = uint32_t(uint64_t(n_) * (t + 1) / T);
+      for (int comp = 0; comp < 3; ++comp) {
+        double* dst = f_[comp].data();
+        for (int u = 1; u < T; ++u) {
+          const double* src = fbuf_[u - 1][comp].data();
+          for (uint32_t i = b; i < e; ++i) dst[i] += src[i];
+        }
+      }
+    }
+  }
+  SymTensor cs;
+  uint64_t contacts = 0;
+  for (auto& a : acc) {
+    cs.xx += a.s[0]; cs.yy += a.s[1]; cs.zz += a.s[2];
+    cs.xy += a.s[3]; cs.xz += a.s[4]; cs.yz += a.s[5];
+    contacts += a.contacts;
+  }
+  obs_.contactStress = cs;
+  obs_.contacts = contacts;
+}
+
+void System::finishObservables(const PeriodicCell& c, const SymTensor& kinetic, double ke) {
+  const double iv = 1.0 / c.volume();
+  obs_.contactStress = obs_.contactStress * iv;
+  obs_.kineticStress = kinetic * iv;
+  obs_.stress = obs_.contactStress;
+  obs_.stress += obs_.kineticStress;
+  obs_.kineticEnergy = ke;
+  double cke = 0;
+  for (int a = 0; a < 3; ++a) cke += c.Ldot[a] * c.Ldot[a];
+  if (control_.shear == ShearControl::Stress) cke += c.offsetRate * c.offsetRate;
+  obs_.cellKineticEnergy = 0.5 * cellMass_ * cke;
+}
+
+PeriodicCell System::predictedCell() const {
+  PeriodicCell c;
+  for (int a = 0; a < 3; ++a) {
+    const double* e = edge_[a].x;
+    c.L[a] = e[0] + e[1] + e[2] + e[3];
+    c.Ldot[a] = (e[1] + 2 * e[2] + 3 * e[3]) / dt_;
+  }
+  const double* o = offset_.x;
+  c.offset = o[0] + o[1] + o[2] + o[3];
+  c.offsetRate = (o[1] + 2 * o[2] + 3 * o[3]) / dt_;
+  return c;
+}
+
+void System::evaluate() {
+  PeriodicCell c = cell();
+  SymTensor kin;
+  double ke = 0;
+  kinematics(c, kin, ke);
+  computeForces(c);
+  finishObservables(c, kin, ke);
+  double m2 = 0;
+  for (uint32_t i = 0; i < n_; ++i)
+    m2 = std::max(m2, f_[0][i] * f_[0][i] + f_[1][i] * f_[1][i] + f_[2][i] * f_[2][i]);
+  obs_.maxNetForce = std::sqrt(m2);
+}
+
+void System::step(uint64_t nsteps) {
+  const double halfDt2 = 0.5 * dt_ * dt_;
+  for (uint64_t it = 0; it < nsteps; ++it) {
+    auto t0 = Clock::now();
+    if (listNeedsRebuild()) rebuild();
+    auto t1 = Clock::now();
+
+    // --- predictor (cell, then beads) ---
+    const double L2prev = edge_[1].x[0], offsetPrev = offset_.x[0];
+    for (int a = 0; a < 3; ++a) edge_[a].predict();
+    offset_.predict();
+    PeriodicCell c;
+    for (int a = 0; a < 3; ++a) {
+      c.L[a] = edge_[a].x[0];
+      c.Ldot[a] = edge_[a].x[1] / dt_;
+    }
+    c.offset = offset_.x[0];
+    c.offsetRate = offset_.x[1] / dt_;
+#pragma omp parallel for num_threads(threads_) if (threads_ > 1) schedule(static)
+    for (int64_t i = 0; i < int64_t(n_); ++i) {
+      for (int a = 0; a < 3; ++a) gear::predict(s_[a][i], s1_[a][i], s2_[a][i], s3_[a][i]);
+    }
+    SymTensor kin;
+    double ke = 0;
+    kinematics(c, kin, ke);
+    auto t2 = Clock::now();
+
+    // --- forces and stress at the predicted state ---
+    computeForces(c);
+    finishObservables(c, kin, ke);
+    auto t3 = Clock::now();
+
+    // --- corrector: beads, m s̈ = L⁻¹ F (Eq. A4) ---
+    const double iL[3] = {1.0 / (kMass * c.L[0]), 1.0 / (kMass * c.L[1]), 1.0 / (kMass * c.L[2])};
+    struct Acc { double maxF2 = 0, maxD2 = 0; char pad[64]; };
+    std::vector<Acc> acc(threads_);
+#pragma omp parallel num_threads(threads_) if (threads_ > 1)
+    {
+      const int t = omp_get_thread_num(), T = omp_get_num_threads();
+      const uint32_t b = uint32_t(uint64_t(n_) * t / T), e = uint32_t(uint64_t(n_) * (t + 1) / T);
+      Acc a;
+      for (uint32_t i = b; i < e; ++i) {
+        double f2 = 0, d2 = 0;
+        for (int k = 0; k < 3; ++k) {
+          const double fk = f_[k][i];
+          f2 += fk * fk;
+          gear::correct(s_[k][i], s1_[k][i], s2_[k][i], s3_[k][i], fk * iL[k], halfDt2);
+          const double d = (s_[k][i] - sb_[k][i]) * c.L[k];
+          d2 += d * d;
+        }
+        a.maxF2 = std::max(a.maxF2, f2);
+        a.maxD2 = std::max(a.maxD2, d2);
+      }
+      acc[t] = a;
+    }
+    double maxF2 = 0, maxD2 = 0;
+    for (auto& a : acc) { maxF2 = std::max(maxF2, a.maxF2); maxD2 = std::max(maxD2, a.maxD2); }
+    obs_.maxNetForce = std::sqrt(maxF2);
+    maxDisp2_ = maxD2;
+
+    // --- corrector: cell edges, M L̈_α = (Ω/L_α)(σ_αα - Σ_α) (Eq. A5) ---
+    const double vol = c.volume();
+    const double sdiag[3] = {obs_.stress.xx, obs_.stress.yy, obs_.stress.zz};
+    for (int a = 0; a < 3; ++a) {
+      if (!control_.stressControlled[a]) {
+        // Fixed edge: undo the (trivial) prediction exactly.
+        edge_[a].x[1] = edge_[a].x[2] = edge_[a].x[3] = 0;
+        continue;
+      }
+      const double accel = vol / c.L[a] * (sdiag[a] - control_.targetStress[a]) / cellMass_;
+      edge_[a].correct(accel, halfDt2);
+    }
+    // --- corrector: shear ---
+    switch (control_.shear) {
+      case ShearControl::None:
+        offset_.x[1] = offset_.x[2] = offset_.x[3] = 0;
+        break;
+      case ShearControl::Rate: {
+        // Δ̇ = γ̇ L2 exactly; Δ advanced with the trapezoidal mean of L2 over the step.
+        const double L2new = edge_[1].x[0];
+        const double gd = control_.shearRate;
+        offset_.x[0] = offsetPrev + gd * 0.5 * (L2prev + L2new) * dt_;
+        offset_.x[1] = gd * L2new * dt_;
+        offset_.x[2] = 0.5 * gd * edge_[1].x[1] * dt_;  // Δt²/2 · γ̇ L̇2
+        offset_.x[3] = 0;
+        break;
+      }
+      case ShearControl::Stress: {
+        // M L1 γ̈ = (Ω/L2)(σ12 - Σ12) (Eq. A6) with Σ12 = -τ in our sign convention,
+        // written for Δ = γ L2: Δ̈ = Ω (τ + σ12) / (M L1).
+        const double accel = vol * (control_.shearStress + obs_.stress.xy) / (cellMass_ * c.L[0]);
+        offset_.correct(accel, halfDt2);
+        break;
+      }
+    }
+    strain_ += offset_.x[1] / edge_[1].x[0];  // Δt · Δ̇ / L2
+    time_ += dt_;
+    ++steps_;
+    auto t4 = Clock::now();
+    phase_.neighbor += seconds(t0, t1);
+    phase_.integrate += seconds(t1, t2) + seconds(t3, t4);
+    phase_.forces += seconds(t2, t3);
+  }
+}
+
+// Verlet criterion. A pair's separation r = L (s_j - s_i + k) + k2 Δ e1 changes by at most
+// |L(s_j - s_j^b)| + |L(s_i - s_i^b)| from bead motion, |L_α - L_α^b| (r_c + |Δ^b| δ_α1)/L_α^b
+// from the edges and |Δ - Δ^b| from the Lees-Edwards offset. Rebuild before the sum can
+// exceed the skin, so that no pair outside the list comes into contact.
+bool System::listNeedsRebuild() const {
+  const double rc = kDiameter + def_.skin;
+  double drift = std::abs(offset_.x[0] - offsetBuild_);
+  for (int a = 0; a < 3; ++a)
+    drift += std::abs(edge_[a].x[0] - Lbuild_[a]) * (rc + (a == 0 ? std::abs(offsetBuild_) : 0.0)) /
+             Lbuild_[a];
+  // One step of motion margin: the displacement is from the last corrected state.
+  return 2.0 * std::sqrt(maxDisp2_) * 1.05 + drift >= def_.skin;
+}
+
+void System::rebuild() {
+  PeriodicCell c = cell();
+  // Keep the offset in [-L1/2, L1/2): Δ and Δ - L1 give the same images.
+  c = c.withCanonicalOffset();
+  offset_.x[0] = c.offset;
+  // Wrap beads into the primary cell in scaled coordinates (s ← s + scaledShift, ṡ follows).
+  for (uint32_t i = 0; i < n_; ++i) {
+    Vec3 r{s_[0][i] * c.L[0], s_[1][i] * c.L[1], s_[2][i] * c.L[2]};
+    if (r[0] >= 0 && r[0] < c.L[0] && r[1] >= 0 && r[1] < c.L[1] && r[2] >= 0 && r[2] < c.L[2]) continue;
+    Image im = c.wrap(r);
+    Vec3 ds = c.scaledShift(im), dsr = c.scaledShiftRate(im);
+    for (int a = 0; a < 3; ++a) {
+      s_[a][i] += ds[a];
+      s1_[a][i] += dt_ * dsr[a];
+    }
+  }
+  if (def_.sortEvery > 0 && rebuilds_ % uint64_t(def_.sortEvery) == 0) sortBeads();
+  for (int a = 0; a < 3; ++a) {
+    sb_[a] = s_[a];
+    Lbuild_[a] = c.L[a];
+  }
+  offsetBuild_ = c.offset;
+  buildList();
+  maxDisp2_ = 0;
+  ++rebuilds_;
+}
+
+void System::buildList() {
+  PeriodicCell c;
+  c.L = Lbuild_;
+  c.offset = offsetBuild_;
+  for (int a = 0; a < 3; ++a)
+    for (uint32_t i = 0; i < n_; ++i) x_[a][i] = sb_[a][i] * c.L[a];
+  list_.build(x_[0].data(), x_[1].data(), x_[2].data(), n_, c, kDiameter + def_.skin);
+  partitionRows();
+}
+
+// Spatial sort: beads reordered by bin (rows of bins along 2, then 3, then 1) so that
+// neighbours are close in memory. Only the storage order changes; ids keep identity.
+void System::sortBeads() {
+  PeriodicCell c = cell();
+  const double w = kDiameter + def_.skin;
+  int nb[3];
+  for (int a = 0; a < 3; ++a) nb[a] = std::max(1, int(c.L[a] / w));
+  std::vector<uint64_t> key(n_);
+  for (uint32_t i = 0; i < n_; ++i) {
+    int b[3];
+    for (int a = 0; a < 3; ++a) b[a] = std::clamp(int(s_[a][i] * nb[a]), 0, nb[a] - 1);
+    key[i] = ((uint64_t(b[1]) * nb[2] + b[2]) * nb[0] + b[0]) << 32 | id_[i];
+  }
+  std::vector<uint32_t> perm(n_);
+  std::iota(perm.begin(), perm.end(), 0u);
+  std::sort(perm.begin(), perm.end(), [&](uint32_t a, uint32_t b) { return key[a] < key[b]; });
+  std::vector<double> tmp(n_);
+  auto apply = [&](std::vector<double>& arr) {
+    for (uint32_t i = 0; i < n_; ++i) tmp[i] = arr[perm[i]];
+    arr.swap(tmp);
+  };
+  for (int a = 0; a < 3; ++a) {
+    apply(s_[a]); apply(s1_[a]); apply(s2_[a]); apply(s3_[a]);
+  }
+  std::vector<uint32_t> ids(n_);
+  for (uint32_t i = 0; i < n_; ++i) ids[i] = id_[perm[i]];
+  id_.swap(ids);
+}
+
+// Rows of the half list split so that each thread gets about the same number of pairs.
+void System::partitionRows() {
+  rowBegin_.assign(threads_ + 1, n_);
+  rowBegin_[0] = 0;
+  const uint64_t total = list_.pairCount();
+  uint32_t i = 0;
+  for (int t = 1; t < threads_; ++t) {
+    const uint64_t target = total * t / threads_;
+    while (i < n_ && list_.start[i] < target) ++i;
+    rowBegin_[t] = i;
+  }
+  rowBegin_[threads_] = n_;
+}
+
+std::vector<Vec3> System::positions() const {
+  PeriodicCell c = cell();
+  std::vector<Vec3> out(n_);
+  for (uint32_t i = 0; i < n_; ++i) {
+    Vec3 r{s_[0][i] * c.L[0], s_[1][i] * c.L[1], s_[2][i] * c.L[2]};
+    c.wrap(r);
+    out[id_[i]] = r;
+  }
+  return out;
+}
+
+std::vector<Vec3> System::velocities() const {
+  PeriodicCell c = cell();
+  std::vector<Vec3> out(n_);
+  for (uint32_t i = 0; i < n_; ++i) {
+    Vec3 r{s_[0][i] * c.L[0], s_[1][i] * c.L[1], s_[2][i] * c.L[2]};
+    Vec3 v;
+    for (int a = 0; a < 3; ++a) v[a] = c.L[a] * s1_[a][i] / dt_ + c.Ldot[a] * s_[a][i];
+    Image im = c.wrap(r);
+    Vec3 dv = c.shiftVelocity(im);
+    out[id_[i]] = v + dv;
+  }
+  return out;
+}
+
+std::vector<Vec3> System::forces() const {
+  std::vector<Vec3> out(n_);
+  for (uint32_t i = 0; i < n_; ++i) out[id_[i]] = {f_[0][i], f_[1][i], f_[2][i]};
+  return out;
+}
+
+std::vector<Contact> System::contacts() const {
+  PeriodicCell c = cell();
+  std::array<Vec3, 27> S, V;
+  c.shiftTables(S, V);
+  std::vector<Contact> out;
+  out.reserve(list_.pairCount() / 2);
+  const double idt = 1.0 / dt_;
+  auto pos = [&](uint32_t i) { return Vec3{s_[0][i] * c.L[0], s_[1][i] * c.L[1], s_[2][i] * c.L[2]}; };
+  auto vel = [&](uint32_t i) {
+    return Vec3{c.L[0] * s1_[0][i] * idt + c.Ldot[0] * s_[0][i], c.L[1] * s1_[1][i] * idt + c.Ldot[1] * s_[1][i],
+                c.L[2] * s1_[2][i] * idt + c.Ldot[2] * s_[2][i]};
+  };
+  for (uint32_t i = 0; i < n_; ++i) {
+    const Vec3 xi = pos(i), vi = vel(i);
+    for (uint32_t p = list_.start[i]; p < list_.start[i + 1]; ++p) {
+      const uint32_t j = list_.neighbor[p];
+      const uint8_t k = list_.image[p];
+      Vec3 dr = pos(j) - xi + S[k];
+      const double r = norm(dr);
+      if (r >= kDiameter) continue;
+      Vec3 dv = vel(j) - vi + V[k];
+      const double h = kDiameter - r;
+      const double hdot = -dot(dv, dr) / r;
+      Contact ct;
+      ct.i = id_[i];
+      ct.j = id_[j];
+      ct.image = Image::fromCode(k);
+      ct.branch = dr;
+      ct.distance = r;
+      ct.force = law_.normalForce(h, hdot);
+      ct.elasticForce = law_.elasticForce(h);
+      out.push_back(ct);
+    }
+  }
+  return out;
+}
+
+SystemState System::state() const {
+  SystemState st;
+  st.n = n_;
+  st.id = id_;
+  for (int a = 0; a < 3; ++a) {
+    st.gear[a] = s_[a];
+    st.gear[3 + a] = s1_[a];
+    st.gear[6 + a] = s2_[a];
+    st.gear[9 + a] = s3_[a];
+  }
+  st.edges = edge_;
+  st.offset = offset_;
+  st.time = time_;
+  st.dt = dt_;
+  st.strain = strain_;
+  st.steps = steps_;
+  st.control = control_;
+  st.listPositions = sb_;
+  st.listEdges = Lbuild_;
+  st.listOffset = offsetBuild_;
+  st.listMaxDisp2 = maxDisp2_;
+  st.rebuilds = rebuilds_;
+  return st;
+}
+
+uint64_t System::stateHash() const {
+  uint64_t h = 1469598103934665603ull;
+  auto mix = [&h](const void* p, size_t bytes) {
+    const unsigned char* c = static_cast<const unsigned char*>(p);
+    for (size_t k = 0; k < bytes; ++k) { h ^= c[k]; h *= 1099511628211ull; }
+  };
+  // Hash in id order so that the storage permutation does not matter.
+  std::vector<uint32_t> row(n_);
+  for (uint32_t i = 0; i < n_; ++i) row[id_[i]] = i;
+  for (uint32_t id = 0; id < n_; ++id) {
+    const uint32_t i = row[id];
+    for (int a = 0; a < 3; ++a) {
+      mix(&s_[a][i], 8); mix(&s1_[a][i], 8); mix(&s2_[a][i], 8); mix(&s3_[a][i], 8);
+    }
+  }
+  for (auto& e : edge_) mix(e.x, sizeof e.x);
+  mix(offset_.x, sizeof offset_.x);
+  mix(&time_, 8);
+  mix(&strain_, 8);
+  return h;
+}
+
+}  // namespace bp
