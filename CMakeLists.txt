@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(beadpack VERSION 0.1.0 LANGUAGES CXX)
+project(beadpack VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -34,7 +34,8 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(engine)
 # Layers above the engine; each is added when present (they are built up issue by issue).
-foreach(layer toymodel io render app)
+set(BEADPACK_LAYERS "toymodel;io;render;app" CACHE STRING "Layers above the engine to build (when present)")
+foreach(layer ${BEADPACK_LAYERS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

@@ -5,6 +5,9 @@ add_library(beadpack_engine STATIC
   src/system.cpp
   src/scene.cpp
   src/collision.cpp
+  src/measure.cpp
+  src/procedures.cpp
+  src/statistics.cpp
 )
 target_include_directories(beadpack_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(beadpack_engine PUBLIC OpenMP::OpenMP_CXX PRIVATE beadpack_warnings)

@@ -4,6 +4,12 @@ include(GoogleTest)
 file(GLOB BEADPACK_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(src ${BEADPACK_TESTS})
   get_filename_component(name ${src} NAME_WE)
+  # Tests of a layer that is not part of this build are left out (see BEADPACK_LAYERS).
+  if((name MATCHES "^test_toymodel" AND NOT TARGET beadpack_toymodel) OR
+     (name MATCHES "^test_(run_file|io)" AND NOT TARGET beadpack_io) OR
+     (name MATCHES "^test_render" AND NOT TARGET beadpack_render))
+    continue()
+  endif()
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE beadpack_engine GTest::gtest GTest::gtest_main beadpack_warnings)
   foreach(lib beadpack_toymodel beadpack_io beadpack_render)

@@ -1,0 +1,89 @@
+// Measurements: bond order of perfect lattices, gap network, connectivity, profiles.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "beadpack/measure.h"
+#include "beadpack/scene.h"
+
+using namespace bp;
+
+namespace {
+Snapshot snapshotOf(const Configuration& c) {
+  Snapshot s;
+  s.cell = c.cell;
+  s.positions = c.positions;
+  s.velocities.assign(c.positions.size(), Vec3{0, 0, 0});
+  return s;
+}
+}  // namespace
+
+TEST(BondOrder, PerfectFccAndHcpGiveKnownValues) {
+  BondOrder fcc = bondOrder(snapshotOf(fccLattice(3, 1.0)));
+  for (size_t i = 0; i < fcc.q4.size(); ++i) {
+    EXPECT_NEAR(fcc.q4[i], 0.19094, 1e-4);
+    EXPECT_NEAR(fcc.q6[i], 0.57452, 1e-4);
+  }
+  EXPECT_DOUBLE_EQ(fcc.fccFraction, 1.0);
+  EXPECT_TRUE(fcc.crystallised);
+  BondOrder hcp = bondOrder(snapshotOf(hcpLattice(3, 1.0)));
+  for (size_t i = 0; i < hcp.q4.size(); ++i) {
+    EXPECT_NEAR(hcp.q4[i], 0.09722, 1e-4);
+    EXPECT_NEAR(hcp.q6[i], 0.48476, 1e-4);
+  }
+  EXPECT_DOUBLE_EQ(hcp.hcpFraction, 1.0);
+}
+
+TEST(BondOrder, RandomGasIsNotCrystalline) {
+  BondOrder b = bondOrder(snapshotOf(randomGas(500, 0.35, 2)));
+  EXPECT_FALSE(b.crystallised);
+  EXPECT_LT(b.fccFraction, 0.05);
+}
+
+// fcc with nearest neighbours at d = 1: 12 at gap 0, next shell (6) at √2 - 1 ≈ 0.414.
+// Simple cubic with spacing 1.1: 6 at gap 0.1, 12 at 1.1√2 - 1 ≈ 0.556.
+TEST(GapNetwork, LatticeIsAStepFunction) {
+  Configuration sc = simpleCubicLattice(6, 1.1);
+  GapNetwork g = gapNetwork(snapshotOf(sc), {0.0, 0.05, 0.0999, 0.1001, 0.2, 0.3});
+  EXPECT_DOUBLE_EQ(g.z[0], 0.0);
+  EXPECT_DOUBLE_EQ(g.z[1], 0.0);
+  EXPECT_DOUBLE_EQ(g.z[2], 0.0);
+  EXPECT_DOUBLE_EQ(g.z[3], 6.0);
+  EXPECT_DOUBLE_EQ(g.z[4], 6.0);
+  EXPECT_DOUBLE_EQ(g.z[5], 6.0);
+  EXPECT_NEAR(g.F12[4], 0.0, 1e-12);
+}
+
+TEST(Connectivity, CountsForceCarryingContactsOfCompressedLattice) {
+  Configuration cfg = fccLattice(3, 0.999);
+  Snapshot s = snapshotOf(cfg);
+  MaterialDef m;
+  auto contacts = snapshotContacts(s, ContactLaw(m));
+  EXPECT_EQ(contacts.size(), 6u * cfg.positions.size());
+  Connectivity c = connectivity(contacts, uint32_t(cfg.positions.size()));
+  EXPECT_DOUBLE_EQ(c.z, 12.0);
+  EXPECT_DOUBLE_EQ(c.pn[12], 1.0);
+  EXPECT_DOUBLE_EQ(c.rattlers, 0.0);
+  SymTensor F = fabricTensor(contacts);
+  EXPECT_NEAR(F.xx, 1.0 / 3, 1e-12);
+  EXPECT_NEAR(F.xy, 0.0, 1e-12);
+  auto f = normalisedForces(contacts);
+  for (double x : f) EXPECT_NEAR(x, 1.0, 1e-12);
+}
+
+// An affine shear flow v1 = γ̇ (x2 - L2/2) gives the affine profile and local rate 1
+// everywhere, including the slabs next to the Lees-Edwards boundary.
+TEST(VelocityProfile, AffineFlowHasUnitLocalRate) {
+  Configuration cfg = randomGas(2000, 0.3, 4);
+  Snapshot s = snapshotOf(cfg);
+  const double gd = 0.1;
+  s.cell.offsetRate = gd * s.cell.L[1];
+  for (size_t i = 0; i < s.positions.size(); ++i) s.velocities[i] = {gd * (s.positions[i][1] - 0.5 * s.cell.L[1]), 0, 0};
+  VelocityProfile p = velocityProfile(s, 8);
+  double mean = 0;
+  for (auto& v : s.velocities) mean += v[0] / s.velocities.size();
+  for (int k = 0; k < 8; ++k) {
+    EXPECT_NEAR(p.localRate[k], 1.0, 0.05) << k;
+    EXPECT_NEAR(p.v1[k] + mean, p.affine[k], 0.05 * gd * s.cell.L[1]) << k;
+  }
+}

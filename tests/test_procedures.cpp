@@ -1,0 +1,137 @@
+// Procedures O and D on small systems: criteria met, σ22 held, resumable bit-identically.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "beadpack/procedures.h"
+#include "beadpack/statistics.h"
+
+using namespace bp;
+
+namespace {
+SystemDef smallDef() {
+  SystemDef d;
+  d.material.stiffnessNumber = 8400;
+  d.material.viscousDamping = 0.98;
+  return d;
+}
+
+System assembled(uint32_t n, uint64_t seed) {
+  AssembleDef a;
+  a.n = n;
+  a.seed = seed;
+  a.maxSteps = 3000000;
+  System sys = makeGasSystem(smallDef(), a);
+  AssembleResult r = runProcedureO(sys, a);
+  EXPECT_TRUE(r.equilibrated);
+  return sys;
+}
+}  // namespace
+
+TEST(ProcedureO, SmallPackingMeetsAllThreeCriteria) {
+  AssembleDef a;
+  a.n = 100;
+  a.seed = 3;
+  a.maxSteps = 3000000;
+  System sys = makeGasSystem(smallDef(), a);
+  AssembleResult r = runProcedureO(sys, a);
+  ASSERT_TRUE(r.equilibrated) << "steps " << r.steps;
+  EquilibriumStatus st = checkEquilibrium(sys, a.criteria);
+  EXPECT_LT(st.maxForce, 1e-4);
+  EXPECT_LT(st.stressError, 1e-4);
+  EXPECT_LT(st.kineticPerBead, 1e-8);
+  Sample s = measure(sys);
+  // A random close packing: dense, isostatic-like backbone, no beads with 1-3 contacts.
+  EXPECT_GT(s.phi, 0.60);
+  EXPECT_LT(s.phi, 0.66);
+  EXPECT_GT(s.zBackbone, 5.5);
+  EXPECT_LT(s.zBackbone, 6.6);
+  // One force-carrying contact cannot be balanced within the force tolerance: p1 = 0 by
+  // construction. Beads with 2-3 contacts need collinear/coplanar forces, marginal cases
+  // that a small packing may hold one of (the paper's p2 = p3 = 0 is checked statistically
+  // on N = 1372 packings in bench/, docs/validation.md).
+  EXPECT_EQ(s.pn[1], 0.0);
+  EXPECT_LE(s.pn[2] + s.pn[3], 2.0 / 100);
+  EXPECT_NEAR(s.stress.xx, 1.0, 1e-4);
+  EXPECT_NEAR(s.stress.yy, 1.0, 1e-4);
+  EXPECT_NEAR(s.stress.zz, 1.0, 1e-4);
+}
+
+TEST(ProcedureO, ReportsNotEquilibratedWhenBudgetTooSmall) {
+  AssembleDef a;
+  a.n = 100;
+  a.maxSteps = 500;
+  System sys = makeGasSystem(smallDef(), a);
+  AssembleResult r = runProcedureO(sys, a);
+  EXPECT_FALSE(r.equilibrated);
+  EXPECT_EQ(r.steps, 500u);
+}
+
+TEST(ProcedureD, ShortRunHoldsSigma22AndShearsMonotonically) {
+  System sys = assembled(200, 5);
+  ShearDef d;
+  d.inertia = 0.05;
+  d.targetStrain = 1.0;
+  std::vector<double> s22, strain, mu, L2;
+  DriverCallbacks cb;
+  cb.sample = [&](const Sample& s) {
+    s22.push_back(s.stress.yy);
+    strain.push_back(s.strain);
+    mu.push_back(s.mu);
+    L2.push_back(s.L[1]);
+  };
+  const Vec3 L0 = sys.cell().L;
+  ShearResult r = runProcedureD(sys, d, cb);
+  EXPECT_FALSE(r.interrupted);
+  EXPECT_GE(sys.shearStrain(), 1.0);
+  ASSERT_GT(s22.size(), 100u);
+  for (size_t k = 1; k < strain.size(); ++k) EXPECT_GT(strain[k], strain[k - 1]);
+  // σ22 = P on average after the transient (a 200-bead sample fluctuates strongly).
+  std::vector<double> tail(s22.begin() + s22.size() / 4, s22.end());
+  stats::BlockingResult b = stats::blocking(tail);
+  EXPECT_NEAR(b.mean, 1.0, 3 * b.error + 0.01) << "error bar " << b.error;
+  EXPECT_LT(b.error, 0.05);
+  // L1, L3 fixed; L2 moves.
+  EXPECT_DOUBLE_EQ(sys.cell().L[0], L0[0]);
+  EXPECT_DOUBLE_EQ(sys.cell().L[2], L0[2]);
+  EXPECT_NE(sys.cell().L[1], L0[1]);
+  // Sane friction: positive, of order 0.1-0.5 at I = 0.05.
+  std::vector<double> mt(mu.begin() + mu.size() / 3, mu.end());
+  EXPECT_GT(stats::mean(mt), 0.1);
+  EXPECT_LT(stats::mean(mt), 0.5);
+  // Samples every Δγ = 0.002 by default.
+  EXPECT_NEAR(strain[1] - strain[0], 0.002, 2e-4);
+}
+
+TEST(ProcedureD, CheckpointAndResumeIsBitIdentical) {
+  System base = assembled(150, 8);
+  const SystemState s0 = base.state();
+  ShearDef d;
+  d.inertia = 0.05;
+  d.targetStrain = 0.1;
+  std::vector<Sample> full, split;
+  DriverCallbacks cbFull;
+  cbFull.sample = [&](const Sample& s) { full.push_back(s); };
+  System a(smallDef(), s0);
+  runProcedureD(a, d, cbFull);
+
+  DriverCallbacks cbSplit;
+  cbSplit.sample = [&](const Sample& s) { split.push_back(s); };
+  System b(smallDef(), s0);
+  ShearDef half = d;
+  half.targetStrain = 0.037;
+  runProcedureD(b, half, cbSplit);
+  System c(smallDef(), b.state());  // "written to disk and read back"
+  runProcedureD(c, d, cbSplit);
+  EXPECT_EQ(a.stateHash(), c.stateHash());
+  ASSERT_EQ(full.size(), split.size());
+  for (size_t k = 0; k < full.size(); ++k) {
+    EXPECT_EQ(full[k].step, split[k].step);
+    EXPECT_EQ(full[k].stress.xy, split[k].stress.xy);  // exact
+  }
+}
+
+TEST(ProcedureD, StepEstimateFollowsInverseInertiaScaling) {
+  EXPECT_EQ(estimateShearSteps(1e-3, 0.01, 1.0), 100000u);
+  EXPECT_EQ(estimateShearSteps(1e-3, 0.001, 1.0), 1000000u);
+}
