@@ -1,16 +1,19 @@
 # The beadpack command line. Each cmd_*.cpp adds one subcommand (see cli.h).
-find_package(CLI11 CONFIG QUIET)
+# Needs the engine, io and toymodel layers; the render layer is optional (no OSMesa:
+# the CLI is built without `render`/`demo`).
 find_package(nlohmann_json REQUIRED)
 file(GLOB BEADPACK_CMD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-add_executable(beadpack main.cpp cli.cpp ${BEADPACK_CMD_SOURCES})
+set(BEADPACK_RENDER_COMMANDS cmd_render.cpp cmd_demo.cpp)
+if(NOT TARGET beadpack_render)
+  foreach(f ${BEADPACK_RENDER_COMMANDS})
+    list(REMOVE_ITEM BEADPACK_CMD_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${f})
+  endforeach()
+endif()
+add_executable(beadpack main.cpp cli.cpp run_common.cpp ${BEADPACK_CMD_SOURCES})
 target_include_directories(beadpack PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(beadpack PRIVATE beadpack_engine nlohmann_json::nlohmann_json beadpack_warnings)
-if(TARGET beadpack_toymodel)
-  target_link_libraries(beadpack PRIVATE beadpack_toymodel)
-endif()
-if(TARGET beadpack_io)
-  target_link_libraries(beadpack PRIVATE beadpack_io)
-endif()
+target_link_libraries(beadpack PRIVATE beadpack_engine beadpack_io beadpack_toymodel
+                      nlohmann_json::nlohmann_json beadpack_warnings)
 if(TARGET beadpack_render)
   target_link_libraries(beadpack PRIVATE beadpack_render)
+  target_compile_definitions(beadpack PRIVATE BEADPACK_WITH_RENDER=1)
 endif()

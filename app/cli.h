@@ -61,4 +61,12 @@ using CommandBody = std::function<int()>;
 // Each subcommand adds itself to the app; the body is stored and run by main().
 namespace bp::app {
 void addCollide(CLI::App& app, bp::cli::CommandBody& body);
+void addInfo(CLI::App& app, bp::cli::CommandBody& body);
+void addPrepare(CLI::App& app, bp::cli::CommandBody& body);
+void addShear(CLI::App& app, bp::cli::CommandBody& body);
+void addAnalyze(CLI::App& app, bp::cli::CommandBody& body);
+void addStatic(CLI::App& app, bp::cli::CommandBody& body);
+void addBench(CLI::App& app, bp::cli::CommandBody& body);
+void addSlider(CLI::App& app, bp::cli::CommandBody& body);
+void addRender(CLI::App& app, bp::cli::CommandBody& body);
 }  // namespace bp::app

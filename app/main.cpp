@@ -15,6 +15,16 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "beadpack 0.1.0");
   bp::cli::CommandBody body;
   bp::app::addCollide(app, body);
+  bp::app::addInfo(app, body);
+  bp::app::addPrepare(app, body);
+  bp::app::addShear(app, body);
+  bp::app::addAnalyze(app, body);
+  bp::app::addStatic(app, body);
+  bp::app::addBench(app, body);
+  bp::app::addSlider(app, body);
+#ifdef BEADPACK_WITH_RENDER
+  bp::app::addRender(app, body);
+#endif
 
   std::string cmd = "beadpack";
   if (argc == 1) {

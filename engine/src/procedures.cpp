@@ -107,4 +107,48 @@ ShearResult runProcedureD(System& sys, const ShearDef& d, const DriverCallbacks&
   return r;
 }
 
+ControlDef shearStressControl(double tau, double pressure) {
+  ControlDef c = isotropicControl(pressure);
+  c.shear = ShearControl::Stress;
+  c.shearStress = tau;
+  return c;
+}
+
+StaticResult runProcedureS(System& sys, const StaticDef& d, const DriverCallbacks& cb,
+                           const std::function<void(const StaticIncrement&, const System&)>& onIncrement) {
+  if (!(d.tauStep > 0) || !std::isfinite(d.tauStep)) throw std::invalid_argument("--dtau must be > 0");
+  if (d.maxStepsPerIncrement == 0) throw std::invalid_argument("the step budget per increment must be > 0");
+  StaticResult r;
+  const uint64_t every = std::max<uint64_t>(1, d.checkEvery);
+  const uint64_t start = sys.stepCount();
+  for (int k = 0;; ++k) {
+    const double tau = k * d.tauStep;
+    if (tau > d.maxTau) break;
+    // τ changes the control only, not Δt (the reference force follows the largest imposed
+    // stress, P here as long as τ < P).
+    sys.setControl(shearStressControl(tau, d.pressure));
+    const uint64_t s0 = sys.stepCount();
+    EquilibriumStatus st;
+    bool ok = false;
+    while (true) {
+      st = checkEquilibrium(sys, d.criteria);
+      if (st.ok) { ok = true; break; }
+      if (sys.stepCount() - s0 >= d.maxStepsPerIncrement) break;
+      if (cb.progress && !cb.progress(sys)) { r.interrupted = true; break; }
+      sys.step(std::min(every, d.maxStepsPerIncrement - (sys.stepCount() - s0)));
+    }
+    r.lastStatus = st;
+    if (!ok) break;
+    StaticIncrement inc;
+    inc.tau = tau;
+    inc.steps = sys.stepCount() - s0;
+    inc.state = measure(sys);
+    r.increments.push_back(inc);
+    r.tauMax = tau;
+    if (onIncrement) onIncrement(inc, sys);
+  }
+  r.steps = sys.stepCount() - start;
+  return r;
+}
+
 }  // namespace bp

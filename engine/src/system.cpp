@@ -107,7 +107,8 @@ void System::init(const PeriodicCell& cell) {
   if (dt_ == 0) {
     // First Δt (no derivatives to rescale yet); setControl() re-evaluates it.
     const double fref = def_.referenceForce > 0 ? def_.referenceForce : 1.0;
-    dt_ = def_.timeStepFactor * std::sqrt(kMass / law_.tangentStiffnessAtForce(fref));
+    dt_ = def_.fixedTimeStep > 0 ? def_.fixedTimeStep
+                                 : def_.timeStepFactor * std::sqrt(kMass / law_.tangentStiffnessAtForce(fref));
   }
 }
 
@@ -115,6 +116,10 @@ void System::init(const PeriodicCell& cell) {
 // the largest imposed stress times a² (contact forces in a packing at pressure P are of
 // order P a²). Changing Δt rescales every Gear derivative.
 void System::updateTimeStep() {
+  if (def_.fixedTimeStep > 0) {
+    setTimeStep(def_.fixedTimeStep);
+    return;
+  }
   double fref = def_.referenceForce;
   if (!(fref > 0)) {
     fref = 0;

@@ -97,4 +97,41 @@ ShearResult runProcedureD(System& sys, const ShearDef& d, const DriverCallbacks&
 /// Estimated steps to shear by `strain` at inertial number I: strain / (I Δt).
 uint64_t estimateShearSteps(double timeStep, double inertia, double strain);
 
+// ---------------------------------------------------------------------------------------
+// Procedure S
+// ---------------------------------------------------------------------------------------
+
+struct StaticDef {
+  double pressure = 1.0;     ///< P imposed on σ11, σ22, σ33 [P]
+  double tauStep = 0.005;    ///< δτ [P] (paper: 0.005 P)
+  /// Budget per τ increment [steps]. The paper used 5e7; the default 4e6 keeps an N = 500
+  /// run within minutes here (a larger budget can only raise τ_max).
+  uint64_t maxStepsPerIncrement = 4000000;
+  uint64_t checkEvery = 200;  ///< equilibrium test interval [steps]
+  double maxTau = 2.0;        ///< stop raising τ beyond this [P] (safety)
+  EquilibriumCriteria criteria;
+};
+
+/// One equilibrated increment of procedure S.
+struct StaticIncrement {
+  double tau = 0;        ///< imposed τ = -σ12 [P]
+  uint64_t steps = 0;    ///< steps this increment took to equilibrate
+  Sample state;          ///< measured at equilibrium (Φ, z, p_n, fabric, strain, ...)
+};
+
+struct StaticResult {
+  double tauMax = 0;     ///< the largest τ with an equilibrium [P]; μ_stat = τ_max / P
+  bool interrupted = false;
+  uint64_t steps = 0;
+  std::vector<StaticIncrement> increments;  ///< equilibrated ones, τ ascending (τ = 0 first)
+  EquilibriumStatus lastStatus;             ///< of the increment that failed (or was stopped)
+};
+
+/// All three diagonal stresses at P, σ12 = -τ through Eq. A6.
+ControlDef shearStressControl(double tau, double pressure);
+/// Procedure S: τ = 0, δτ, 2δτ, ... each equilibrated in turn; stops at the first τ that
+/// does not equilibrate within the budget. `onIncrement` is called after each success.
+StaticResult runProcedureS(System& sys, const StaticDef& d, const DriverCallbacks& cb = {},
+                           const std::function<void(const StaticIncrement&, const System&)>& onIncrement = {});
+
 }  // namespace bp

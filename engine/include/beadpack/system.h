@@ -40,6 +40,7 @@ struct SystemDef {
   MaterialDef material;           ///< contact law (κ, ζ, damping form)
   double timeStepFactor = 0.05;   ///< δ of Eq. 4: Δt = δ √(m / K_N(F_ref)); 0.05 typical
   double referenceForce = 0;      ///< F_ref [P a²] for Δt; 0: the largest imposed stress × a² (1)
+  double fixedTimeStep = 0;       ///< if > 0, Δt itself (overrides δ and F_ref; benchmarks)
   double cellMassFactor = 1.0;    ///< M = factor · N m (paper: 1; 1e-3 checked equivalent)
   double skin = 0.2;              ///< Verlet skin [a]; list cut-off a + skin
   int threads = 1;                ///< OpenMP threads in the force loop; results bit-identical per count

@@ -1,0 +1,136 @@
+// beadpack bench: engine throughput (particle-steps per second) on a standard dense
+// packing sheared at I = 0.01, with the time split between forces, integration and
+// neighbour-list rebuilds.
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+
+#include "beadpack/procedures.h"
+#include "run_common.h"
+
+namespace bp::app {
+
+namespace {
+struct BenchOptions {
+  uint32_t n = 4000;
+  uint64_t steps = 3000;
+  int threads = 1;
+  double kappa = 8400;
+  double dt = 0;
+  double inertia = 0.01;
+  std::string packing;
+  bool json = false;
+};
+
+std::string cachePath(uint32_t n, double kappa) {
+  const char* xdg = std::getenv("XDG_CACHE_HOME");
+  const char* home = std::getenv("HOME");
+  std::filesystem::path dir = xdg && *xdg ? std::filesystem::path(xdg) : std::filesystem::path(home ? home : "/tmp") / ".cache";
+  dir /= "beadpack";
+  std::filesystem::create_directories(dir);
+  char name[96];
+  std::snprintf(name, sizeof name, "bench-pack-n%u-kappa%g.h5", n, kappa);
+  return (dir / name).string();
+}
+
+// A dense random packing: procedure O with a bounded budget (equilibrium not required
+// for a throughput measurement; the state is dense, z ≈ 6).
+io::RunData makeBenchPacking(uint32_t n, double kappa, const std::string& path, bool quiet) {
+  io::RunData run;
+  run.params.procedure = "O";
+  run.params.n = n;
+  run.params.kappa = kappa;
+  run.params.version = kVersion;
+  SystemDef def = systemDefFrom(run.params);
+  def.threads = 2;
+  AssembleDef a;
+  a.n = n;
+  a.seed = 2024;
+  a.maxSteps = 150000;
+  a.criteria.force = 1e-3;
+  a.criteria.stress = 1e-3;
+  a.criteria.kinetic = 1e-6;
+  if (!quiet) std::fprintf(stderr, "bench: building the standard packing (N = %u), cached as %s\n", n, path.c_str());
+  System sys = makeGasSystem(def, a);
+  AssembleResult r = runProcedureO(sys, a);
+  run.checkpoint = sys.state();
+  run.series = {measure(sys)};
+  run.resultsJson = nlohmann::json{{"equilibrated", r.equilibrated}, {"bench_packing", true}}.dump();
+  io::writeRunFile(path, run);
+  return run;
+}
+
+int runBench(const BenchOptions& o) {
+  io::RunData pack;
+  std::string source = o.packing;
+  if (!o.packing.empty()) {
+    pack = readRunOrFail(o.packing);
+    if (!pack.checkpoint) throw cli::InputError("'" + o.packing + "' holds no state (checkpoint)");
+  } else {
+    source = cachePath(o.n, o.kappa);
+    if (std::filesystem::exists(source)) {
+      try {
+        pack = io::readRunFile(source);
+      } catch (const io::FileError&) {
+        pack = makeBenchPacking(o.n, o.kappa, source, o.json);
+      }
+    } else {
+      pack = makeBenchPacking(o.n, o.kappa, source, o.json);
+    }
+  }
+  SystemDef def = systemDefFrom(pack.params);
+  def.threads = o.threads;
+  def.fixedTimeStep = o.dt;
+  System sys(def, *pack.checkpoint);
+  sys.setControl(shearRateControl(o.inertia, 1.0));
+  sys.step(200);  // warm-up: first list build and sort, caches
+  sys.resetPhaseTimes();
+  const uint64_t r0 = sys.rebuilds();
+  const auto t0 = std::chrono::steady_clock::now();
+  sys.step(o.steps);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto& ph = sys.phaseTimes();
+  const double sps = o.steps / wall;
+  const double z = 2.0 * double(sys.observables().contacts) / sys.size();
+  nlohmann::json j{{"particle_steps_per_s", sps * sys.size()},
+                   {"steps_per_s", sps},
+                   {"n", sys.size()},
+                   {"threads", o.threads},
+                   {"dt", sys.timeStep()},
+                   {"steps", o.steps},
+                   {"wall_seconds", wall},
+                   {"rebuilds", sys.rebuilds() - r0},
+                   {"z", z},
+                   {"phi", sys.packingFraction()},
+                   {"packing", source},
+                   {"phase_seconds", {{"forces", ph.forces}, {"integrate", ph.integrate}, {"neighbor", ph.neighbor}}}};
+  if (o.json) {
+    cli::printJson(j);
+    return 0;
+  }
+  std::printf("beadpack bench: N = %u, %d thread(s), dt = %.3g, %llu steps (z = %.2f, Phi = %.4f)\n", sys.size(),
+              o.threads, sys.timeStep(), (unsigned long long)o.steps, z, sys.packingFraction());
+  std::printf("  %.3g particle-steps/s  (%.0f steps/s)\n", sps * sys.size(), sps);
+  std::printf("  forces %.3f s, integration %.3f s, neighbour list %.3f s (%llu rebuilds)\n", ph.forces, ph.integrate,
+              ph.neighbor, (unsigned long long)(sys.rebuilds() - r0));
+  return 0;
+}
+}  // namespace
+
+void addBench(CLI::App& app, cli::CommandBody& body) {
+  auto o = std::make_shared<BenchOptions>();
+  auto* sub = app.add_subcommand("bench", "Engine throughput on a standard dense packing (particle-steps/s)");
+  sub->add_option("--n", o->n, "beads in the standard packing")->check(CLI::Range(2u, 10000000u))->capture_default_str();
+  sub->add_option("--steps", o->steps, "time steps to time")->check(CLI::Range(uint64_t(1), uint64_t(1) << 40))->capture_default_str();
+  sub->add_option("--threads", o->threads, "OpenMP threads")->check(CLI::Range(1, 256))->capture_default_str();
+  sub->add_option("--kappa", o->kappa, "stiffness number of the standard packing")->check(cli::positive())->capture_default_str();
+  sub->add_option("--dt", o->dt, "time step (default: δ rule of Eq. 4)")->check(cli::positive());
+  sub->add_option("--inertia", o->inertia, "shear rate during the timing")->check(cli::positive())->capture_default_str();
+  sub->add_option("--packing", o->packing, "use this packing (run file) instead of the cached standard one");
+  sub->add_flag("--json", o->json, "print results as JSON on stdout");
+  sub->callback([o, &body] { body = [o] { return runBench(*o); }; });
+}
+
+}  // namespace bp::app

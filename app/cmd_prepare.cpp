@@ -1,0 +1,152 @@
+// beadpack prepare: procedure O — a random gas compressed isotropically under P to
+// mechanical equilibrium (a random close packing).
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "beadpack/procedures.h"
+#include "run_common.h"
+
+namespace bp::app {
+
+namespace {
+struct PrepareOptions {
+  uint32_t n = 1372;
+  double kappa = 39000, zeta = 0.98, phi0 = 0.3, delta = 0.05, cellMass = 1.0, skin = 0.2;
+  uint64_t seed = 1, maxSteps = 20000000;
+  std::string damping = "secant";
+  int threads = 1;
+  std::string output;
+  bool json = false;
+  double checkpointSeconds = 120;
+};
+
+int runPrepare(const PrepareOptions& o) {
+  requireOutputFolder(o.output);
+  installStopHandler();
+  io::RunData run;
+  io::RunParameters& p = run.params;
+  p.procedure = "O";
+  p.n = o.n;
+  p.kappa = o.kappa;
+  p.zeta = o.zeta;
+  p.damping = o.damping;
+  p.timeStepFactor = o.delta;
+  p.cellMassFactor = o.cellMass;
+  p.skin = o.skin;
+  p.seed = o.seed;
+  p.phi0 = o.phi0;
+  p.pressure = 1.0;
+  p.maxStepsPerIncrement = o.maxSteps;
+  p.threads = o.threads;
+  p.version = kVersion;
+
+  AssembleDef a;
+  a.n = o.n;
+  a.phi0 = o.phi0;
+  a.seed = o.seed;
+  a.maxSteps = o.maxSteps;
+  SystemDef def = systemDefFrom(p);
+  std::unique_ptr<System> sys;
+  try {
+    sys = std::make_unique<System>(makeGasSystem(def, a));
+  } catch (const std::invalid_argument& e) {
+    throw cli::InputError(e.what());
+  }
+  if (!o.json)
+    std::fprintf(stderr, "procedure O: N = %u, kappa = %g, zeta = %g, gas phi0 = %g, dt = %.3g\n", o.n, o.kappa,
+                 o.zeta, o.phi0, sys->timeStep());
+
+  const auto t0 = std::chrono::steady_clock::now();
+  cli::Progress bar("assembling", 1.0);
+  Checkpointer ckpt(o.output, o.checkpointSeconds);
+  DriverCallbacks cb;
+  // Progress: how far the largest net force has come down (log scale) towards 1e-4.
+  double f0 = -1;
+  cb.progress = [&](const System& s) {
+    const double f = std::max(s.observables().maxNetForce, 1e-12);
+    if (f0 < 0 && s.observables().contacts > 0) f0 = std::max(f, 1.0);
+    const double frac = f0 > 0 ? std::clamp(std::log(f0 / f) / std::log(f0 / a.criteria.force), 0.0, 0.999) : 0.0;
+    char extra[96];
+    std::snprintf(extra, sizeof extra, " step %llu  phi %.4f  max force %.1e",
+                  (unsigned long long)s.stepCount(), s.packingFraction(), f);
+    bar.update(frac, extra);
+    if (ckpt.due()) {
+      // Progress so far, marked as not (yet) equilibrated.
+      run.checkpoint = s.state();
+      run.resultsJson = nlohmann::json{{"equilibrated", false}, {"steps", s.stepCount()}}.dump();
+      ckpt.write(run);
+    }
+    return !stopRequested();
+  };
+  AssembleResult r = runProcedureO(*sys, a, cb);
+  bar.finish();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  Sample s = measure(*sys);
+  run.series = {s};
+  run.snapshots = {takeSnapshot(*sys)};
+  run.checkpoint = sys->state();
+  nlohmann::json j = stateSummary(s);
+  j["steps"] = r.steps;
+  j["equilibrated"] = r.equilibrated;
+  j["interrupted"] = r.interrupted;
+  j["wall_seconds"] = wall;
+  j["n"] = o.n;
+  j["kappa"] = o.kappa;
+  j["zeta"] = o.zeta;
+  j["seed"] = o.seed;
+  j["max_net_force"] = r.status.maxForce;
+  j["stress_error"] = r.status.stressError;
+  j["kinetic_per_bead"] = r.status.kineticPerBead;
+  j["output"] = o.output;
+  run.resultsJson = j.dump();
+  ckpt.write(run);
+
+  if (o.json) {
+    cli::printJson(j);
+  } else {
+    std::printf("%s after %llu steps (%.1f s)\n",
+                r.equilibrated ? "Equilibrated" : (r.interrupted ? "INTERRUPTED" : "NOT equilibrated"),
+                (unsigned long long)r.steps, wall);
+    std::printf("  packing fraction Phi      %.5f\n", s.phi);
+    std::printf("  coordination z            %.4f\n", s.z);
+    std::printf("  backbone z* = z/(1-p0)    %.4f\n", s.zBackbone);
+    std::printf("  rattlers p0               %.4f\n", s.pn[0]);
+    std::printf("  p1 p2 p3                  %.4f %.4f %.4f\n", s.pn[1], s.pn[2], s.pn[3]);
+    std::printf("  max net force             %.2e  (tolerance %.0e)\n", r.status.maxForce, a.criteria.force);
+    std::printf("  stress error              %.2e  (tolerance %.0e)\n", r.status.stressError, a.criteria.stress);
+    std::printf("  kinetic energy per bead   %.2e  (tolerance %.0e)\n", r.status.kineticPerBead, a.criteria.kinetic);
+    std::printf("wrote %s\n", o.output.c_str());
+  }
+  return r.equilibrated ? 0 : 3;
+}
+}  // namespace
+
+void addPrepare(CLI::App& app, cli::CommandBody& body) {
+  auto o = std::make_shared<PrepareOptions>();
+  auto* sub = app.add_subcommand("prepare", "Procedure O: assemble an isotropic random close packing under P");
+  sub->add_option("--n", o->n, "number of beads (>= 2)")->check(CLI::Range(2u, 10000000u))->capture_default_str();
+  sub->add_option("--kappa", o->kappa, "stiffness number κ (39000: glass at 10 kPa; 8400: 100 kPa)")
+      ->check(cli::positive())->capture_default_str();
+  sub->add_option("--zeta", o->zeta, "viscous damping ζ (0.98: e_N ≈ 3e-3)")->check(cli::nonNegative())->capture_default_str();
+  sub->add_option("--seed", o->seed, "random seed of the initial gas")->capture_default_str();
+  sub->add_option("--phi0", o->phi0, "packing fraction of the initial gas (0 < phi0 <= 0.4)")
+      ->check(cli::inRange(1e-3, 0.4))->capture_default_str();
+  sub->add_option("--damping", o->damping, "stiffness in Eq. 3: secant or tangent")
+      ->check(CLI::IsMember({"secant", "tangent"}))->capture_default_str();
+  sub->add_option("--delta", o->delta, "time-step factor δ of Eq. 4")->check(cli::inRange(1e-4, 0.2))->capture_default_str();
+  sub->add_option("--cell-mass", o->cellMass, "cell mass M in units of N m")->check(cli::positive())->capture_default_str();
+  sub->add_option("--skin", o->skin, "Verlet skin [a]")->check(cli::inRange(0.01, 1.0))->capture_default_str();
+  sub->add_option("--max-steps", o->maxSteps, "step budget; not equilibrated by then → exit code 3")
+      ->check(CLI::Range(uint64_t(1), uint64_t(1) << 60))->capture_default_str();
+  sub->add_option("--threads", o->threads, "OpenMP threads")->check(CLI::Range(1, 256))->capture_default_str();
+  sub->add_option("--checkpoint-every", o->checkpointSeconds, "seconds between checkpoints")
+      ->check(cli::positive())->capture_default_str();
+  sub->add_option("-o,--output", o->output, "output packing file (HDF5)")->required();
+  sub->add_flag("--json", o->json, "print results as JSON on stdout");
+  sub->callback([o, &body] { body = [o] { return runPrepare(*o); }; });
+}
+
+}  // namespace bp::app

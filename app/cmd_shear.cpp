@@ -1,0 +1,170 @@
+// beadpack shear: procedure D — steady simple shear at constant inertial number I under
+// σ22 = P, from a packing made by `beadpack prepare`; resumable bit-identically.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "beadpack/procedures.h"
+#include "run_common.h"
+
+namespace bp::app {
+
+namespace {
+struct ShearOptions {
+  std::string input;
+  std::string resume;
+  double inertia = 0;
+  double strain = 0;
+  double sigma22 = 1.0;
+  uint64_t sampleEvery = 0;
+  double snapshotEvery = 0;
+  int threads = 1;
+  double delta = 0, cellMass = 0;
+  double checkpointSeconds = 120;
+  std::string output;
+  bool json = false;
+};
+
+// Nominal single-thread throughput used for the first estimate [particle-steps/s].
+constexpr double kNominalRate = 8e6;
+
+bool isEquilibratedPacking(const io::RunData& d) {
+  if (d.params.procedure != "O" || !d.checkpoint) return false;
+  if (d.resultsJson.empty()) return false;
+  auto j = nlohmann::json::parse(d.resultsJson, nullptr, false);
+  return !j.is_discarded() && j.value("equilibrated", false);
+}
+
+int runShear(const ShearOptions& o) {
+  installStopHandler();
+  io::RunData run;
+  std::string outPath;
+  double target = o.strain;
+  if (!o.resume.empty()) {
+    if (!o.input.empty() || !o.output.empty() || o.inertia > 0 || o.sampleEvery > 0 || o.snapshotEvery > 0 ||
+        o.delta > 0 || o.cellMass > 0)
+      throw cli::InputError("--resume continues a run in place: only --strain, --threads and --json may be given");
+    run = readRunOrFail(o.resume);
+    if (run.params.procedure != "D" || !run.checkpoint)
+      throw cli::InputError("'" + o.resume + "' is not a procedure-D run with a checkpoint");
+    outPath = o.resume;
+    if (target == 0) target = run.params.targetStrain;
+    run.params.targetStrain = target;
+  } else {
+    if (o.input.empty()) throw cli::InputError("give a packing file (from 'beadpack prepare') or --resume RUN");
+    if (o.output.empty()) throw cli::InputError("give an output file with -o");
+    if (!(o.inertia > 0)) throw cli::InputError("--inertia is required and must be > 0");
+    if (!(o.strain > 0)) throw cli::InputError("--strain is required and must be > 0");
+    requireOutputFolder(o.output);
+    io::RunData pack = readRunOrFail(o.input);
+    if (!isEquilibratedPacking(pack))
+      throw cli::InputError("'" + o.input + "' is not an equilibrated packing from procedure O");
+    run.params = pack.params;
+    run.params.procedure = "D";
+    run.params.inertia = o.inertia;
+    run.params.targetStrain = o.strain;
+    run.params.pressure = o.sigma22;
+    run.params.sampleEvery = o.sampleEvery;
+    run.params.snapshotEveryStrain = o.snapshotEvery;
+    run.params.threads = o.threads;
+    if (o.delta > 0) run.params.timeStepFactor = o.delta;
+    if (o.cellMass > 0) run.params.cellMassFactor = o.cellMass;
+    run.params.source = o.input;
+    run.params.version = kVersion;
+    run.checkpoint = pack.checkpoint;
+    outPath = o.output;
+  }
+  SystemDef def = systemDefFrom(run.params);
+  System sys(def, *run.checkpoint);
+  ShearDef d;
+  d.inertia = run.params.inertia;
+  d.sigma22 = run.params.pressure;
+  d.targetStrain = target;
+  d.sampleEvery = run.params.sampleEvery;
+  d.snapshotEveryStrain = run.params.snapshotEveryStrain;
+  if (o.resume.empty()) {
+    sys.setControl(shearRateControl(d.inertia, d.sigma22));
+    run.snapshots.push_back(takeSnapshot(sys));
+  }
+  const double start = sys.shearStrain();
+  if (start >= target) {
+    if (!o.json) std::printf("%s already at strain %.4f >= %.4f: nothing to do\n", outPath.c_str(), start, target);
+    else cli::printJson({{"strain", start}, {"target_strain", target}, {"steps", 0}, {"output", outPath}});
+    return 0;
+  }
+  const uint64_t est = estimateShearSteps(sys.timeStep(), d.inertia, target - start);
+  const double estWall = double(est) * sys.size() / (kNominalRate * std::max(1, run.params.threads) * 0.9);
+  if (!o.json || cli::stderrIsTty())
+    std::fprintf(stderr,
+                 "procedure D: N = %u, I = %g, kappa = %g, strain %.3f -> %.3f: about %llu steps "
+                 "(sqrt(kappa)/I scaling), estimated %s\n",
+                 sys.size(), d.inertia, run.params.kappa, start, target, (unsigned long long)est,
+                 cli::formatDuration(estWall).c_str());
+
+  Checkpointer ckpt(outPath, o.checkpointSeconds);
+  cli::Progress bar("shearing", target - start);
+  DriverCallbacks cb;
+  cb.progressEvery = 500;
+  cb.sample = [&](const Sample& s) { run.series.push_back(s); };
+  cb.snapshot = [&](const System& s) { run.snapshots.push_back(takeSnapshot(s)); };
+  cb.progress = [&](const System& s) {
+    char extra[96];
+    const auto& st = s.observables().stress;
+    std::snprintf(extra, sizeof extra, " strain %.4f  mu %.3f  phi %.4f", s.shearStrain(),
+                  st.yy != 0 ? -st.xy / st.yy : 0.0, s.packingFraction());
+    bar.update(s.shearStrain() - start, extra);
+    if (ckpt.due()) {
+      run.checkpoint = s.state();
+      ckpt.write(run);
+    }
+    return !stopRequested();
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  ShearResult r = runProcedureD(sys, d, cb);
+  bar.finish();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (run.snapshots.empty() || run.snapshots.back().step != sys.stepCount()) run.snapshots.push_back(takeSnapshot(sys));
+  run.checkpoint = sys.state();
+  nlohmann::json j{{"strain", sys.shearStrain()}, {"target_strain", target}, {"steps", r.steps},
+                   {"interrupted", r.interrupted}, {"wall_seconds", wall}, {"series_rows", run.series.size()},
+                   {"snapshots", run.snapshots.size()}, {"output", outPath},
+                   {"particle_steps_per_s", wall > 0 ? double(r.steps) * sys.size() / wall : 0.0}};
+  run.resultsJson = j.dump();
+  ckpt.write(run);
+  if (o.json) {
+    cli::printJson(j);
+  } else {
+    std::printf("%s at strain %.4f after %llu steps (%.1f s, %.2e particle-steps/s)\n",
+                r.interrupted ? "Interrupted (checkpoint written)" : "Reached", sys.shearStrain(),
+                (unsigned long long)r.steps, wall, j["particle_steps_per_s"].get<double>());
+    std::printf("wrote %s (%zu samples, %zu snapshots); analyse with: beadpack analyze %s\n", outPath.c_str(),
+                run.series.size(), run.snapshots.size(), outPath.c_str());
+  }
+  return r.interrupted ? 130 : 0;
+}
+}  // namespace
+
+void addShear(CLI::App& app, cli::CommandBody& body) {
+  auto o = std::make_shared<ShearOptions>();
+  auto* sub = app.add_subcommand("shear", "Procedure D: shear a packing at constant inertial number I under sigma22 = P");
+  sub->add_option("packing", o->input, "packing file from 'beadpack prepare'");
+  sub->add_option("--resume", o->resume, "continue this run file in place (up to --strain, default its target)");
+  sub->add_option("--inertia", o->inertia, "inertial number I = shear rate in reduced units (> 0)")->check(cli::positive());
+  sub->add_option("--strain", o->strain, "total shear strain to reach (> 0)")->check(cli::positive());
+  sub->add_option("--sigma22", o->sigma22, "imposed sigma22 [P]")->check(cli::positive())->capture_default_str();
+  sub->add_option("--sample-every", o->sampleEvery, "steps between time-series rows (0: every strain 0.002)")
+      ->capture_default_str();
+  sub->add_option("--snapshot-every-strain", o->snapshotEvery, "strain between snapshots (0: start and end only)")
+      ->check(cli::nonNegative())->capture_default_str();
+  sub->add_option("--threads", o->threads, "OpenMP threads")->check(CLI::Range(1, 256))->capture_default_str();
+  sub->add_option("--delta", o->delta, "time-step factor δ (default: the packing's)")->check(cli::inRange(1e-4, 0.2));
+  sub->add_option("--cell-mass", o->cellMass, "cell mass M in units of N m (default: the packing's)")->check(cli::positive());
+  sub->add_option("--checkpoint-every", o->checkpointSeconds, "seconds between checkpoints")
+      ->check(cli::positive())->capture_default_str();
+  sub->add_option("-o,--output", o->output, "output run file (HDF5)");
+  sub->add_flag("--json", o->json, "print results as JSON on stdout");
+  sub->callback([o, &body] { body = [o] { return runShear(*o); }; });
+}
+
+}  // namespace bp::app

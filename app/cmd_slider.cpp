@@ -1,0 +1,212 @@
+// beadpack slider: the bumpy slider toy model (paper §III E 3, Fig. 12; SPEC §4) —
+// a frictionless slider on a bumpy surface has friction (μ_S, μ_D) but no dilatancy.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "beadpack/toymodel/experiments.h"
+#include "cli.h"
+
+namespace bp::app {
+
+namespace {
+struct SliderOptions {
+  std::string profile;
+  double height = 0.1;
+  double wavelength = 1.0;
+  std::string mode = "both";
+  double velocity = 3e-4;
+  double damping = 0.1;
+  double friction = 0.0;
+  int periods = 10;
+  bool json = false;
+  std::string sweep;
+  bool heightGiven = false;
+  bool wavelengthGiven = false;
+};
+
+// JSON number, or null for a value that was not measured or is infinite.
+nlohmann::json num(double v, bool measured = true) {
+  return measured && std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+std::vector<double> parseVelocities(const std::string& list) {
+  std::vector<double> v;
+  std::stringstream ss(list);
+  std::string f;
+  while (std::getline(ss, f, ',')) {
+    char* end = nullptr;
+    errno = 0;
+    double x = std::strtod(f.c_str(), &end);
+    if (f.empty() || end == f.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(x) || x <= 0)
+      throw cli::InputError("--sweep-velocity: '" + f + "' is not a finite velocity > 0");
+    v.push_back(x);
+  }
+  if (v.empty() || list.back() == ',')
+    throw cli::InputError("--sweep-velocity: expected a list v1,v2,... of velocities > 0");
+  return v;
+}
+
+int runSlider(const SliderOptions& o) {
+  using namespace bp::toy;
+  ProfileDef pd;
+  std::shared_ptr<const Profile> profile;
+  try {
+    pd = parseProfileSpec(o.profile);
+    if ((pd.kind == "fourier" || pd.kind == "table") && o.heightGiven)
+      throw cli::InputError("--height is not allowed with a " + pd.kind +
+                            " profile: H follows from the " +
+                            (pd.kind == "fourier" ? "coefficients" : "table"));
+    if (pd.kind == "table" && o.wavelengthGiven)
+      throw cli::InputError("--wavelength is not allowed with a table profile: λ is its x range");
+    pd.height = o.height;
+    pd.wavelength = o.wavelength;
+    profile = makeProfile(pd);
+  } catch (const std::invalid_argument& e) {
+    throw cli::InputError(e.what());
+  }
+  const bool doForce = o.mode != "piston", doPiston = o.mode != "force";
+  SliderDef def;
+  def.damping = o.damping;
+  def.friction = o.friction;
+  def.pistonVelocity = o.velocity;
+  try {
+    Slider probe(profile, def);  // validates μ0 against the steepest slope
+  } catch (const std::invalid_argument& e) {
+    throw cli::InputError(e.what());
+  }
+  const std::vector<double> sweep = o.sweep.empty() ? std::vector<double>{} : parseVelocities(o.sweep);
+  const double H = profile->peakToTrough(), L = profile->wavelength();
+
+  StaticResult st;
+  if (doForce) st = measureStaticFriction(profile, def);
+  const double muSExp = expectedStaticFriction(*profile, o.friction);
+  const double muDExp = expectedDynamicFriction(*profile);
+
+  auto pistonRun = [&](double V, const std::string& label) {
+    SliderDef d = def;
+    d.pistonVelocity = V;
+    cli::Progress bar(label, 1.0);
+    DynamicResult r = measureDynamicFriction(profile, d, {2, o.periods},
+                                             [&](double f) { bar.update(f); });
+    bar.finish();
+    return r;
+  };
+
+  nlohmann::json j;
+  j["profile"] = profile->describe();
+  j["height"] = H;
+  j["wavelength"] = L;
+  j["damping"] = o.damping;
+  j["friction"] = o.friction;
+  j["mu_static"] = num(st.muStatic, doForce);
+  j["mu_static_expected"] = num(muSExp);
+  j["mu_dynamic_expected"] = num(muDExp);
+
+  if (!sweep.empty()) {
+    std::vector<DynamicResult> rs;
+    for (size_t i = 0; i < sweep.size(); ++i)
+      rs.push_back(pistonRun(sweep[i], "slider sweep " + std::to_string(i + 1) + "/" +
+                                           std::to_string(sweep.size())));
+    if (o.json) {
+      nlohmann::json arr = nlohmann::json::array();
+      for (size_t i = 0; i < rs.size(); ++i)
+        arr.push_back({{"velocity", sweep[i]},
+                       {"inertia", rs[i].inertia},
+                       {"mu_dynamic", rs[i].muDynamic},
+                       {"fluct_energy", rs[i].fluctEnergy},
+                       {"mean_vertical_velocity", rs[i].meanVerticalVelocity},
+                       {"takeoffs", rs[i].takeoffs}});
+      j["sweep"] = arr;
+      // One value per velocity: the single-run keys are in "sweep".
+      for (const char* k : {"mu_dynamic", "mean_vertical_velocity", "fluct_energy", "inertia"})
+        j[k] = nullptr;
+      j["takeoffs"] = nullptr;
+      cli::printJson(j);
+      return 0;
+    }
+    std::printf("Bumpy slider, %s; damping c = %g, μ0 = %g, %d periods per velocity\n",
+                profile->describe().c_str(), o.damping, o.friction, o.periods);
+    if (doForce) std::printf("μ_S = %.6f  (expected %.6f)\n", st.muStatic, muSExp);
+    std::printf("μ_D → %.6f in the slow, damped limit (total rise / λ)\n", muDExp);
+    std::printf("%12s %12s %12s %14s %10s\n", "V", "I_toy", "μ_D", "δe_c/(MV²)", "take-offs");
+    for (size_t i = 0; i < rs.size(); ++i)
+      std::printf("%12.4g %12.4g %12.6f %14.6g %10ld\n", sweep[i], rs[i].inertia, rs[i].muDynamic,
+                  rs[i].fluctEnergy, rs[i].takeoffs);
+    return 0;
+  }
+
+  DynamicResult dy;
+  if (doPiston) dy = pistonRun(o.velocity, "slider piston");
+  j["mu_dynamic"] = num(dy.muDynamic, doPiston);
+  j["mean_vertical_velocity"] = num(dy.meanVerticalVelocity, doPiston);
+  j["fluct_energy"] = num(dy.fluctEnergy, doPiston);
+  j["inertia"] = num(inertiaNumber(*profile, def));
+  j["takeoffs"] = doPiston ? dy.takeoffs : st.takeoffs;
+  j["velocity"] = o.velocity;
+  j["periods"] = o.periods;
+  j["energy_balance_error"] = num(dy.energyBalanceError, doPiston);
+  if (o.json) {
+    cli::printJson(j);
+    return 0;
+  }
+  std::printf("Bumpy slider (M = W = 1), %s; damping c = %g, μ0 = %g\n",
+              profile->describe().c_str(), o.damping, o.friction);
+  const char* sExpr = o.friction > 0 ? "tan(φ0 + ψ_max)" : "max h′";
+  if (doForce)
+    std::printf("  static  (force ramp):  μ_S = %.6f   expected %s = %.6f\n", st.muStatic, sExpr, muSExp);
+  if (doPiston) {
+    std::printf("  dynamic (piston V = %g, I_toy = %.3g, %d periods):  μ_D = %.6f   expected "
+                "rise/λ = %.6f%s\n",
+                o.velocity, dy.inertia, o.periods, dy.muDynamic, muDExp,
+                profile->stats().humps == 1 ? " (= H/λ)" : "");
+    std::printf("  mean vertical velocity  %.3g  (%.2g V; while pushed uphill %.3g: friction, no dilatancy)\n",
+                dy.meanVerticalVelocity, dy.meanVerticalVelocity / o.velocity, dy.meanRiseVelocity);
+    std::printf("  δe_c/(M V²)             %.6g\n", dy.fluctEnergy);
+    std::printf("  I_toy = (V/λ)√(MH/W)    %.6g\n", dy.inertia);
+    std::printf("  take-offs               %ld\n", dy.takeoffs);
+    std::printf("  energy balance error    %.2g\n", dy.energyBalanceError);
+  } else {
+    std::printf("  take-offs during the ramp  %ld\n", st.takeoffs);
+  }
+  return 0;
+}
+}  // namespace
+
+void addSlider(CLI::App& app, cli::CommandBody& body) {
+  auto opts = std::make_shared<SliderOptions>();
+  auto* sub = app.add_subcommand(
+      "slider", "Bumpy slider toy model (Fig. 12): static μ_S, dynamic μ_D, friction without dilatancy");
+  sub->add_option("--profile", opts->profile,
+                  "sine | sawtooth | fourier:a1,b1,a2,b2,... (lengths) | table:FILE.csv (x,h over one period)")
+      ->required();
+  auto* hOpt = sub->add_option("--height", opts->height, "peak-to-trough height H (sine, sawtooth), > 0")
+                   ->check(cli::positive())->capture_default_str();
+  auto* lOpt = sub->add_option("--wavelength", opts->wavelength, "wavelength λ, > 0")
+                   ->check(cli::positive())->capture_default_str();
+  sub->add_option("--mode", opts->mode, "force (μ_S), piston (μ_D) or both")
+      ->check(CLI::IsMember({"force", "piston", "both"}))->capture_default_str();
+  sub->add_option("--velocity", opts->velocity, "piston velocity V, > 0 (I_toy = (V/λ)√(MH/W), M = W = 1)")
+      ->check(cli::positive())->capture_default_str();
+  sub->add_option("--damping", opts->damping,
+                  "dimensionless viscous damping c > 0: tangential force −c (M/t0) v_t, t0 = √(MH/W)")
+      ->check(cli::positive())->capture_default_str();
+  sub->add_option("--friction", opts->friction, "Coulomb friction μ0 = tan φ0 at the surface, >= 0")
+      ->check(cli::nonNegative())->capture_default_str();
+  sub->add_option("--periods", opts->periods, "periods averaged over (after 2 transient ones), >= 1")
+      ->check(CLI::Range(1, 100000))->capture_default_str();
+  sub->add_option("--sweep-velocity", opts->sweep,
+                  "v1,v2,...: μ_D and δe_c/(MV²) against I_toy (the slider's Fig. 3 / Fig. 6)");
+  sub->add_flag("--json", opts->json, "print results as JSON on stdout");
+  sub->callback([opts, hOpt, lOpt, &body] {
+    opts->heightGiven = hOpt->count() > 0;
+    opts->wavelengthGiven = lOpt->count() > 0;
+    body = [opts] { return runSlider(*opts); };
+  });
+}
+
+}  // namespace bp::app

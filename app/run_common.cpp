@@ -1,0 +1,80 @@
+#include "run_common.h"
+
+#include <csignal>
+#include <filesystem>
+
+namespace bp::app {
+
+namespace {
+volatile std::sig_atomic_t gStop = 0;
+void onSignal(int) { gStop = 1; }
+}  // namespace
+
+SystemDef systemDefFrom(const io::RunParameters& p) {
+  SystemDef d;
+  d.material.stiffnessNumber = p.kappa;
+  d.material.viscousDamping = p.zeta;
+  d.material.dampingForm = p.damping == "tangent" ? DampingForm::Tangent : DampingForm::Secant;
+  d.material.clampTensile = p.clampTensile;
+  d.timeStepFactor = p.timeStepFactor;
+  d.cellMassFactor = p.cellMassFactor;
+  d.skin = p.skin;
+  d.threads = p.threads;
+  return d;
+}
+
+void installStopHandler() {
+  struct sigaction sa {};
+  sa.sa_handler = onSignal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+bool stopRequested() { return gStop != 0; }
+
+io::RunData readRunOrFail(const std::string& path) {
+  try {
+    return io::readRunFile(path);
+  } catch (const io::FileError& e) {
+    throw cli::InputError(e.what());
+  }
+}
+
+void requireOutputFolder(const std::string& path) {
+  namespace fs = std::filesystem;
+  fs::path p(path);
+  fs::path dir = p.parent_path();
+  if (dir.empty()) dir = ".";
+  if (!fs::is_directory(dir)) throw cli::InputError("output folder '" + dir.string() + "' does not exist");
+  if (fs::is_directory(p)) throw cli::InputError("output path '" + path + "' is a folder");
+}
+
+bool Checkpointer::due() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - last_).count() >= interval_;
+}
+
+void Checkpointer::write(const io::RunData& run) {
+  io::writeRunFile(path_, run);
+  last_ = std::chrono::steady_clock::now();
+}
+
+nlohmann::json stateSummary(const Sample& s) {
+  nlohmann::json j;
+  j["phi"] = s.phi;
+  j["z"] = s.z;
+  j["z_backbone"] = s.zBackbone;
+  j["rattlers"] = s.pn[0];
+  j["p_n"] = std::vector<double>(s.pn.begin(), s.pn.end());
+  j["stress"] = {{"xx", s.stress.xx}, {"yy", s.stress.yy}, {"zz", s.stress.zz},
+                 {"xy", s.stress.xy}, {"xz", s.stress.xz}, {"yz", s.stress.yz}};
+  j["mu"] = s.mu;
+  j["fabric"] = {{"F12", s.fabric.xy}, {"F11_F22", s.fabric.xx - s.fabric.yy}, {"F33", s.fabric.zz - 1.0 / 3.0}};
+  j["max_net_force"] = s.maxNetForce;
+  j["contacts"] = s.contacts;
+  j["strain"] = s.strain;
+  j["steps"] = s.step;
+  return j;
+}
+
+}  // namespace bp::app

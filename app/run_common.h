@@ -1,0 +1,48 @@
+// Shared plumbing of the commands that run procedures: parameters ↔ engine definitions,
+// stop signals, periodic atomic checkpoints.
+#pragma once
+
+#include <chrono>
+#include <string>
+
+#include "beadpack/io/run_file.h"
+#include "beadpack/system.h"
+#include "cli.h"
+
+namespace bp::app {
+
+inline constexpr const char* kVersion = "0.1.0";
+
+/// The engine definition a run's parameters describe.
+SystemDef systemDefFrom(const io::RunParameters& p);
+
+/// Installs SIGINT/SIGTERM handlers that only set a flag; stopRequested() reads it.
+void installStopHandler();
+bool stopRequested();
+
+/// Reads a run file, turning io::FileError into cli::InputError (exit 2, one line).
+io::RunData readRunOrFail(const std::string& path);
+
+/// Checks that the folder of an output path exists (before any long work starts).
+void requireOutputFolder(const std::string& path);
+
+/// Writes `run` to `path` atomically when `interval` seconds have passed since the last
+/// write (or always with force = true).
+class Checkpointer {
+ public:
+  Checkpointer(std::string path, double intervalSeconds)
+      : path_(std::move(path)), interval_(intervalSeconds), last_(std::chrono::steady_clock::now()) {}
+  bool due() const;
+  void write(const io::RunData& run);
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  double interval_;
+  std::chrono::steady_clock::time_point last_;
+};
+
+/// The JSON summary of a packing or a state (phi, z, z*, rattlers, p_n, stress, fabric).
+nlohmann::json stateSummary(const Sample& s);
+
+}  // namespace bp::app

@@ -1,0 +1,779 @@
+// Run files: writing (atomic), reading (validated) and describing. Layout: run_file.h.
+#include "beadpack/io/run_file.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "hdf5_util.h"
+
+#ifndef BEADPACK_VERSION
+#define BEADPACK_VERSION "unknown"
+#endif
+
+namespace bp::io {
+
+namespace fs = std::filesystem;
+using h5::check;
+using h5::Error;
+using h5::Handle;
+
+namespace {
+
+constexpr const char* kKind = "beadpack-run";
+const std::vector<std::string> kTensorComponents{"xx", "yy", "zz", "xy", "xz", "yz"};
+
+// ---------------------------------------------------------------------------------------
+// Sample fields ↔ observables. Each real-valued field is width doubles per row.
+
+void getTensor(const SymTensor& t, double* v) {
+  v[0] = t.xx;
+  v[1] = t.yy;
+  v[2] = t.zz;
+  v[3] = t.xy;
+  v[4] = t.xz;
+  v[5] = t.yz;
+}
+void setTensor(SymTensor& t, const double* v) {
+  t.xx = v[0];
+  t.yy = v[1];
+  t.zz = v[2];
+  t.xy = v[3];
+  t.xz = v[4];
+  t.yz = v[5];
+}
+
+struct Field {
+  const char* name;
+  int width;  // 1: value[T]; k > 1: value[T][k]
+  void (*get)(const Sample&, double*);
+  void (*set)(Sample&, const double*);
+  bool tensor;  // SymTensor: carries the components attribute
+};
+
+#define BEADPACK_SCALAR(NAME, MEMBER)                              \
+  Field {                                                          \
+    NAME, 1, [](const Sample& s, double* v) { v[0] = s.MEMBER; },  \
+        [](Sample& s, const double* v) { s.MEMBER = v[0]; }, false \
+  }
+#define BEADPACK_TENSOR(NAME, MEMBER)                                    \
+  Field {                                                                \
+    NAME, 6, [](const Sample& s, double* v) { getTensor(s.MEMBER, v); }, \
+        [](Sample& s, const double* v) { setTensor(s.MEMBER, v); }, true \
+  }
+
+const Field kFields[] = {
+    BEADPACK_SCALAR("strain", strain),
+    BEADPACK_TENSOR("stress", stress),
+    BEADPACK_SCALAR("mu", mu),
+    BEADPACK_SCALAR("phi", phi),
+    BEADPACK_SCALAR("z", z),
+    BEADPACK_SCALAR("z_backbone", zBackbone),
+    Field{"pn", 13, [](const Sample& s, double* v) { std::copy(s.pn.begin(), s.pn.end(), v); },
+          [](Sample& s, const double* v) { std::copy(v, v + 13, s.pn.begin()); }, false},
+    BEADPACK_SCALAR("fluct_energy", fluctEnergy),
+    BEADPACK_SCALAR("kinetic_energy", kineticEnergy),
+    BEADPACK_TENSOR("fabric", fabric),
+    Field{"L", 3, [](const Sample& s, double* v) { std::copy(s.L.begin(), s.L.end(), v); },
+          [](Sample& s, const double* v) { std::copy(v, v + 3, s.L.begin()); }, false},
+    BEADPACK_SCALAR("offset", offset),
+    BEADPACK_SCALAR("shear_rate", shearRate),
+    BEADPACK_SCALAR("max_net_force", maxNetForce),
+};
+#undef BEADPACK_SCALAR
+#undef BEADPACK_TENSOR
+constexpr const char* kContacts = "contacts";  // uint64, the one integer field
+
+std::vector<hsize_t> shape(size_t rows, int width) {
+  if (width == 1) return {hsize_t(rows)};
+  return {hsize_t(rows), hsize_t(width)};
+}
+
+// ---------------------------------------------------------------------------------------
+// Writing
+
+/// step and time of a family of H5MD time-dependent elements: written with the first
+/// element, hard-linked into the others (H5MD allows shared step/time datasets).
+struct Clock {
+  std::vector<int64_t> step;
+  std::vector<double> time;
+  std::string first;  // absolute path of the element that holds the datasets
+};
+
+template <class T>
+Handle writeElement(hid_t parent, const std::string& name, Clock& clock, const T* value,
+                    const std::vector<hsize_t>& dims) {
+  Handle g = h5::createGroup(parent, name);
+  if (clock.first.empty()) {
+    h5::writeDataset(g, "step", clock.step.data(), {hsize_t(clock.step.size())});
+    h5::writeDataset(g, "time", clock.time.data(), {hsize_t(clock.time.size())});
+    clock.first = h5::nameOf(g);
+  } else {
+    for (const char* d : {"step", "time"})
+      check(H5Lcreate_hard(g, (clock.first + "/" + d).c_str(), g, d, H5P_DEFAULT, H5P_DEFAULT),
+            "cannot link " + h5::pathOf(g, d));
+  }
+  h5::writeDataset(g, "value", value, dims);
+  return g;
+}
+
+void writeSamples(hid_t group, const std::vector<Sample>& rows, Clock& clock) {
+  const size_t T = rows.size();
+  for (const Sample& s : rows) {
+    clock.step.push_back(int64_t(s.step));
+    clock.time.push_back(s.time);
+  }
+  std::vector<double> buf;
+  for (const Field& f : kFields) {
+    buf.assign(T * size_t(f.width), 0.0);
+    for (size_t r = 0; r < T; ++r) f.get(rows[r], buf.data() + r * size_t(f.width));
+    Handle g = writeElement(group, f.name, clock, buf.data(), shape(T, f.width));
+    if (f.tensor) h5::writeStringArrayAttr(g, "components", kTensorComponents);
+  }
+  std::vector<uint64_t> contacts;
+  for (const Sample& s : rows) contacts.push_back(s.contacts);
+  writeElement(group, kContacts, clock, contacts.data(), shape(T, 1));
+}
+
+void writeParticles(hid_t file, const RunData& run) {
+  Handle particles = h5::createGroup(file, "particles");
+  Handle all = h5::createGroup(particles, "all");
+  const auto& snaps = run.snapshots;
+  const size_t F = snaps.size();
+  const size_t N = run.params.n;
+  Clock clock;
+  for (const Snapshot& s : snaps) {
+    clock.step.push_back(int64_t(s.step));
+    clock.time.push_back(s.time);
+  }
+  std::vector<double> buf;
+  buf.reserve(F * N * 3);
+  for (const Snapshot& s : snaps)
+    for (const Vec3& r : s.positions) buf.insert(buf.end(), r.begin(), r.end());
+  writeElement(all, "position", clock, buf.data(), {F, N, 3});
+  const bool velocities = F > 0 && N > 0 && !snaps[0].velocities.empty();
+  if (velocities) {
+    buf.clear();
+    for (const Snapshot& s : snaps)
+      for (const Vec3& v : s.velocities) buf.insert(buf.end(), v.begin(), v.end());
+    writeElement(all, "velocity", clock, buf.data(), {F, N, 3});
+  }
+  buf.clear();
+  for (const Snapshot& s : snaps) buf.push_back(s.strain);
+  writeElement(all, "strain", clock, buf.data(), {F});
+
+  Handle box = h5::createGroup(all, "box");
+  h5::writeAttr<int32_t>(box, "dimension", 3);
+  h5::writeStringArrayAttr(box, "boundary", {"periodic", "periodic", "periodic"});
+  buf.clear();
+  for (const Snapshot& s : snaps) buf.insert(buf.end(), s.cell.L.begin(), s.cell.L.end());
+  writeElement(box, "edges", clock, buf.data(), {F, 3});
+  buf.clear();
+  for (const Snapshot& s : snaps) buf.insert(buf.end(), s.cell.Ldot.begin(), s.cell.Ldot.end());
+  writeElement(box, "edge_rates", clock, buf.data(), {F, 3});
+  buf.clear();
+  for (const Snapshot& s : snaps) buf.push_back(s.cell.offset);
+  writeElement(box, "lees_edwards_offset", clock, buf.data(), {F});
+  buf.clear();
+  for (const Snapshot& s : snaps) buf.push_back(s.cell.offsetRate);
+  writeElement(box, "lees_edwards_rate", clock, buf.data(), {F});
+}
+
+void writeObservables(hid_t file, const RunData& run) {
+  Handle obs = h5::createGroup(file, "observables");
+  Clock series;
+  writeSamples(obs, run.series, series);
+  Handle inc = h5::createGroup(obs, "increments");
+  Clock increments;
+  writeSamples(inc, run.increments, increments);
+  writeElement(inc, "tau", increments, run.incrementTau.data(), {run.incrementTau.size()});
+}
+
+void writeParameters(hid_t file, const RunParameters& p) {
+  Handle g = h5::createGroup(file, "parameters");
+  h5::writeStringAttr(g, "procedure", p.procedure);
+  h5::writeAttr<uint32_t>(g, "n", p.n);
+  h5::writeAttr<double>(g, "kappa", p.kappa);
+  h5::writeAttr<double>(g, "zeta", p.zeta);
+  h5::writeStringAttr(g, "damping", p.damping);
+  h5::writeAttr<uint8_t>(g, "clamp_tensile", p.clampTensile ? 1 : 0);
+  h5::writeAttr<double>(g, "time_step_factor", p.timeStepFactor);
+  h5::writeAttr<double>(g, "cell_mass_factor", p.cellMassFactor);
+  h5::writeAttr<double>(g, "skin", p.skin);
+  h5::writeAttr<uint64_t>(g, "seed", p.seed);
+  h5::writeAttr<double>(g, "phi0", p.phi0);
+  h5::writeAttr<double>(g, "pressure", p.pressure);
+  h5::writeAttr<double>(g, "inertia", p.inertia);
+  h5::writeAttr<double>(g, "target_strain", p.targetStrain);
+  h5::writeAttr<double>(g, "tau_step", p.tauStep);
+  h5::writeAttr<uint64_t>(g, "max_steps_per_increment", p.maxStepsPerIncrement);
+  h5::writeAttr<uint64_t>(g, "sample_every", p.sampleEvery);
+  h5::writeAttr<double>(g, "snapshot_every_strain", p.snapshotEveryStrain);
+  h5::writeAttr<int32_t>(g, "threads", p.threads);
+  h5::writeStringAttr(g, "source", p.source);
+  h5::writeStringAttr(g, "version", p.version);
+}
+
+const char* shearName(ShearControl c) {
+  switch (c) {
+    case ShearControl::None:
+      return "none";
+    case ShearControl::Rate:
+      return "rate";
+    case ShearControl::Stress:
+      return "stress";
+  }
+  return "none";
+}
+
+void writeCheckpoint(hid_t file, const SystemState& st) {
+  Handle g = h5::createGroup(file, "checkpoint");
+  h5::writeAttr<uint32_t>(g, "n", st.n);
+  h5::writeAttr<double>(g, "time", st.time);
+  h5::writeAttr<double>(g, "dt", st.dt);
+  h5::writeAttr<double>(g, "strain", st.strain);
+  h5::writeAttr<uint64_t>(g, "steps", st.steps);
+  h5::writeAttr<uint64_t>(g, "rebuilds", st.rebuilds);
+  h5::writeAttrArray<double>(g, "list_edges", st.listEdges.data(), 3);
+  h5::writeAttr<double>(g, "list_offset", st.listOffset);
+  h5::writeAttr<double>(g, "list_max_disp2", st.listMaxDisp2);
+
+  h5::writeDataset(g, "id", st.id.data(), {st.id.size()});
+  const size_t m = st.gear[0].size();
+  std::vector<double> buf;
+  buf.reserve(12 * m);
+  for (const auto& row : st.gear) buf.insert(buf.end(), row.begin(), row.end());
+  h5::writeDataset(g, "gear", buf.data(), {12, m});
+  {
+    Handle ds(check(H5Dopen2(g, "gear", H5P_DEFAULT), "cannot open /checkpoint/gear"), H5Dclose);
+    h5::writeStringArrayAttr(
+        ds, "rows",
+        {"s1", "s2", "s3", "dt s1'", "dt s2'", "dt s3'", "dt^2/2 s1''", "dt^2/2 s2''",
+         "dt^2/2 s3''", "dt^3/6 s1'''", "dt^3/6 s2'''", "dt^3/6 s3'''"});
+  }
+  buf.clear();
+  for (const auto& e : st.edges) buf.insert(buf.end(), e.x, e.x + 4);
+  h5::writeDataset(g, "edges", buf.data(), {3, 4});
+  h5::writeDataset(g, "offset", st.offset.x, {4});
+  const size_t ml = st.listPositions[0].size();
+  buf.clear();
+  for (const auto& row : st.listPositions) buf.insert(buf.end(), row.begin(), row.end());
+  h5::writeDataset(g, "list_positions", buf.data(), {3, ml});
+
+  Handle c = h5::createGroup(g, "control");
+  const ControlDef& ctl = st.control;
+  uint8_t sc[3] = {uint8_t(ctl.stressControlled[0]), uint8_t(ctl.stressControlled[1]),
+                   uint8_t(ctl.stressControlled[2])};
+  h5::writeAttrArray<uint8_t>(c, "stress_controlled", sc, 3);
+  h5::writeAttrArray<double>(c, "target_stress", ctl.targetStress.data(), 3);
+  h5::writeStringAttr(c, "shear", shearName(ctl.shear));
+  h5::writeAttr<double>(c, "shear_rate", ctl.shearRate);
+  h5::writeAttr<double>(c, "shear_stress", ctl.shearStress);
+}
+
+std::string userName() {
+  for (const char* v : {"USER", "LOGNAME"})
+    if (const char* s = std::getenv(v); s && *s) return s;
+  return "unknown";
+}
+
+void writeContents(hid_t file, const RunData& run) {
+  {
+    Handle root = h5::openGroup(file, "/");
+    h5::writeAttr<int32_t>(root, "schema_version", kSchemaVersion);
+    h5::writeStringAttr(root, "beadpack_version", BEADPACK_VERSION);
+    h5::writeStringAttr(root, "kind", kKind);
+  }
+  {
+    Handle h5md = h5::createGroup(file, "h5md");
+    const int32_t version[2] = {1, 1};
+    h5::writeAttrArray<int32_t>(h5md, "version", version, 2);
+    Handle author = h5::createGroup(h5md, "author");
+    h5::writeStringAttr(author, "name", userName());
+    Handle creator = h5::createGroup(h5md, "creator");
+    h5::writeStringAttr(creator, "name", "beadpack");
+    h5::writeStringAttr(creator, "version", BEADPACK_VERSION);
+  }
+  writeParticles(file, run);
+  writeObservables(file, run);
+  writeParameters(file, run.params);
+  if (run.checkpoint) writeCheckpoint(file, *run.checkpoint);
+  Handle results = h5::createGroup(file, "results");
+  h5::writeStringAttr(results, "json", run.resultsJson);
+}
+
+/// What makes a RunData impossible to store in this layout ("" if none): all frames must
+/// hold params.n beads, velocities all or none, increments and τ of equal length, the
+/// checkpoint's arrays of consistent lengths.
+std::string invalidRun(const RunData& run) {
+  const size_t N = run.params.n;
+  const bool vel = !run.snapshots.empty() && !run.snapshots[0].velocities.empty();
+  for (size_t k = 0; k < run.snapshots.size(); ++k) {
+    const Snapshot& s = run.snapshots[k];
+    if (s.positions.size() != N)
+      return "snapshot " + std::to_string(k) + " has " + std::to_string(s.positions.size()) +
+             " positions, parameters say n = " + std::to_string(N);
+    if (s.velocities.size() != (vel ? N : 0))
+      return "snapshot " + std::to_string(k) + " has " + std::to_string(s.velocities.size()) +
+             " velocities (all snapshots need n velocities or none)";
+  }
+  if (run.incrementTau.size() != run.increments.size())
+    return std::to_string(run.increments.size()) + " increments but " +
+           std::to_string(run.incrementTau.size()) + " tau values";
+  if (run.checkpoint) {
+    const SystemState& st = *run.checkpoint;
+    if (st.id.size() != st.n)
+      return "checkpoint: n = " + std::to_string(st.n) + " but " + std::to_string(st.id.size()) +
+             " ids";
+    for (const auto& g : st.gear)
+      if (g.size() != st.n) return "checkpoint: a gear array does not have n entries";
+    const size_t ml = st.listPositions[0].size();
+    for (const auto& g : st.listPositions)
+      if (g.size() != ml || (ml != 0 && ml != st.n))
+        return "checkpoint: list positions do not have n (or 0) entries";
+  }
+  return "";
+}
+
+/// fsync a file (required) or a folder (best effort: some file systems refuse).
+void syncPath(const std::string& path, bool folder) {
+  int fd = ::open(path.c_str(), folder ? (O_RDONLY | O_DIRECTORY) : O_RDONLY);
+  if (fd < 0) {
+    if (folder) return;
+    throw Error("cannot open " + path + " to sync it: " + std::strerror(errno));
+  }
+  const int r = ::fsync(fd);
+  const int err = errno;
+  ::close(fd);
+  if (r != 0 && !folder) throw Error("cannot sync " + path + ": " + std::strerror(err));
+}
+
+Handle fileAccess() {
+  Handle fapl(check(H5Pcreate(H5P_FILE_ACCESS), "cannot create file access properties"), H5Pclose);
+  // HDF5 ≥ 1.8 format (checksummed metadata, so damage is detected), readable by h5py and
+  // every current HDF5 tool.
+  check(H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_V18), "cannot set the file format");
+  // Close the file even if an object handle were left open.
+  check(H5Pset_fclose_degree(fapl, H5F_CLOSE_STRONG), "cannot set the close degree");
+#if H5_VERSION_GE(1, 10, 7)
+  // Lock files where the file system supports it, but do not fail where it does not (NFS).
+  check(H5Pset_file_locking(fapl, true, true), "cannot set file locking");
+#endif
+  return fapl;
+}
+
+// ---------------------------------------------------------------------------------------
+// Reading
+
+struct Rows {
+  std::vector<int64_t> step;
+  std::vector<double> time;
+};
+
+/// Opens parent/name as an element, checks that step and time have `frames` entries (any
+/// number if frames < 0) and returns them.
+Rows readClock(hid_t parent, const std::string& name, long long frames = -1) {
+  if (!h5::exists(parent, name)) throw Error("missing " + h5::pathOf(parent, name));
+  Handle g = h5::openGroup(parent, name);
+  Rows r;
+  r.step = h5::readDataset<int64_t>(g, "step", {frames});
+  r.time = h5::readDataset<double>(g, "time", {(long long)r.step.size()});
+  return r;
+}
+
+/// The value of element parent/name after checking that it has `rows` rows (step, time and
+/// value agree) and the trailing shape `trailing`.
+template <class T>
+std::vector<T> readValue(hid_t parent, const std::string& name, size_t rows,
+                         std::vector<long long> trailing, bool read = true) {
+  const std::string path = h5::pathOf(parent, name);
+  if (!h5::exists(parent, name)) throw Error("missing " + path);
+  Handle g = h5::openGroup(parent, name);
+  h5::checkShape(g, "step", {(long long)rows});
+  h5::checkShape(g, "time", {(long long)rows});
+  trailing.insert(trailing.begin(), (long long)rows);
+  if (!read) {
+    h5::checkShape(g, "value", trailing);
+    return {};
+  }
+  return h5::readDataset<T>(g, "value", trailing);
+}
+
+std::vector<Sample> readSamples(hid_t group) {
+  Rows clock = readClock(group, kFields[0].name);
+  const size_t T = clock.step.size();
+  std::vector<Sample> rows(T);
+  for (size_t r = 0; r < T; ++r) {
+    rows[r].step = uint64_t(clock.step[r]);
+    rows[r].time = clock.time[r];
+  }
+  for (const Field& f : kFields) {
+    std::vector<long long> trailing;
+    if (f.width > 1) trailing.push_back(f.width);
+    std::vector<double> v = readValue<double>(group, f.name, T, trailing);
+    for (size_t r = 0; r < T; ++r) f.set(rows[r], v.data() + r * size_t(f.width));
+  }
+  std::vector<uint64_t> c = readValue<uint64_t>(group, kContacts, T, {});
+  for (size_t r = 0; r < T; ++r) rows[r].contacts = c[r];
+  return rows;
+}
+
+std::vector<Snapshot> readParticles(hid_t file, uint32_t n, bool frames) {
+  Handle all = h5::openGroup(file, "/particles/all");
+  Rows clock = readClock(all, "position");
+  const size_t F = clock.step.size();
+  const long long N = n;
+  std::vector<Snapshot> snaps(F);
+  for (size_t k = 0; k < F; ++k) {
+    snaps[k].step = uint64_t(clock.step[k]);
+    snaps[k].time = clock.time[k];
+  }
+  {
+    // Name the inconsistency in the paper's terms rather than as a bare shape.
+    Handle pos = h5::openGroup(all, "position");
+    std::vector<hsize_t> s = h5::datasetShape(pos, "value");
+    if (s.size() != 3 || s[0] != F || s[1] != hsize_t(N) || s[2] != 3)
+      throw Error("/particles/all/position/value does not hold " + std::to_string(F) +
+                  " frames of n = " + std::to_string(N) + " beads x 3");
+  }
+  std::vector<double> pos = readValue<double>(all, "position", F, {N, 3}, frames);
+  const bool hasVel = h5::exists(all, "velocity");
+  std::vector<double> vel;
+  if (hasVel) vel = readValue<double>(all, "velocity", F, {N, 3}, frames);
+  std::vector<double> strain = readValue<double>(all, "strain", F, {});
+  Handle box = h5::openGroup(all, "box");
+  if (h5::readAttr<int32_t>(box, "dimension") != 3)
+    throw Error("/particles/all/box: dimension is not 3");
+  std::vector<double> L = readValue<double>(box, "edges", F, {3});
+  std::vector<double> Ldot = readValue<double>(box, "edge_rates", F, {3});
+  std::vector<double> off = readValue<double>(box, "lees_edwards_offset", F, {});
+  std::vector<double> offRate = readValue<double>(box, "lees_edwards_rate", F, {});
+  for (size_t k = 0; k < F; ++k) {
+    Snapshot& s = snaps[k];
+    s.strain = strain[k];
+    for (int a = 0; a < 3; ++a) {
+      s.cell.L[a] = L[3 * k + a];
+      s.cell.Ldot[a] = Ldot[3 * k + a];
+    }
+    s.cell.offset = off[k];
+    s.cell.offsetRate = offRate[k];
+    if (frames) {
+      s.positions.resize(n);
+      for (size_t i = 0; i < n; ++i)
+        for (int a = 0; a < 3; ++a) s.positions[i][a] = pos[(k * n + i) * 3 + a];
+      if (hasVel) {
+        s.velocities.resize(n);
+        for (size_t i = 0; i < n; ++i)
+          for (int a = 0; a < 3; ++a) s.velocities[i][a] = vel[(k * n + i) * 3 + a];
+      }
+    }
+  }
+  return snaps;
+}
+
+RunParameters readParameters(hid_t file) {
+  Handle g = h5::openGroup(file, "/parameters");
+  RunParameters p;
+  p.procedure = h5::readStringAttr(g, "procedure");
+  p.n = h5::readAttr<uint32_t>(g, "n");
+  p.kappa = h5::readAttr<double>(g, "kappa");
+  p.zeta = h5::readAttr<double>(g, "zeta");
+  p.damping = h5::readStringAttr(g, "damping");
+  p.clampTensile = h5::readAttr<uint8_t>(g, "clamp_tensile") != 0;
+  p.timeStepFactor = h5::readAttr<double>(g, "time_step_factor");
+  p.cellMassFactor = h5::readAttr<double>(g, "cell_mass_factor");
+  p.skin = h5::readAttr<double>(g, "skin");
+  p.seed = h5::readAttr<uint64_t>(g, "seed");
+  p.phi0 = h5::readAttr<double>(g, "phi0");
+  p.pressure = h5::readAttr<double>(g, "pressure");
+  p.inertia = h5::readAttr<double>(g, "inertia");
+  p.targetStrain = h5::readAttr<double>(g, "target_strain");
+  p.tauStep = h5::readAttr<double>(g, "tau_step");
+  p.maxStepsPerIncrement = h5::readAttr<uint64_t>(g, "max_steps_per_increment");
+  p.sampleEvery = h5::readAttr<uint64_t>(g, "sample_every");
+  p.snapshotEveryStrain = h5::readAttr<double>(g, "snapshot_every_strain");
+  p.threads = h5::readAttr<int32_t>(g, "threads");
+  p.source = h5::readStringAttr(g, "source");
+  p.version = h5::readStringAttr(g, "version");
+  return p;
+}
+
+SystemState readCheckpoint(hid_t file) {
+  Handle g = h5::openGroup(file, "/checkpoint");
+  SystemState st;
+  st.n = h5::readAttr<uint32_t>(g, "n");
+  st.time = h5::readAttr<double>(g, "time");
+  st.dt = h5::readAttr<double>(g, "dt");
+  st.strain = h5::readAttr<double>(g, "strain");
+  st.steps = h5::readAttr<uint64_t>(g, "steps");
+  st.rebuilds = h5::readAttr<uint64_t>(g, "rebuilds");
+  std::vector<double> le = h5::readAttrArray<double>(g, "list_edges", 3);
+  std::copy(le.begin(), le.end(), st.listEdges.begin());
+  st.listOffset = h5::readAttr<double>(g, "list_offset");
+  st.listMaxDisp2 = h5::readAttr<double>(g, "list_max_disp2");
+
+  const long long n = st.n;
+  st.id = h5::readDataset<uint32_t>(g, "id", {n});
+  std::vector<double> gear = h5::readDataset<double>(g, "gear", {12, n});
+  for (size_t k = 0; k < 12; ++k)
+    st.gear[k].assign(gear.begin() + long(k * st.n), gear.begin() + long((k + 1) * st.n));
+  std::vector<double> edges = h5::readDataset<double>(g, "edges", {3, 4});
+  for (size_t a = 0; a < 3; ++a)
+    std::copy(edges.begin() + long(4 * a), edges.begin() + long(4 * a + 4), st.edges[a].x);
+  std::vector<double> off = h5::readDataset<double>(g, "offset", {4});
+  std::copy(off.begin(), off.end(), st.offset.x);
+  std::vector<hsize_t> ls;
+  std::vector<double> lp = h5::readDataset<double>(g, "list_positions", {3, -1}, &ls);
+  const size_t ml = size_t(ls[1]);
+  if (ml != 0 && ml != st.n)
+    throw Error("/checkpoint/list_positions does not have n = " + std::to_string(n) + " columns");
+  for (size_t a = 0; a < 3; ++a)
+    st.listPositions[a].assign(lp.begin() + long(a * ml), lp.begin() + long((a + 1) * ml));
+
+  Handle c = h5::openGroup(g, "control");
+  std::vector<uint8_t> sc = h5::readAttrArray<uint8_t>(c, "stress_controlled", 3);
+  for (int a = 0; a < 3; ++a) st.control.stressControlled[a] = sc[a] != 0;
+  std::vector<double> ts = h5::readAttrArray<double>(c, "target_stress", 3);
+  std::copy(ts.begin(), ts.end(), st.control.targetStress.begin());
+  const std::string shear = h5::readStringAttr(c, "shear");
+  if (shear == "none")
+    st.control.shear = ShearControl::None;
+  else if (shear == "rate")
+    st.control.shear = ShearControl::Rate;
+  else if (shear == "stress")
+    st.control.shear = ShearControl::Stress;
+  else
+    throw Error("/checkpoint/control: unknown shear control '" + shear + "'");
+  st.control.shearRate = h5::readAttr<double>(c, "shear_rate");
+  st.control.shearStress = h5::readAttr<double>(c, "shear_stress");
+  return st;
+}
+
+/// Opens a run file after checking, in order: it exists, is HDF5, opens (not truncated),
+/// is ours, has our schema version and the required groups. Fills the root attributes.
+Handle openRunFile(const std::string& path, RunSummary& head) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (!fs::exists(st)) throw FileError(path + ": no such file");
+  if (fs::is_directory(st)) throw FileError(path + ": is a folder, not a run file");
+  if (::access(path.c_str(), R_OK) != 0)
+    throw FileError(path + ": cannot read (" + std::strerror(errno) + ")");
+  if (H5Fis_hdf5(path.c_str()) <= 0) throw FileError(path + ": not an HDF5 file");
+  Handle fapl = fileAccess();
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl);
+  if (f < 0) {
+    const std::string m = h5::lastMessage();
+    throw FileError(path + ": truncated or damaged HDF5 file" + (m.empty() ? "" : " (" + m + ")"));
+  }
+  Handle file(f, H5Fclose);
+  {
+    Handle root = h5::openGroup(file, "/");
+    if (!h5::hasAttr(root, "kind") || !h5::hasAttr(root, "schema_version"))
+      throw FileError(path + ": not a beadpack run file (no kind and schema_version attributes)");
+    const std::string kind = h5::readStringAttr(root, "kind");
+    if (kind != kKind) throw FileError(path + ": not a beadpack run file (kind is '" + kind + "')");
+    head.schemaVersion = h5::readAttr<int32_t>(root, "schema_version");
+    if (head.schemaVersion != kSchemaVersion)
+      throw FileError(path + ": schema version " + std::to_string(head.schemaVersion) +
+                      ", but this beadpack reads version " + std::to_string(kSchemaVersion));
+    head.beadpackVersion =
+        h5::hasAttr(root, "beadpack_version") ? h5::readStringAttr(root, "beadpack_version") : "";
+  }
+  for (const char* g :
+       {"/h5md", "/parameters", "/particles/all", "/particles/all/box", "/observables"})
+    if (!h5::exists(file, g)) throw FileError(path + ": missing required group " + g);
+  {
+    Handle h5md = h5::openGroup(file, "/h5md");
+    std::vector<int32_t> v = h5::readAttrArray<int32_t>(h5md, "version", 2);
+    if (v[0] != 1)
+      throw FileError(path + ": H5MD version " + std::to_string(v[0]) + "." + std::to_string(v[1]) +
+                      ", expected 1.x");
+  }
+  return file;
+}
+
+RunData readContents(hid_t file, bool frames) {
+  RunData run;
+  run.params = readParameters(file);
+  run.snapshots = readParticles(file, run.params.n, frames);
+  {
+    Handle obs = h5::openGroup(file, "/observables");
+    run.series = readSamples(obs);
+    if (h5::exists(obs, "increments")) {
+      Handle inc = h5::openGroup(obs, "increments");
+      run.increments = readSamples(inc);
+      run.incrementTau = readValue<double>(inc, "tau", run.increments.size(), {});
+    }
+  }
+  if (h5::exists(file, "/checkpoint")) run.checkpoint = readCheckpoint(file);
+  if (h5::exists(file, "/results")) {
+    Handle r = h5::openGroup(file, "/results");
+    run.resultsJson = h5::hasAttr(r, "json") ? h5::readStringAttr(r, "json") : "";
+  }
+  return run;
+}
+
+/// Runs f, turning every failure into a one-line FileError that starts with the path.
+template <class F>
+auto guarded(const std::string& path, F&& f) {
+  h5::silenceErrors();
+  try {
+    return f();
+  } catch (const FileError&) {
+    throw;
+  } catch (const std::bad_alloc&) {
+    throw FileError(path + ": damaged file (a dataset is too large to read)");
+  } catch (const std::exception& e) {
+    throw FileError(path + ": " + e.what());
+  }
+}
+
+RunData readRun(const std::string& path, bool frames, RunSummary& head) {
+  return guarded(path, [&] {
+    Handle file = openRunFile(path, head);
+    RunData run = readContents(file, frames);
+    check(file.close(), "cannot close the file");
+    return run;
+  });
+}
+
+/// min and max of the finite entries (left at 0, 0 if there are none).
+void range(const std::vector<double>& v, double out[2]) {
+  bool any = false;
+  for (double x : v) {
+    if (!std::isfinite(x)) continue;
+    out[0] = any ? std::min(out[0], x) : x;
+    out[1] = any ? std::max(out[1], x) : x;
+    any = true;
+  }
+}
+
+std::string fmt(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", x);
+  return buf;
+}
+
+std::string procedureName(const std::string& p) {
+  if (p == "O") return "O (isotropic compression: preparing a packing)";
+  if (p == "D") return "D (steady shear at constant inertial number)";
+  if (p == "S") return "S (quasistatic shear by stress increments)";
+  if (p == "imported") return "imported";
+  return p;
+}
+
+}  // namespace
+
+void writeRunFile(const std::string& path, const RunData& run) {
+  h5::silenceErrors();
+  fs::path folder = fs::path(path).parent_path();
+  if (folder.empty()) folder = ".";
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec))
+    throw FileError(path + ": folder " + folder.string() + " does not exist");
+  if (const std::string why = invalidRun(run); !why.empty())
+    throw FileError(path + ": cannot write: " + why);
+  const std::string tmp = path + ".tmp";
+  try {
+    {
+      Handle fapl = fileAccess();
+      const hid_t f = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+      Handle file(check(f, "cannot create " + tmp), H5Fclose);
+      writeContents(file, run);
+      check(H5Fflush(file, H5F_SCOPE_GLOBAL), "cannot flush " + tmp);
+      check(file.close(), "cannot close " + tmp);
+    }
+    syncPath(tmp, false);
+    if (std::rename(tmp.c_str(), path.c_str()) != 0)
+      throw Error("cannot rename " + tmp + " to " + path + ": " + std::strerror(errno));
+    syncPath(folder.string(), true);
+  } catch (const std::exception& e) {
+    std::remove(tmp.c_str());
+    throw FileError(path + ": cannot write: " + e.what());
+  }
+}
+
+RunData readRunFile(const std::string& path) {
+  RunSummary head;
+  return readRun(path, true, head);
+}
+
+RunSummary summarizeRunFile(const std::string& path) {
+  RunSummary s;
+  RunData run = readRun(path, false, s);
+  s.params = run.params;
+  s.seriesRows = run.series.size();
+  s.snapshots = run.snapshots.size();
+  s.increments = run.increments.size();
+  std::vector<double> v;
+  for (const Sample& r : run.series) v.push_back(r.strain);
+  range(v, s.seriesStrain);
+  v.clear();
+  for (const Snapshot& r : run.snapshots) v.push_back(r.strain);
+  range(v, s.snapshotStrain);
+  range(run.incrementTau, s.incrementTau);
+  if (run.checkpoint) {
+    s.hasCheckpoint = true;
+    s.checkpointStep = run.checkpoint->steps;
+    s.checkpointTime = run.checkpoint->time;
+    s.checkpointStrain = run.checkpoint->strain;
+  }
+  s.resultsJson = run.resultsJson;
+  return s;
+}
+
+std::string describeRunFile(const std::string& path) {
+  const RunSummary s = summarizeRunFile(path);
+  const RunParameters& p = s.params;
+  std::string out =
+      path + ": beadpack run file (schema " + std::to_string(s.schemaVersion) +
+      (s.beadpackVersion.empty() ? "" : ", written by beadpack " + s.beadpackVersion) + ")\n";
+  auto line = [&out](const char* key, const std::string& text) {
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "  %-11s ", key);
+    out += buf + text + "\n";
+  };
+  line("procedure", procedureName(p.procedure));
+  line("beads", "N = " + std::to_string(p.n));
+  line("material", "kappa = " + fmt(p.kappa) + ", zeta = " + fmt(p.zeta) + ", " + p.damping +
+                       " damping" + (p.clampTensile ? ", tensile forces clamped" : ""));
+  line("driving", "I = " + fmt(p.inertia) + ", P = " + fmt(p.pressure) +
+                      (p.targetStrain > 0 ? ", target strain " + fmt(p.targetStrain) : ""));
+  auto span = [](const double r[2]) { return fmt(r[0]) + " to " + fmt(r[1]); };
+  line("series", std::to_string(s.seriesRows) + (s.seriesRows == 1 ? " row" : " rows") +
+                     (s.seriesRows ? ", strain " + span(s.seriesStrain) : ""));
+  line("snapshots",
+       std::to_string(s.snapshots) + (s.snapshots ? ", strain " + span(s.snapshotStrain) : ""));
+  line("increments",
+       std::to_string(s.increments) + (s.increments ? ", tau " + span(s.incrementTau) : ""));
+  line("checkpoint", s.hasCheckpoint
+                         ? "step " + std::to_string(s.checkpointStep) + ", strain " +
+                               fmt(s.checkpointStrain) + ", time " + fmt(s.checkpointTime)
+                         : "none");
+  std::string results = "none";
+  if (!s.resultsJson.empty()) {
+    nlohmann::json j = nlohmann::json::parse(s.resultsJson, nullptr, false);
+    if (j.is_discarded()) {
+      results = "(not valid JSON)";
+    } else if (j.is_object()) {
+      results.clear();
+      for (auto it = j.begin(); it != j.end(); ++it)
+        results += (results.empty() ? "" : ", ") + it.key();
+      if (results.empty()) results = "(empty)";
+    } else {
+      results = "(a JSON " + std::string(j.type_name()) + ")";
+    }
+  }
+  line("results", results);
+  if (!p.source.empty()) line("source", p.source);
+  return out;
+}
+
+}  // namespace bp::io
