@@ -66,6 +66,7 @@ void addPrepare(CLI::App& app, bp::cli::CommandBody& body);
 void addShear(CLI::App& app, bp::cli::CommandBody& body);
 void addAnalyze(CLI::App& app, bp::cli::CommandBody& body);
 void addStatic(CLI::App& app, bp::cli::CommandBody& body);
+void addCompare(CLI::App& app, bp::cli::CommandBody& body);
 void addBench(CLI::App& app, bp::cli::CommandBody& body);
 void addSlider(CLI::App& app, bp::cli::CommandBody& body);
 void addRender(CLI::App& app, bp::cli::CommandBody& body);

@@ -40,7 +40,6 @@ int runStatic(const StaticOptions& o) {
   run.params.version = kVersion;
   SystemDef def = systemDefFrom(run.params);
   System sys(def, *pack.checkpoint);
-  run.snapshots.push_back(takeSnapshot(sys));
   StaticDef d;
   d.pressure = run.params.pressure;
   d.tauStep = o.dtau;
@@ -66,6 +65,7 @@ int runStatic(const StaticOptions& o) {
   auto onInc = [&](const StaticIncrement& inc, const System& s) {
     run.increments.push_back(inc.state);
     run.incrementTau.push_back(inc.tau);
+    run.snapshots.push_back(takeSnapshot(s));  // one equilibrated configuration per τ
     run.checkpoint = s.state();
     run.resultsJson = nlohmann::json{{"mu_stat", inc.tau / d.pressure}, {"complete", false}}.dump();
     ckpt.write(run);  // every equilibrated increment is kept
@@ -79,10 +79,8 @@ int runStatic(const StaticOptions& o) {
   bar.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (r.increments.empty()) throw cli::InputError("the packing did not equilibrate even at tau = 0");
-  // The final configuration is the last equilibrated one (the failed increment's drift
-  // is discarded): restore it from the checkpoint written then.
-  System last(def, *run.checkpoint);
-  run.snapshots.push_back(takeSnapshot(last));
+  // The final configuration is the last equilibrated one (the failed increment's drift is
+  // discarded): it is the last snapshot and the checkpoint written then.
   const Sample& fin = r.increments.back().state;
   nlohmann::json curve = nlohmann::json::array();
   for (const auto& inc : r.increments) curve.push_back({inc.tau, inc.state.phi});

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   bp::app::addShear(app, body);
   bp::app::addAnalyze(app, body);
   bp::app::addStatic(app, body);
+  bp::app::addCompare(app, body);
   bp::app::addBench(app, body);
   bp::app::addSlider(app, body);
 #ifdef BEADPACK_WITH_RENDER

@@ -29,3 +29,4 @@ foreach(script ${BEADPACK_CLI_TESTS})
   add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:beadpack> ${CMAKE_BINARY_DIR}/cli-tests/${name})
   set_tests_properties(cli.${name} PROPERTIES TIMEOUT 300)
 endforeach()
+

@@ -1,0 +1,77 @@
+// beadpack compare: Kolmogorov-Smirnov comparison of the normal-force distributions
+// f = F_N/<F_N> of two runs (paper §IV B: static S states vs slow D flow).
+#include <cstdio>
+#include <memory>
+
+#include "beadpack/measure.h"
+#include "beadpack/statistics.h"
+#include "run_common.h"
+
+namespace bp::app {
+
+namespace {
+struct CompareOptions {
+  std::string a, b;
+  double fromStrain = 0.5;
+  bool json = false;
+};
+
+// The configurations that represent a run's state: procedure D, snapshots at strain ≥
+// fromStrain; S, one per equilibrated τ; otherwise the last snapshot.
+std::vector<double> forcesOf(const io::RunData& run, double fromStrain, size_t& used) {
+  ContactLaw law(systemDefFrom(run.params).material);
+  std::vector<double> f;
+  used = 0;
+  for (size_t k = 0; k < run.snapshots.size(); ++k) {
+    const Snapshot& s = run.snapshots[k];
+    const bool take = run.params.procedure == "D" || run.params.procedure == "imported" ? s.strain >= fromStrain
+                      : run.params.procedure == "S" ? true
+                                                    : k + 1 == run.snapshots.size();
+    if (!take) continue;
+    auto g = normalisedForces(snapshotContacts(s, law));
+    f.insert(f.end(), g.begin(), g.end());
+    ++used;
+  }
+  return f;
+}
+
+int runCompare(const CompareOptions& o) {
+  io::RunData ra = readRunOrFail(o.a), rb = readRunOrFail(o.b);
+  size_t ua = 0, ub = 0;
+  auto fa = forcesOf(ra, o.fromStrain, ua), fb = forcesOf(rb, o.fromStrain, ub);
+  if (fa.empty()) throw cli::InputError("'" + o.a + "' has no configuration with contacts to compare");
+  if (fb.empty()) throw cli::InputError("'" + o.b + "' has no configuration with contacts to compare");
+  stats::KsResult ks = stats::kolmogorovSmirnov(fa, fb);
+  auto moments = [](const std::vector<double>& f) {
+    double m2 = 0;
+    for (double x : f) m2 += x * x;
+    return m2 / f.size();
+  };
+  nlohmann::json j{{"statistic", ks.statistic}, {"p_value", ks.pValue},
+                   {"a", {{"file", o.a}, {"procedure", ra.params.procedure}, {"contacts", fa.size()}, {"snapshots", ua}, {"f2", moments(fa)}}},
+                   {"b", {{"file", o.b}, {"procedure", rb.params.procedure}, {"contacts", fb.size()}, {"snapshots", ub}, {"f2", moments(fb)}}}};
+  if (o.json) {
+    cli::printJson(j);
+    return 0;
+  }
+  std::printf("Kolmogorov-Smirnov test of f = F_N/<F_N>:\n");
+  std::printf("  %s (%s): %zu contacts from %zu configurations, <f^2> = %.4f\n", o.a.c_str(), ra.params.procedure.c_str(), fa.size(), ua, moments(fa));
+  std::printf("  %s (%s): %zu contacts from %zu configurations, <f^2> = %.4f\n", o.b.c_str(), rb.params.procedure.c_str(), fb.size(), ub, moments(fb));
+  std::printf("  D = %.4f, p = %.3g  (%s)\n", ks.statistic, ks.pValue,
+              ks.pValue < 0.01 ? "the distributions differ" : "no significant difference");
+  return 0;
+}
+}  // namespace
+
+void addCompare(CLI::App& app, cli::CommandBody& body) {
+  auto o = std::make_shared<CompareOptions>();
+  auto* sub = app.add_subcommand("compare", "Kolmogorov-Smirnov test of the force distributions of two runs");
+  sub->add_option("a", o->a, "first run or packing file")->required();
+  sub->add_option("b", o->b, "second run or packing file")->required();
+  sub->add_option("--from-strain", o->fromStrain, "procedure D: use snapshots from this strain on")
+      ->check(cli::nonNegative())->capture_default_str();
+  sub->add_flag("--json", o->json, "print results as JSON on stdout");
+  sub->callback([o, &body] { body = [o] { return runCompare(*o); }; });
+}
+
+}  // namespace bp::app

@@ -1,0 +1,21 @@
+// Colour maps from published tables: viridis (matplotlib, van der Walt & Smith, CC0) and
+// the smooth cool-warm diverging map (Moreland 2009, "Diverging Color Maps for Scientific
+// Visualization"). Piecewise-linear interpolation between the tabulated sRGB values.
+#pragma once
+
+#include "beadpack/render/frame.h"
+
+namespace bp::render {
+
+enum class ColorMap {
+  Viridis,   ///< sequential, perceptually uniform
+  CoolWarm,  ///< diverging: blue - grey - red, centre at t = 0.5
+};
+
+/// Colour at t in [0, 1] (clamped; NaN maps to mid grey).
+Rgba mapColor(ColorMap map, double t);
+
+/// Name of a map ("viridis", "coolwarm").
+const char* colorMapName(ColorMap map);
+
+}  // namespace bp::render

@@ -1,0 +1,169 @@
+// Frame builders: the views of `beadpack render` and of the GUI, built from engine (and toy
+// model) data into a plain Frame. No GL. The caller analyses each snapshot once
+// (analyseSnapshot), keeps the history (series rows, band columns) and asks for frames one at
+// a time, so a live simulation can feed the same builders as a run file.
+#pragma once
+
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "beadpack/cell.h"
+#include "beadpack/contact.h"
+#include "beadpack/measure.h"
+#include "beadpack/render/colormap.h"
+#include "beadpack/render/frame.h"
+
+#ifdef BEADPACK_RENDER_HAVE_TOYMODEL
+#include "beadpack/toymodel/slider_frame.h"
+#endif
+
+namespace bp::render {
+
+/// The views of issue 6.
+enum class View {
+  Packing,    ///< 3D spheres in the periodic cell, coloured
+  Forces,     ///< force chains: segments between contacting centres, f = F_N/⟨F_N⟩ > threshold
+  Profile,    ///< slice-averaged v1 against x2 with the affine line (Fig. 4)
+  Bands,      ///< space-time map of the local shear rate / γ̇ against strain (Fig. 5)
+  Series,     ///< μ, Φ, z against strain
+  Slider,     ///< the toy model (profile, slider, piston, W, F, R, trace)
+  Dashboard,  ///< packing + forces, profile, bands and series under a title line
+};
+/// "packing", "forces", ... ; parseView returns false for an unknown name.
+const char* viewName(View v);
+bool parseView(const std::string& name, View& v);
+/// The list of names, comma separated (for help texts and errors).
+std::string viewNames();
+/// True if the view draws a configuration (needs a snapshot).
+bool viewNeedsSnapshot(View v);
+
+/// What colours the beads of the packing view.
+enum class ColorBy {
+  NonAffineVelocity,  ///< |v - γ̇ (x2 - L2/2) e1| / (γ̇ a), viridis (|v| if γ̇ = 0)
+  Contacts,           ///< number of force-carrying contacts, viridis over 0..12
+  MeanForce,          ///< mean F_N over the bead's contacts / ⟨F_N⟩, viridis over 0..2
+  Uniform,            ///< one colour
+};
+const char* colorByName(ColorBy c);
+bool parseColorBy(const std::string& name, ColorBy& c);
+
+/// Camera presets for the 3D views.
+enum class CameraPreset {
+  Oblique,  ///< from above the x1-x3 diagonal: the three faces visible
+  Front,    ///< along -x3: the shear plane x1 (right) - x2 (up)
+  Side,     ///< along -x1: x3 - x2
+  Top,      ///< from +x2 down
+};
+const char* cameraPresetName(CameraPreset c);
+bool parseCameraPreset(const std::string& name, CameraPreset& c);
+
+/// View options, with defaults (Box2D style: one line and unit per field).
+struct ViewDef {
+  ColorBy colorBy = ColorBy::NonAffineVelocity;  ///< bead colouring (packing view)
+  CameraPreset camera = CameraPreset::Oblique;   ///< camera preset
+  float orbit = 0;            ///< extra azimuth about x2 [deg] (movies: frame index × rate)
+  float zoom = 1;             ///< camera distance factor (< 1 closer) [-]
+  bool hideRattlers = false;  ///< hide rattlers (else drawn dimmed) [-]
+  int rattlerContacts = 0;    ///< beads with at most this many force-carrying contacts are rattlers [-]
+  double forceThreshold = 1;  ///< chains drawn for f = F_N/⟨F_N⟩ above this [-]; default f > 1
+  double forceColorMax = 4;   ///< f at the top of the chain colour bar [-]
+  float chainRadius = 0.07f;  ///< tube radius at f = 1 [a]; grows as √f
+  float ghostRadius = 0.18f;  ///< bead radius in the forces view [a]
+  int slices = 20;            ///< x2 slabs of the profile and the band map [-]
+  double bandRange = 4;       ///< band map colours span local rate / γ̇ in [1/r, r] (log scale) [-]
+};
+
+/// What the title line says about the run.
+struct RunInfo {
+  uint32_t n = 0;             ///< beads
+  double inertia = 0;         ///< I
+  double kappa = 0;           ///< κ
+  double zeta = 0;            ///< ζ
+  std::string procedure;      ///< "O", "D", "S", ...
+};
+
+/// One snapshot analysed once for every view: contacts, per-bead counts and forces, profile.
+struct SnapshotView {
+  Snapshot snapshot;
+  std::vector<Contact> contacts;       ///< snapshotContacts(snapshot, law)
+  std::vector<int> contactCount;       ///< force-carrying contacts per bead
+  std::vector<float> beadForce;        ///< mean F_N over the bead's contacts / ⟨F_N⟩ (0 if none)
+  double meanForce = 0;                ///< ⟨F_N⟩ over force-carrying contacts [P a²]
+  VelocityProfile profile;             ///< velocityProfile(snapshot, slices)
+};
+/// withContacts = false skips the contact search (profile-only views).
+SnapshotView analyseSnapshot(const Snapshot& snap, const ContactLaw& law, int slices = 20, bool withContacts = true);
+
+/// One column of the space-time band map: the local rate per x2 slab at a strain.
+struct BandColumn {
+  double strain = 0;               ///< γ
+  std::vector<double> localRate;   ///< (∂v1/∂x2)/γ̇ per slab, bottom (x2 = 0) first
+};
+BandColumn bandColumn(const SnapshotView& sv);
+
+/// Everything a view may read for one frame. Pointers/spans may be empty when a view does
+/// not need them (buildFrame throws ViewError if a needed part is missing).
+struct FrameData {
+  RunInfo info;
+  const SnapshotView* snapshot = nullptr;  ///< current configuration
+  std::span<const Sample> series;          ///< time series up to now
+  std::span<const BandColumn> bands;       ///< band columns up to now
+  double strain = 0;                       ///< current strain γ (title line)
+  double strainEnd = 0;                    ///< strain axis end for series/bands (0: fit the data)
+#ifdef BEADPACK_RENDER_HAVE_TOYMODEL
+  const toy::SliderFrame* slider = nullptr;  ///< the toy model (slider view)
+#endif
+};
+
+/// A view that cannot be drawn from the data given (e.g. no snapshot). One line.
+struct ViewError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// Builds a whole frame of the view at width × height pixels.
+Frame buildFrame(View view, const FrameData& data, const ViewDef& def, int width, int height);
+
+// --- The pieces, for composing other layouts (GUI panels) and for tests ---
+
+/// Camera for a preset, looking at the cell centre from a distance that fits the cell.
+Camera cameraFor(CameraPreset preset, const PeriodicCell& cell, float aspect, float orbit = 0, float zoom = 1);
+
+/// The twelve cell edges as thin tubes.
+void addCellOutline(Scene3D& scene, const PeriodicCell& cell, float radius, const Rgba& color);
+
+/// Splits the segment start → start + branch (start inside the primary cell) at the cell faces,
+/// each piece moved by its image shift back into the primary cell. A pair across a periodic or
+/// Lees-Edwards face gives two (or, across an edge or corner, three or four) pieces; a pair
+/// inside the cell gives one. Uses only the cell's wrap/shiftVector.
+std::vector<std::pair<Vec3, Vec3>> splitPeriodicSegment(const PeriodicCell& cell, const Vec3& start,
+                                                        const Vec3& branch);
+
+/// Packing view scene: spheres coloured per def.colorBy, rattlers dimmed or hidden, outline.
+Scene3D buildPackingScene(const SnapshotView& sv, const ViewDef& def, const Rect& viewport);
+/// Force-chain scene: tubes for f > threshold, split at faces, small grey beads, outline.
+Scene3D buildForceScene(const SnapshotView& sv, const ViewDef& def, const Rect& viewport);
+
+/// Colour of a bead in the packing view and the range shown on its colour bar.
+struct BeadColoring {
+  std::vector<float> value;  ///< per bead
+  double lo = 0, hi = 1;     ///< colour bar range
+  std::string label;         ///< colour bar label
+};
+BeadColoring beadColoring(const SnapshotView& sv, ColorBy by);
+
+/// Plot panels (each fills `rect`, fontSize the tick-label size in px).
+void addProfilePanel(Frame& f, const Rect& rect, const VelocityProfile& profile, float fontSize);
+void addBandsPanel(Frame& f, const Rect& rect, std::span<const BandColumn> bands, double strainEnd,
+                   const ViewDef& def, float fontSize);
+void addSeriesPanel(Frame& f, const Rect& rect, std::span<const Sample> series, double strainEnd, float fontSize);
+#ifdef BEADPACK_RENDER_HAVE_TOYMODEL
+void addSliderPanel(Frame& f, const Rect& rect, const toy::SliderFrame& s, float fontSize);
+#endif
+
+/// The dashboard's title line: "N = 4000   I = 0.0032   κ = 39000   ζ = 0.98   γ = 1.25".
+std::string titleLine(const RunInfo& info, double strain);
+
+}  // namespace bp::render

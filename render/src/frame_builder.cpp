@@ -1,0 +1,276 @@
+// Frame primitives and the 3D scenes (packing, force chains, cell outline). No GL.
+#include <algorithm>
+#include <cmath>
+
+#include "beadpack/render/views.h"
+
+namespace bp::render {
+
+// --- Frame helpers ---
+
+void Frame::fillRect(const Rect& r, const Rgba& c, bool overlay) {
+  fillTriangle({r.x, r.y}, {r.x + r.w, r.y}, {r.x + r.w, r.y + r.h}, c, overlay);
+  fillTriangle({r.x, r.y}, {r.x + r.w, r.y + r.h}, {r.x, r.y + r.h}, c, overlay);
+}
+
+void Frame::fillTriangle(P2 a, P2 b, P2 c, const Rgba& col, bool overlay) {
+  auto& v = overlay ? overlays : fills;
+  v.push_back({a, col});
+  v.push_back({b, col});
+  v.push_back({c, col});
+}
+
+void Frame::line(P2 a, P2 b, const Rgba& c, float w, const Rect& clip) {
+  Polyline pl;
+  pl.points = {a, b};
+  pl.color = c;
+  pl.width = w;
+  pl.clip = clip;
+  lines.push_back(std::move(pl));
+}
+
+void Frame::text(P2 pos, std::string s, float size, const Rgba& c, float alignX, float alignY, bool vertical) {
+  Text t;
+  t.pos = pos;
+  t.text = std::move(s);
+  t.size = size;
+  t.color = c;
+  t.alignX = alignX;
+  t.alignY = alignY;
+  t.vertical = vertical;
+  texts.push_back(std::move(t));
+}
+
+// --- Snapshot analysis ---
+
+SnapshotView analyseSnapshot(const Snapshot& snap, const ContactLaw& law, int slices, bool withContacts) {
+  SnapshotView sv;
+  sv.snapshot = snap;
+  if (withContacts) sv.contacts = snapshotContacts(snap, law);
+  size_t n = snap.positions.size();
+  sv.contactCount.assign(n, 0);
+  std::vector<double> sum(n, 0.0);
+  double total = 0;
+  uint64_t carrying = 0;
+  for (const Contact& c : sv.contacts) {
+    if (!(c.force > 0)) continue;
+    ++sv.contactCount[c.i];
+    ++sv.contactCount[c.j];
+    sum[c.i] += c.force;
+    sum[c.j] += c.force;
+    total += c.force;
+    ++carrying;
+  }
+  sv.meanForce = carrying ? total / double(carrying) : 0.0;
+  sv.beadForce.assign(n, 0.0f);
+  for (size_t i = 0; i < n; ++i)
+    if (sv.contactCount[i] > 0 && sv.meanForce > 0)
+      sv.beadForce[i] = float(sum[i] / sv.contactCount[i] / sv.meanForce);
+  if (n > 0 && slices > 0) sv.profile = velocityProfile(snap, slices);
+  return sv;
+}
+
+BandColumn bandColumn(const SnapshotView& sv) {
+  BandColumn col;
+  col.strain = sv.snapshot.strain;
+  col.localRate = sv.profile.localRate;
+  return col;
+}
+
+// --- Periodic segments ---
+
+std::vector<std::pair<Vec3, Vec3>> splitPeriodicSegment(const PeriodicCell& cell, const Vec3& start,
+                                                        const Vec3& branch) {
+  const Vec3 end = start + branch;
+  auto at = [&](double t) { return start + t * branch; };
+  // Crossings of the planes x_a = m L_a for a = 2, 3 (x2 faces carry the Lees-Edwards offset
+  // only along x1, so they are plain planes in x2).
+  auto addPlanes = [&](int axis, double t0, double t1, double origin, std::vector<double>& ts) {
+    double d = branch[axis];
+    if (d == 0) return;
+    double a = at(t0)[axis], b = at(t1)[axis];
+    double lo = std::min(a, b), hi = std::max(a, b), L = cell.L[axis];
+    for (double m = std::floor((lo - origin) / L); m <= std::ceil((hi - origin) / L); m += 1) {
+      double t = (origin + m * L - start[axis]) / d;
+      if (t > t0 && t < t1) ts.push_back(t);
+    }
+  };
+  std::vector<double> ts = {0.0, 1.0};
+  addPlanes(1, 0, 1, 0, ts);
+  addPlanes(2, 0, 1, 0, ts);
+  std::sort(ts.begin(), ts.end());
+  // Inside each x2 layer k2 the x1 faces sit at m L1 + (shift of image (0, k2, 0)) along x1.
+  std::vector<double> all = ts;
+  for (size_t s = 0; s + 1 < ts.size(); ++s) {
+    Vec3 mid = at(0.5 * (ts[s] + ts[s + 1]));
+    bp::Image layer{{0, int(std::floor(mid[1] / cell.L[1])), 0}};
+    addPlanes(0, ts[s], ts[s + 1], cell.shiftVector(layer)[0], all);
+  }
+  std::sort(all.begin(), all.end());
+  std::vector<std::pair<Vec3, Vec3>> pieces;
+  for (size_t s = 0; s + 1 < all.size(); ++s) {
+    if (all[s + 1] - all[s] < 1e-12) continue;
+    Vec3 mid = at(0.5 * (all[s] + all[s + 1]));
+    bp::Image im = cell.wrap(mid);
+    Vec3 shift = cell.shiftVector(im);
+    Vec3 a = s == 0 ? start : at(all[s]);
+    Vec3 b = s + 2 == all.size() ? end : at(all[s + 1]);
+    pieces.push_back({a + shift, b + shift});
+  }
+  return pieces;
+}
+
+// --- Cameras and scenes ---
+
+Camera cameraFor(CameraPreset preset, const PeriodicCell& cell, float aspect, float orbit, float zoom) {
+  Camera cam;
+  const Vec3& L = cell.L;
+  cam.target = {float(L[0] / 2), float(L[1] / 2), float(L[2] / 2)};
+  cam.fovY = 30;
+  double fy = cam.fovY * M_PI / 180.0, fx = 2 * std::atan(std::tan(fy / 2) * aspect);
+  double pad = 0.7;  // beads stick out of the cell by a radius
+  double d = 0;
+  switch (preset) {
+    case CameraPreset::Oblique: {
+      cam.azimuth = 35;
+      cam.elevation = 25;
+      double R = 0.5 * norm(L) + pad;
+      d = R / std::sin(0.5 * std::min(fx, fy)) * 0.92;
+      break;
+    }
+    case CameraPreset::Front:
+      cam.azimuth = 0, cam.elevation = 0;
+      d = std::max((L[1] / 2 + pad) / std::tan(fy / 2), (L[0] / 2 + pad) / std::tan(fx / 2)) + L[2] / 2;
+      break;
+    case CameraPreset::Side:
+      cam.azimuth = 90, cam.elevation = 0;
+      d = std::max((L[1] / 2 + pad) / std::tan(fy / 2), (L[2] / 2 + pad) / std::tan(fx / 2)) + L[0] / 2;
+      break;
+    case CameraPreset::Top:
+      cam.azimuth = 0, cam.elevation = 89.5f;
+      d = std::max((L[2] / 2 + pad) / std::tan(fy / 2), (L[0] / 2 + pad) / std::tan(fx / 2)) + L[1] / 2;
+      break;
+  }
+  cam.azimuth += orbit;
+  cam.distance = float(d * zoom);
+  return cam;
+}
+
+namespace {
+Vec3f toF(const Vec3& v) { return {float(v[0]), float(v[1]), float(v[2])}; }
+const Rgba kOutline{0.25f, 0.25f, 0.28f, 1};
+const Rgba kSceneBackground{0.97f, 0.97f, 0.975f, 1};
+}  // namespace
+
+void addCellOutline(Scene3D& scene, const PeriodicCell& cell, float radius, const Rgba& color) {
+  const Vec3& L = cell.L;
+  for (int a = 0; a < 3; ++a) {
+    int b = (a + 1) % 3, c = (a + 2) % 3;
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j) {
+        Vec3 p{}, q{};
+        p[b] = q[b] = i * L[b];
+        p[c] = q[c] = j * L[c];
+        p[a] = 0;
+        q[a] = L[a];
+        scene.tubes.push_back({toF(p), toF(q), radius, color});
+      }
+  }
+}
+
+BeadColoring beadColoring(const SnapshotView& sv, ColorBy by) {
+  BeadColoring bc;
+  const Snapshot& s = sv.snapshot;
+  size_t n = s.positions.size();
+  bc.value.assign(n, 0.0f);
+  switch (by) {
+    case ColorBy::NonAffineVelocity: {
+      double rate = s.cell.shearRate();
+      double scale = std::abs(rate) > 0 ? 1.0 / std::abs(rate) : 1.0;
+      for (size_t i = 0; i < n; ++i) {
+        Vec3 v = s.velocities.size() == n ? s.velocities[i] : Vec3{0, 0, 0};
+        v[0] -= rate * (s.positions[i][1] - s.cell.L[1] / 2);
+        bc.value[i] = float(norm(v) * scale);
+      }
+      // Upper end of the bar: the 95th percentile, rounded up to a nice value.
+      std::vector<float> sorted = bc.value;
+      std::sort(sorted.begin(), sorted.end());
+      double p95 = sorted.empty() ? 1.0 : sorted[size_t(0.95 * double(sorted.size() - 1))];
+      if (!(p95 > 0)) p95 = 1;
+      double mag = std::pow(10.0, std::floor(std::log10(p95)));
+      double hi = mag;
+      for (double m : {1.0, 2.0, 2.5, 5.0, 10.0})
+        if (m * mag >= p95) {
+          hi = m * mag;
+          break;
+        }
+      bc.lo = 0;
+      bc.hi = hi;
+      bc.label = std::abs(rate) > 0 ? "non-affine speed |ṽ| / (γ̇ a)" : "speed |v|";
+      break;
+    }
+    case ColorBy::Contacts:
+      for (size_t i = 0; i < n; ++i) bc.value[i] = float(sv.contactCount.empty() ? 0 : sv.contactCount[i]);
+      bc.lo = 0, bc.hi = 12, bc.label = "contacts per bead";
+      break;
+    case ColorBy::MeanForce:
+      for (size_t i = 0; i < n; ++i) bc.value[i] = sv.beadForce.empty() ? 0.0f : sv.beadForce[i];
+      bc.lo = 0, bc.hi = 2, bc.label = "mean contact force / ⟨F_N⟩";
+      break;
+    case ColorBy::Uniform:
+      bc.lo = 0, bc.hi = 1, bc.label = "";
+      break;
+  }
+  return bc;
+}
+
+Scene3D buildPackingScene(const SnapshotView& sv, const ViewDef& def, const Rect& viewport) {
+  Scene3D sc;
+  sc.viewport = viewport;
+  sc.background = kSceneBackground;
+  const Snapshot& s = sv.snapshot;
+  sc.camera = cameraFor(def.camera, s.cell, viewport.w / std::max(1.0f, viewport.h), def.orbit, def.zoom);
+  BeadColoring bc = beadColoring(sv, def.colorBy);
+  size_t n = s.positions.size();
+  sc.spheres.reserve(n);
+  for (size_t i = 0; i < n; ++i) {
+    bool rattler = !sv.contactCount.empty() && sv.contactCount[i] <= def.rattlerContacts;
+    if (rattler && def.hideRattlers) continue;
+    Rgba c = def.colorBy == ColorBy::Uniform ? Rgba{0.55f, 0.62f, 0.75f, 1}
+                                             : mapColor(ColorMap::Viridis, (bc.value[i] - bc.lo) / (bc.hi - bc.lo));
+    if (rattler) c = {0.86f, 0.86f, 0.86f, 1};  // dimmed: pale grey, carries no force
+    sc.spheres.push_back({toF(s.positions[i]), 0.5f, c});
+  }
+  addCellOutline(sc, s.cell, 0.04f, kOutline);
+  return sc;
+}
+
+Scene3D buildForceScene(const SnapshotView& sv, const ViewDef& def, const Rect& viewport) {
+  Scene3D sc;
+  sc.viewport = viewport;
+  sc.background = kSceneBackground;
+  const Snapshot& s = sv.snapshot;
+  sc.camera = cameraFor(def.camera, s.cell, viewport.w / std::max(1.0f, viewport.h), def.orbit, def.zoom);
+  size_t n = s.positions.size();
+  sc.spheres.reserve(n);
+  for (size_t i = 0; i < n; ++i) {
+    bool rattler = !sv.contactCount.empty() && sv.contactCount[i] <= def.rattlerContacts;
+    if (rattler && def.hideRattlers) continue;
+    sc.spheres.push_back({toF(s.positions[i]), def.ghostRadius, rattler ? Rgba{0.9f, 0.9f, 0.9f, 1} : Rgba{0.72f, 0.72f, 0.74f, 1}});
+  }
+  if (sv.meanForce > 0) {
+    double span = std::max(1e-9, def.forceColorMax - def.forceThreshold);
+    for (const Contact& c : sv.contacts) {
+      double f = c.force / sv.meanForce;
+      if (!(f > def.forceThreshold)) continue;
+      Rgba col = mapColor(ColorMap::Viridis, (f - def.forceThreshold) / span);
+      float r = std::min(0.3f, def.chainRadius * float(std::sqrt(f)));
+      for (auto& [a, b] : splitPeriodicSegment(s.cell, s.positions[c.i], c.branch))
+        sc.tubes.push_back({toF(a), toF(b), r, col});
+    }
+  }
+  addCellOutline(sc, s.cell, 0.04f, kOutline);
+  return sc;
+}
+
+}  // namespace bp::render

@@ -1,0 +1,431 @@
+// The views: panels (plots, 3D panels with colour bars) composed into frames. No GL.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "beadpack/render/plot.h"
+#include "beadpack/render/views.h"
+
+namespace bp::render {
+
+namespace {
+const Rgba kInk{0.12f, 0.12f, 0.12f, 1};
+const Rgba kBlue{0.12f, 0.35f, 0.70f, 1};
+const Rgba kRed{0.80f, 0.15f, 0.12f, 1};
+const Rgba kGreen{0.10f, 0.55f, 0.25f, 1};
+const Rgba kOrange{0.90f, 0.50f, 0.05f, 1};
+const Rgba kGrey{0.45f, 0.45f, 0.45f, 1};
+
+struct Named {
+  const char* name;
+  int value;
+};
+constexpr Named kViews[] = {{"packing", int(View::Packing)}, {"forces", int(View::Forces)},
+                            {"profile", int(View::Profile)}, {"bands", int(View::Bands)},
+                            {"series", int(View::Series)},   {"slider", int(View::Slider)},
+                            {"dashboard", int(View::Dashboard)}};
+constexpr Named kColorBy[] = {{"velocity", int(ColorBy::NonAffineVelocity)}, {"contacts", int(ColorBy::Contacts)},
+                              {"force", int(ColorBy::MeanForce)}, {"uniform", int(ColorBy::Uniform)}};
+constexpr Named kCameras[] = {{"oblique", int(CameraPreset::Oblique)}, {"front", int(CameraPreset::Front)},
+                              {"side", int(CameraPreset::Side)}, {"top", int(CameraPreset::Top)}};
+
+template <size_t N>
+const char* nameOf(const Named (&t)[N], int v) {
+  for (auto& e : t)
+    if (e.value == v) return e.name;
+  return "?";
+}
+template <size_t N>
+bool parse(const Named (&t)[N], const std::string& s, int& v) {
+  for (auto& e : t)
+    if (s == e.name) {
+      v = e.value;
+      return true;
+    }
+  return false;
+}
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+// A 3D panel with a caption above and a colour bar on the right.
+void add3DPanel(Frame& f, const Rect& rect, Scene3D scene, const std::string& caption, const ColorBar* bar,
+                float fs) {
+  float top = caption.empty() ? 0 : 1.9f * fs;
+  float right = bar ? 6.0f * fs : 0;
+  scene.viewport = {rect.x, rect.y + top, rect.w - right, rect.h - top};
+  f.scenes.push_back(std::move(scene));
+  if (!caption.empty()) f.text({rect.x + 0.5f * fs, rect.y + 1.35f * fs}, caption, 1.15f * fs, kInk, 0, 1);
+  if (bar) {
+    ColorBar b = *bar;
+    b.rect = {rect.x + rect.w - right + 0.8f * fs, rect.y + top + 0.12f * (rect.h - top), 0.9f * fs,
+              0.76f * (rect.h - top)};
+    b.fontSize = fs;
+    addColorBar(f, b);
+  }
+}
+
+void addPackingPanel(Frame& f, const Rect& rect, const SnapshotView& sv, const ViewDef& def, float fs,
+                     const std::string& caption) {
+  Scene3D sc = buildPackingScene(sv, def, rect);
+  if (def.colorBy == ColorBy::Uniform) {
+    add3DPanel(f, rect, std::move(sc), caption, nullptr, fs);
+    return;
+  }
+  BeadColoring bc = beadColoring(sv, def.colorBy);
+  ColorBar bar;
+  bar.map = ColorMap::Viridis;
+  bar.label = bc.label;
+  bar.ticks = linearTicks(bc.lo, bc.hi, def.colorBy == ColorBy::Contacts ? 6 : 4);
+  sc.viewport = rect;  // re-fitted by add3DPanel; keep camera aspect close to the final one
+  add3DPanel(f, rect, std::move(sc), caption, &bar, fs);
+}
+
+void addForcePanel(Frame& f, const Rect& rect, const SnapshotView& sv, const ViewDef& def, float fs,
+                   const std::string& caption) {
+  Scene3D sc = buildForceScene(sv, def, rect);
+  ColorBar bar;
+  bar.map = ColorMap::Viridis;
+  bar.label = "f = F_N / ⟨F_N⟩";
+  double lo = def.forceThreshold, hi = def.forceColorMax;
+  bar.ticks = linearTicks(lo, hi, 4);
+  add3DPanel(f, rect, std::move(sc), caption, &bar, fs);
+}
+
+std::string strainCaption(const char* what, double strain) { return std::string(what) + fmt("   γ = %.3f", strain); }
+
+float fontFor(int height, float base) { return std::clamp(float(height) / 720.0f * base, 8.0f, 48.0f); }
+}  // namespace
+
+const char* viewName(View v) { return nameOf(kViews, int(v)); }
+bool parseView(const std::string& name, View& v) {
+  int i = 0;
+  if (!parse(kViews, name, i)) return false;
+  v = View(i);
+  return true;
+}
+std::string viewNames() {
+  std::string s;
+  for (auto& e : kViews) s += (s.empty() ? "" : ", ") + std::string(e.name);
+  return s;
+}
+bool viewNeedsSnapshot(View v) {
+  return v == View::Packing || v == View::Forces || v == View::Profile || v == View::Bands || v == View::Dashboard;
+}
+const char* colorByName(ColorBy c) { return nameOf(kColorBy, int(c)); }
+bool parseColorBy(const std::string& name, ColorBy& c) {
+  int i = 0;
+  if (!parse(kColorBy, name, i)) return false;
+  c = ColorBy(i);
+  return true;
+}
+const char* cameraPresetName(CameraPreset c) { return nameOf(kCameras, int(c)); }
+bool parseCameraPreset(const std::string& name, CameraPreset& c) {
+  int i = 0;
+  if (!parse(kCameras, name, i)) return false;
+  c = CameraPreset(i);
+  return true;
+}
+
+std::string titleLine(const RunInfo& info, double strain) {
+  std::string s = "N = " + std::to_string(info.n);
+  s += "    I = " + fmt("%.3g", info.inertia);
+  s += "    κ = " + fmt("%.6g", info.kappa);
+  s += "    ζ = " + fmt("%.3g", info.zeta);
+  s += "    γ = " + fmt("%.3f", strain);
+  if (!info.procedure.empty()) s += "    procedure " + info.procedure;
+  return s;
+}
+
+// --- Plot panels ---
+
+void addProfilePanel(Frame& f, const Rect& rect, const VelocityProfile& p, float fs) {
+  PlotDef def;
+  def.rect = rect;
+  def.fontSize = fs;
+  def.title = "Velocity profile (cf. Fig. 4)";
+  double L2 = 0;
+  if (!p.x2.empty()) L2 = 2 * p.x2.front() * double(p.x2.size());  // slab centres at (k + ½) L2/n
+  bool normalised = std::abs(p.shearRate) > 0 && L2 > 0;
+  double vs = normalised ? 1.0 / (p.shearRate * L2) : 1.0, xs = L2 > 0 ? 1.0 / L2 : 1.0;
+  Curve sim, aff;
+  sim.color = kBlue;
+  sim.markers = true;
+  sim.width = 2;
+  sim.label = "slab mean ⟨v₁⟩";
+  aff.color = kRed;
+  aff.dash = 8;
+  aff.width = 1.6f;
+  aff.label = "affine γ̇ (x₂ − L₂/2)";
+  for (size_t k = 0; k < p.x2.size(); ++k) {
+    sim.y.push_back(p.x2[k] * xs);
+    sim.x.push_back(k < p.v1.size() ? p.v1[k] * vs : NAN);
+    if (k < p.affine.size()) {
+      aff.y.push_back(p.x2[k] * xs);
+      aff.x.push_back(p.affine[k] * vs);
+    }
+  }
+  def.x.label = normalised ? "v₁ / (γ̇ L₂)" : "v₁  [√(aP/m)]";
+  def.y.label = L2 > 0 ? "x₂ / L₂" : "x₂";
+  def.y.autoRange = false;
+  def.y.min = 0;
+  def.y.max = L2 > 0 ? 1 : 1;
+  def.x.includeZero = true;
+  if (normalised) {
+    def.x.autoRange = false;
+    double m = 0.6;
+    for (double v : sim.x)
+      if (std::isfinite(v)) m = std::max(m, std::abs(v) * 1.1);
+    m = std::ceil(m * 10) / 10;
+    def.x.min = -m;
+    def.x.max = m;
+  }
+  def.curves = {aff, sim};
+  def.legend = Legend::TopLeft;
+  addPlot(f, def);
+}
+
+void addBandsPanel(Frame& f, const Rect& rect, std::span<const BandColumn> bands, double strainEnd,
+                   const ViewDef& vd, float fs) {
+  PlotDef def;
+  def.rect = rect;
+  def.fontSize = fs;
+  def.title = "Local shear rate, space-time (cf. Fig. 5)";
+  def.grid = false;
+  def.legend = Legend::None;
+  def.rightMargin = 6.0f * fs;
+  def.x.label = "strain γ";
+  def.y.label = "x₂ / L₂";
+  def.y.autoRange = false;
+  def.y.min = 0, def.y.max = 1;
+  def.x.autoRange = false;
+  double s0 = bands.empty() ? 0 : bands.front().strain, s1 = bands.empty() ? 1 : bands.back().strain;
+  if (strainEnd > s1) s1 = strainEnd;
+  double ds = bands.size() > 1 ? (bands.back().strain - bands.front().strain) / double(bands.size() - 1) : 0.1;
+  if (!(ds > 0)) ds = 0.1;
+  def.x.min = s0 - ds / 2;
+  def.x.max = std::max(s1 + ds / 2, def.x.min + 1e-6);
+  PlotArea pa = addPlot(f, def);
+  double logR = std::log(std::max(1.0001, vd.bandRange));
+  auto color = [&](double rate) {
+    double t = rate > 0 ? 0.5 + 0.5 * std::log(rate) / logR : 0.0;
+    return mapColor(ColorMap::CoolWarm, t);
+  };
+  for (size_t c = 0; c < bands.size(); ++c) {
+    double left = c == 0 ? bands[c].strain - ds / 2 : 0.5 * (bands[c - 1].strain + bands[c].strain);
+    double right = c + 1 == bands.size() ? bands[c].strain + ds / 2 : 0.5 * (bands[c].strain + bands[c + 1].strain);
+    size_t n = bands[c].localRate.size();
+    for (size_t k = 0; k < n; ++k) {
+      P2 a = pa.map(left, double(k + 1) / double(n)), b = pa.map(right, double(k) / double(n));
+      f.fillRect({a.x, a.y, b.x - a.x + 0.5f, b.y - a.y + 0.5f}, color(bands[c].localRate[k]));
+    }
+  }
+  // Redraw the frame over the cells (fills are under lines already).
+  ColorBar bar;
+  bar.map = ColorMap::CoolWarm;
+  bar.rect = {pa.area.x + pa.area.w + 1.2f * fs, pa.area.y + 0.05f * pa.area.h, 0.9f * fs, 0.9f * pa.area.h};
+  bar.fontSize = fs;
+  bar.label = "local rate / γ̇";
+  for (double v = 1.0 / vd.bandRange; v <= vd.bandRange * 1.0001; v *= 2)
+    bar.ticks.push_back({0.5 + 0.5 * std::log(v) / logR, formatTick(v, v < 1 ? 0.01 : 1)});
+  addColorBar(f, bar);
+}
+
+void addSeriesPanel(Frame& f, const Rect& rect, std::span<const Sample> series, double strainEnd, float fs) {
+  struct Row {
+    const char* label;
+    double Sample::*field;
+    Rgba color;
+  };
+  const Row rows[] = {{"μ", &Sample::mu, kBlue}, {"Φ", &Sample::phi, kGreen}, {"z", &Sample::z, kRed}};
+  float titleH = 2.0f * fs;
+  f.text({rect.x + rect.w / 2, rect.y + 1.4f * fs}, "Time series against strain", 1.15f * fs, kInk, 0.5f, 1);
+  float extra = 2.7f * fs;  // x tick labels and axis label under the last row
+  float h = (rect.h - titleH - extra) / 3;
+  double s0 = series.empty() ? 0 : series.front().strain, s1 = series.empty() ? 1 : series.back().strain;
+  if (strainEnd > s1) s1 = strainEnd;
+  if (!(s1 > s0)) s1 = s0 + 1;
+  for (int r = 0; r < 3; ++r) {
+    PlotDef def;
+    bool last = r == 2;
+    def.rect = {rect.x, rect.y + titleH + float(r) * h, rect.w, h + (last ? extra : 0)};
+    def.fontSize = fs;
+    def.xTickLabels = last;
+    def.x.label = "strain γ";
+    def.x.autoRange = false;
+    def.x.min = s0, def.x.max = s1;
+    def.y.label = rows[r].label;
+    def.legend = Legend::None;
+    Curve c;
+    c.color = rows[r].color;
+    c.width = 1.6f;
+    for (const Sample& s : series) {
+      c.x.push_back(s.strain);
+      c.y.push_back(s.*rows[r].field);
+    }
+    def.curves = {c};
+    addPlot(f, def);
+  }
+}
+
+#ifdef BEADPACK_RENDER_HAVE_TOYMODEL
+namespace {
+void arrow(Frame& f, P2 a, P2 b, const Rgba& c, float w, const std::string& label, float fs) {
+  float dx = b.x - a.x, dy = b.y - a.y, len = std::sqrt(dx * dx + dy * dy);
+  if (len < 1) return;
+  float ux = dx / len, uy = dy / len, head = std::min(len * 0.5f, 3.5f * w + 6);
+  P2 base{b.x - ux * head, b.y - uy * head};
+  f.line(a, base, c, w);
+  f.fillTriangle(b, {base.x - uy * head * 0.45f, base.y + ux * head * 0.45f},
+                 {base.x + uy * head * 0.45f, base.y - ux * head * 0.45f}, c, true);
+  if (!label.empty()) f.text({b.x + ux * 0.8f * fs, b.y + uy * 0.8f * fs}, label, 1.2f * fs, c, 0.5f, 0.5f);
+}
+}  // namespace
+
+void addSliderPanel(Frame& f, const Rect& rect, const toy::SliderFrame& s, float fs) {
+  // World box: the window horizontally, profile ± room for the arrows vertically.
+  float infoH = 4.0f * fs;
+  Rect area{rect.x + fs, rect.y + infoH, rect.w - 2 * fs, rect.h - infoH - fs};
+  double xl = s.windowLeft, xr = s.windowRight;
+  if (!(xr > xl)) xl = s.slider.x - 1, xr = s.slider.x + 1;
+  double yl = 1e300, yh = -1e300;
+  for (auto& p : s.profile) yl = std::min(yl, p.y), yh = std::max(yh, p.y);
+  if (!(yh >= yl)) yl = s.slider.y - 0.5, yh = s.slider.y + 0.5;
+  auto extend = [&](const toy::ForceArrow& a) {
+    if (!a.visible) return;
+    yl = std::min(yl, a.origin.y + a.vector.y);
+    yh = std::max(yh, a.origin.y + a.vector.y);
+  };
+  extend(s.weight), extend(s.drive), extend(s.reaction);
+  double H = std::max(yh - yl, 1e-6);
+  yl -= 0.35 * H;
+  yh += 0.25 * H;
+  double scale = std::min(area.w / (xr - xl), area.h / (yh - yl));
+  float ox = float(area.x + 0.5 * (area.w - (xr - xl) * scale)), oy = float(area.y + 0.5 * (area.h + (yh - yl) * scale));
+  auto map = [&](double x, double y) { return P2{float(ox + (x - xl) * scale), float(oy - (y - yl) * scale)}; };
+  float ground = map(xl, yl).y;
+
+  // Ground under the profile, then the profile line.
+  const Rgba soil{0.87f, 0.80f, 0.66f, 1};
+  for (size_t i = 0; i + 1 < s.profile.size(); ++i) {
+    P2 a = map(s.profile[i].x, s.profile[i].y), b = map(s.profile[i + 1].x, s.profile[i + 1].y);
+    f.fillTriangle(a, b, {b.x, ground}, soil);
+    f.fillTriangle(a, {b.x, ground}, {a.x, ground}, soil);
+  }
+  Polyline prof;
+  for (auto& p : s.profile) prof.points.push_back(map(p.x, p.y));
+  prof.color = {0.35f, 0.25f, 0.12f, 1};
+  prof.width = 2.5f;
+  f.lines.push_back(prof);
+  Polyline trace;
+  for (auto& p : s.trace) trace.points.push_back(map(p.x, p.y));
+  trace.color = kOrange;
+  trace.width = 1.5f;
+  trace.dash = 5;
+  if (trace.points.size() > 1) f.lines.push_back(trace);
+
+  // Slider: a disc resting on the surface point.
+  P2 c = map(s.slider.x, s.slider.y);
+  float rad = std::max(5.0f, 0.9f * fs);
+  P2 centre{c.x, c.y - rad};
+  const int seg = 32;
+  for (int i = 0; i < seg; ++i) {
+    double a0 = 2 * M_PI * i / seg, a1 = 2 * M_PI * (i + 1) / seg;
+    f.fillTriangle(centre, {centre.x + rad * float(std::cos(a0)), centre.y + rad * float(std::sin(a0))},
+                   {centre.x + rad * float(std::cos(a1)), centre.y + rad * float(std::sin(a1))},
+                   {0.25f, 0.30f, 0.45f, 1}, true);
+  }
+  if (s.hasPiston) {
+    P2 p = map(s.pistonX, s.slider.y);
+    float w = 0.8f * fs;
+    Rgba pc = s.pistonTouching ? Rgba{0.3f, 0.3f, 0.3f, 1} : Rgba{0.6f, 0.6f, 0.6f, 1};
+    f.fillRect({p.x - w, centre.y - 1.6f * rad, w, 3.2f * rad}, pc, true);
+    f.fillRect({area.x, centre.y - 0.3f * rad, std::max(0.0f, p.x - w - area.x), 0.6f * rad}, pc, true);
+  }
+  auto drawForce = [&](const toy::ForceArrow& a, const Rgba& col) {
+    if (!a.visible) return;
+    P2 o = map(a.origin.x, a.origin.y);
+    o.y -= rad;  // forces act at the disc centre
+    P2 tip{o.x + float(a.vector.x * scale), o.y - float(a.vector.y * scale)};
+    arrow(f, o, tip, col, 2.5f, a.label, fs);
+  };
+  drawForce(s.weight, kBlue);
+  drawForce(s.drive, kGreen);
+  drawForce(s.reaction, kRed);
+
+  // Info lines.
+  std::string l1 = fmt("t = %.2f s", s.time) + fmt("    travel = %.3f", s.travel) + "    contact: " +
+                   toy::contactName(s.contact) + "    take-offs: " + std::to_string(s.takeoffs);
+  std::string l2 = (s.hasPiston ? fmt("piston force / W = %.3f", s.muApplied) + fmt("    running μ_D = %.4f", s.muRunning)
+                                : fmt("F / W = %.3f", s.muApplied)) +
+                   fmt("    expected μ_S = %.4f", s.muStaticExpected) + fmt("    μ_D = %.4f", s.muDynamicExpected);
+  f.text({rect.x + fs, rect.y + 1.6f * fs}, "Bumpy slider (paper §III E 3, Fig. 12)    " + l1, 1.1f * fs, kInk, 0, 1);
+  f.text({rect.x + fs, rect.y + 3.1f * fs}, l2, 1.1f * fs, kGrey, 0, 1);
+}
+#endif
+
+// --- Whole frames ---
+
+Frame buildFrame(View view, const FrameData& d, const ViewDef& def, int width, int height) {
+  Frame f;
+  f.width = width;
+  f.height = height;
+  if (viewNeedsSnapshot(view) && view != View::Bands && !d.snapshot)
+    throw ViewError(std::string("the ") + viewName(view) + " view needs a snapshot (the run file has none)");
+  if (view == View::Bands && d.bands.empty())
+    throw ViewError("the bands view needs snapshots of a sheared run (the run file has none)");
+  if (view == View::Series && d.series.empty()) throw ViewError("the series view needs a time series (the run file has none)");
+  float fs = fontFor(height, 14);
+  Rect all{0, 0, float(width), float(height)};
+  Rect inset{0.01f * width, 0.01f * height, 0.98f * width, 0.98f * height};
+  switch (view) {
+    case View::Packing:
+      addPackingPanel(f, all, *d.snapshot, def, fs,
+                      strainCaption((std::string("Packing, coloured by ") + colorByName(def.colorBy)).c_str(), d.strain));
+      break;
+    case View::Forces:
+      addForcePanel(f, all, *d.snapshot, def, fs,
+                    strainCaption(("Force chains, f > " + fmt("%g", def.forceThreshold)).c_str(), d.strain));
+      break;
+    case View::Profile:
+      addProfilePanel(f, inset, d.snapshot->profile, fs);
+      break;
+    case View::Bands:
+      addBandsPanel(f, inset, d.bands, d.strainEnd, def, fs);
+      break;
+    case View::Series:
+      addSeriesPanel(f, inset, d.series, d.strainEnd, fs);
+      break;
+    case View::Slider:
+#ifdef BEADPACK_RENDER_HAVE_TOYMODEL
+      if (!d.slider) throw ViewError("the slider view draws the toy model (no slider frame given)");
+      addSliderPanel(f, all, *d.slider, fs);
+      break;
+#else
+      throw ViewError("the slider view needs the toy model library (not built)");
+#endif
+    case View::Dashboard: {
+      float sfs = fontFor(height, 10.5f);
+      float titleH = 2.4f * sfs;
+      f.fillRect({0, 0, float(width), titleH}, {0.93f, 0.94f, 0.96f, 1});
+      f.text({float(width) / 2, titleH / 2}, titleLine(d.info, d.strain), 1.35f * sfs, kInk, 0.5f, 0.5f);
+      float W = float(width), H = float(height) - titleH, y0 = titleH;
+      float topH = 0.54f * H, w3 = W / 3;
+      addPackingPanel(f, {0, y0, w3, topH}, *d.snapshot, def, sfs,
+                      std::string("Packing (") + colorByName(def.colorBy) + ")");
+      addForcePanel(f, {w3, y0, w3, topH}, *d.snapshot, def, sfs, "Force chains, f > " + fmt("%g", def.forceThreshold));
+      addProfilePanel(f, {2 * w3, y0, w3, topH}, d.snapshot->profile, sfs);
+      if (!d.bands.empty())
+        addBandsPanel(f, {0, y0 + topH, 0.55f * W, H - topH}, d.bands, d.strainEnd, def, sfs);
+      if (!d.series.empty())
+        addSeriesPanel(f, {0.55f * W, y0 + topH, 0.45f * W, H - topH}, d.series, d.strainEnd, sfs);
+      break;
+    }
+  }
+  return f;
+}
+
+}  // namespace bp::render

@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# beadpack render: PNG, frame folder and MP4 outputs; one-line exit-2 errors, no partial output.
+set -u
+bp="$1"; scratch="$2"; rm -rf "$scratch"; mkdir -p "$scratch"; cd "$scratch" || exit 1
+fail=0
+check_bad() {  # args...: must exit 2 with exactly one line on stderr
+  "$bp" "$@" >out 2>err; rc=$?
+  lines=$(wc -l <err)
+  if [ $rc -ne 2 ] || [ "$lines" -ne 1 ]; then
+    echo "FAIL: '$*' gave rc=$rc with $lines stderr lines:"; cat err; fail=1
+  fi
+}
+# A small sheared run with snapshots (and the packing it started from).
+"$bp" prepare --n 100 --kappa 1000 --max-steps 400000 -o pack.h5 >/dev/null 2>&1 || { echo "FAIL: prepare"; exit 1; }
+"$bp" shear pack.h5 --inertia 0.05 --strain 0.3 --snapshot-every-strain 0.05 -o run.h5 >/dev/null 2>&1 \
+  || { echo "FAIL: shear"; exit 1; }
+
+check_bad render run.h5 --view nope -o a.png
+check_bad render run.h5 --size 0x720 -o a.png
+check_bad render run.h5 --size 9000x100 -o a.png
+check_bad render run.h5 --size 1280 -o a.png
+check_bad render run.h5 --size 12x34x5 -o a.png
+check_bad render run.h5 --frames 99 -o a.png
+check_bad render run.h5 --frames 2:99 -o frames/
+check_bad render run.h5 --frames x:y -o frames/
+check_bad render run.h5 --frames all -o a.png
+check_bad render run.h5 -o no/such/folder/a.png
+check_bad render run.h5 -o a.gif
+check_bad render run.h5 --size 641x480 -o odd.mp4
+check_bad render missing.h5 -o a.png
+check_bad render run.h5 --view slider -o a.png
+ls a.png odd.mp4 frames >/dev/null 2>&1 && { echo "FAIL: partial output left behind"; fail=1; }
+ls ./*.tmp ./*.part.mp4 >/dev/null 2>&1 && { echo "FAIL: temporary files left behind"; fail=1; }
+
+# One frame, PNG: deterministic bytes.
+"$bp" render run.h5 --view dashboard --size 640x360 -o d1.png || { echo "FAIL: dashboard png"; fail=1; }
+"$bp" render run.h5 --view dashboard --size 640x360 -o d2.png || fail=1
+cmp -s d1.png d2.png || { echo "FAIL: same input gave different PNG bytes"; fail=1; }
+for v in packing forces profile bands series; do
+  "$bp" render run.h5 --view $v --size 320x240 -o $v.png || { echo "FAIL: view $v"; fail=1; }
+done
+"$bp" render pack.h5 --view series --size 320x240 -o series_pack.png || { echo "FAIL: series of a packing"; fail=1; }
+# Frame folder.
+"$bp" render run.h5 --view forces --size 160x120 --frames 0:6:2 -o frames/ || { echo "FAIL: frames dir"; fail=1; }
+[ "$(ls frames | wc -l)" -eq 3 ] || { echo "FAIL: expected 3 frames in frames/"; ls frames; fail=1; }
+# MP4 with the requested frame count and size.
+if command -v ffprobe >/dev/null; then
+  "$bp" render run.h5 --view packing --size 320x240 --frames all --orbit 5 -o m.mp4 || { echo "FAIL: mp4"; fail=1; }
+  n=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 m.mp4)
+  wh=$(ffprobe -v error -select_streams v:0 -show_entries stream=width,height -of csv=p=0 m.mp4)
+  snaps=$("$bp" info run.h5 | awk '/^ *snapshots/ {print $2 + 0; exit}')
+  [ "$n" = "$snaps" ] || { echo "FAIL: mp4 has $n frames, expected $snaps"; fail=1; }
+  [ "$wh" = "320,240" ] || { echo "FAIL: mp4 size $wh"; fail=1; }
+  # Without ffmpeg in PATH: a clear message and PNG frames instead.
+  PATH=/nonexistent "$(command -v "$bp" || echo "$bp")" render run.h5 --view profile --size 160x120 -o nf.mp4 2>err
+  grep -q "ffmpeg not found" err || { echo "FAIL: no ffmpeg message"; cat err; fail=1; }
+  [ -d nf_frames ] && [ "$(ls nf_frames | wc -l)" -eq "$snaps" ] || { echo "FAIL: PNG fallback frames"; fail=1; }
+fi
+[ $fail -eq 0 ] && echo "render CLI: all checks passed"
+exit $fail

@@ -1,0 +1,188 @@
+// The GL renderer on OSMesa: small golden frames (tolerance), identical input ⇒ identical PNG
+// bytes, and a short MP4 with the requested frame count and size (ffprobe).
+//
+// Goldens live in tests/golden/*.png. Regenerate after an intended change of the drawing with
+//   BEADPACK_UPDATE_GOLDEN=1 ./tests/test_render_gl
+// (then look at the PNGs before committing them).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "beadpack/render/image_io.h"
+#include "beadpack/render/movie.h"
+#include "beadpack/render/offscreen.h"
+#include "beadpack/render/views.h"
+#include "beadpack/scene.h"
+
+using bp::Configuration, bp::ContactLaw, bp::MaterialDef, bp::Rng, bp::Sample, bp::Snapshot, bp::fccLattice;
+using namespace bp::render;
+namespace fs = std::filesystem;
+
+namespace {
+OffscreenRenderer& renderer() {
+  static OffscreenRenderer r;
+  return r;
+}
+
+Snapshot smallSnapshot() {
+  Configuration conf = fccLattice(3, 0.99);
+  Rng rng(11);
+  Snapshot s;
+  s.cell = conf.cell;
+  s.cell.offset = 0.8;
+  s.cell.offsetRate = 0.01 * s.cell.L[1];
+  s.strain = 0.4;
+  for (auto p : conf.positions) {
+    for (int a = 0; a < 3; ++a) p[a] += 0.01 * (rng.uniform() - 0.5);
+    s.cell.wrap(p);
+    s.positions.push_back(p);
+    s.velocities.push_back({0.01 * (p[1] - s.cell.L[1] / 2) + 0.002 * (rng.uniform() - 0.5), 0, 0});
+  }
+  return s;
+}
+
+struct Fixture {
+  SnapshotView sv;
+  std::vector<Sample> series;
+  std::vector<BandColumn> bands;
+  FrameData data;
+  Fixture() {
+    MaterialDef m;
+    sv = analyseSnapshot(smallSnapshot(), ContactLaw(m), 8);
+    for (int k = 0; k < 12; ++k) {
+      Sample s;
+      s.strain = 0.05 * k;
+      s.mu = 0.2 + 0.01 * (k % 3);
+      s.phi = 0.62 + 0.001 * k;
+      s.z = 5.6 - 0.02 * k;
+      series.push_back(s);
+      BandColumn c;
+      c.strain = s.strain;
+      for (int j = 0; j < 8; ++j) c.localRate.push_back(j == (k / 3) % 8 ? 3.0 : 0.6);  // a moving band
+      bands.push_back(c);
+    }
+    data.info = {uint32_t(sv.snapshot.positions.size()), 0.01, 8400, 0.98, "D"};
+    data.snapshot = &sv;
+    data.series = series;
+    data.bands = bands;
+    data.strain = 0.4;
+  }
+};
+
+void checkGolden(const std::string& name, const Image& img) {
+  std::string path = std::string(BEADPACK_SOURCE_DIR) + "/tests/golden/" + name;
+  const char* update = std::getenv("BEADPACK_UPDATE_GOLDEN");
+  if (update && std::string(update) == "1") {
+    writePng(path, img);
+    return;
+  }
+  ASSERT_TRUE(fs::exists(path)) << path << " missing: run with BEADPACK_UPDATE_GOLDEN=1 to create it";
+  Image golden = readPng(path);
+  ImageDiff d = compareImages(img, golden, 24);
+  EXPECT_TRUE(d.sameSize) << name;
+  // Tolerance for other llvmpipe versions: a few pixels may differ at edges.
+  EXPECT_LT(d.fractionOver, 0.01) << name << ": max channel difference " << d.maxDiff;
+  if (d.fractionOver >= 0.01) writePng(std::string(BEADPACK_BINARY_DIR) + "/tests/" + name + ".actual.png", img);
+}
+}  // namespace
+
+TEST(RenderGl, GoldenPacking) {
+  Fixture fx;
+  ViewDef def;
+  checkGolden("packing_small.png", renderer().render(buildFrame(View::Packing, fx.data, def, 320, 200)));
+}
+
+TEST(RenderGl, GoldenForces) {
+  Fixture fx;
+  ViewDef def;
+  def.forceThreshold = 0.8;
+  checkGolden("forces_small.png", renderer().render(buildFrame(View::Forces, fx.data, def, 320, 200)));
+}
+
+TEST(RenderGl, GoldenBands) {
+  Fixture fx;
+  ViewDef def;
+  checkGolden("bands_small.png", renderer().render(buildFrame(View::Bands, fx.data, def, 320, 200)));
+}
+
+TEST(RenderGl, IdenticalInputGivesIdenticalPngBytes) {
+  Fixture fx;
+  ViewDef def;
+  Frame f = buildFrame(View::Dashboard, fx.data, def, 640, 360);
+  auto a = encodePng(renderer().render(f));
+  auto b = encodePng(renderer().render(f));
+  EXPECT_EQ(a, b);
+  // A frame of another size in between must not change the result.
+  renderer().render(buildFrame(View::Profile, fx.data, def, 200, 150));
+  auto c = encodePng(renderer().render(buildFrame(View::Dashboard, fx.data, def, 640, 360)));
+  EXPECT_EQ(a, c);
+}
+
+TEST(RenderGl, RendersTheFrameSize) {
+  Fixture fx;
+  ViewDef def;
+  Image img = renderer().render(buildFrame(View::Series, fx.data, def, 333, 211));
+  EXPECT_EQ(img.width, 333);
+  EXPECT_EQ(img.height, 211);
+  EXPECT_EQ(img.rgb.size(), size_t(333 * 211 * 3));
+}
+
+TEST(RenderGl, ShortMovieHasRequestedFramesAndSize) {
+  if (!ffmpegAvailable()) GTEST_SKIP() << "ffmpeg not installed";
+  Fixture fx;
+  ViewDef def;
+  std::string dir = std::string(BEADPACK_BINARY_DIR) + "/tests";
+  fs::create_directories(dir);
+  std::string path = dir + "/render_test_movie.mp4";
+  fs::remove(path);
+  {
+    MovieWriter mw(path, 160, 120);
+    for (int k = 0; k < 7; ++k) {
+      def.orbit = 10.0f * float(k);
+      mw.add(renderer().render(buildFrame(View::Packing, fx.data, def, 160, 120)));
+    }
+    EXPECT_FALSE(fs::exists(path));  // only published on finish
+    mw.finish();
+  }
+  ASSERT_TRUE(fs::exists(path));
+  std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                    "stream=nb_read_frames,width,height,pix_fmt,codec_name -of default=noprint_wrappers=1 '" + path + "'";
+  FILE* p = popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::string out;
+  char buf[256];
+  while (fgets(buf, sizeof buf, p)) out += buf;
+  pclose(p);
+  EXPECT_NE(out.find("nb_read_frames=7"), std::string::npos) << out;
+  EXPECT_NE(out.find("width=160"), std::string::npos) << out;
+  EXPECT_NE(out.find("height=120"), std::string::npos) << out;
+  EXPECT_NE(out.find("codec_name=h264"), std::string::npos) << out;
+  EXPECT_NE(out.find("pix_fmt=yuv420p"), std::string::npos) << out;
+  fs::remove(path);
+}
+
+TEST(RenderGl, AbortedOutputsLeaveNothing) {
+  std::string dir = std::string(BEADPACK_BINARY_DIR) + "/tests/render_abort_frames";
+  fs::remove_all(dir);
+  {
+    PngSequenceWriter w(dir);
+    Image img{32, 32, std::vector<uint8_t>(32 * 32 * 3, 128)};
+    w.add(img);
+    w.add(img);
+    EXPECT_TRUE(fs::exists(w.framePath(1)));
+  }  // destroyed without finish(): removed
+  EXPECT_FALSE(fs::exists(dir));
+  if (ffmpegAvailable()) {
+    std::string path = std::string(BEADPACK_BINARY_DIR) + "/tests/render_abort.mp4";
+    {
+      MovieWriter mw(path, 32, 32);
+      mw.add(Image{32, 32, std::vector<uint8_t>(32 * 32 * 3, 50)});
+    }
+    EXPECT_FALSE(fs::exists(path));
+    EXPECT_FALSE(fs::exists(path + ".part.mp4"));
+  }
+  EXPECT_THROW(PngSequenceWriter("/nonexistent-folder-xyz/frames"), OutputError);
+}
