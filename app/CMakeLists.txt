@@ -2,17 +2,20 @@
 # Needs the engine, io and toymodel layers; the render layer is optional (no OSMesa:
 # the CLI is built without `render`/`demo`).
 find_package(nlohmann_json REQUIRED)
+find_package(tomlplusplus REQUIRED)
 file(GLOB BEADPACK_CMD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-set(BEADPACK_RENDER_COMMANDS cmd_render.cpp cmd_demo.cpp)
+list(APPEND BEADPACK_CMD_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/live_render.cpp)
+set(BEADPACK_RENDER_COMMANDS cmd_render.cpp cmd_demo.cpp live_render.cpp)
 if(NOT TARGET beadpack_render)
   foreach(f ${BEADPACK_RENDER_COMMANDS})
     list(REMOVE_ITEM BEADPACK_CMD_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${f})
   endforeach()
 endif()
-add_executable(beadpack main.cpp cli.cpp run_common.cpp ${BEADPACK_CMD_SOURCES})
+add_executable(beadpack main.cpp cli.cpp run_common.cpp presets.cpp ${BEADPACK_CMD_SOURCES})
 target_include_directories(beadpack PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(beadpack PRIVATE beadpack_engine beadpack_io beadpack_toymodel
-                      nlohmann_json::nlohmann_json beadpack_warnings)
+                      nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus beadpack_warnings)
+target_compile_definitions(beadpack PRIVATE BEADPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(TARGET beadpack_render)
   target_link_libraries(beadpack PRIVATE beadpack_render)
   target_compile_definitions(beadpack PRIVATE BEADPACK_WITH_RENDER=1)

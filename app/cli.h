@@ -61,6 +61,8 @@ using CommandBody = std::function<int()>;
 // Each subcommand adds itself to the app; the body is stored and run by main().
 namespace bp::app {
 void addCollide(CLI::App& app, bp::cli::CommandBody& body);
+void addExportLammps(CLI::App& app, bp::cli::CommandBody& body);
+void addImportLammps(CLI::App& app, bp::cli::CommandBody& body);
 void addInfo(CLI::App& app, bp::cli::CommandBody& body);
 void addPrepare(CLI::App& app, bp::cli::CommandBody& body);
 void addShear(CLI::App& app, bp::cli::CommandBody& body);
@@ -70,4 +72,5 @@ void addCompare(CLI::App& app, bp::cli::CommandBody& body);
 void addBench(CLI::App& app, bp::cli::CommandBody& body);
 void addSlider(CLI::App& app, bp::cli::CommandBody& body);
 void addRender(CLI::App& app, bp::cli::CommandBody& body);
+void addDemo(CLI::App& app, bp::cli::CommandBody& body);
 }  // namespace bp::app

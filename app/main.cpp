@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "beadpack 0.1.0");
   bp::cli::CommandBody body;
   bp::app::addCollide(app, body);
+  bp::app::addExportLammps(app, body);
+  bp::app::addImportLammps(app, body);
   bp::app::addInfo(app, body);
   bp::app::addPrepare(app, body);
   bp::app::addShear(app, body);
@@ -25,6 +27,7 @@ int main(int argc, char** argv) {
   bp::app::addSlider(app, body);
 #ifdef BEADPACK_WITH_RENDER
   bp::app::addRender(app, body);
+  bp::app::addDemo(app, body);
 #endif
 
   std::string cmd = "beadpack";

@@ -4,6 +4,7 @@ find_package(nlohmann_json REQUIRED)
 add_library(beadpack_io STATIC
   src/hdf5_util.cpp
   src/run_file.cpp
+  src/lammps.cpp
 )
 target_include_directories(beadpack_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -30,3 +30,21 @@ foreach(script ${BEADPACK_CLI_TESTS})
   set_tests_properties(cli.${name} PROPERTIES TIMEOUT 300)
 endforeach()
 
+# ---- LAMMPS cross-check (issue 8) -------------------------------------------------------
+# tests/lammps_crosscheck.cpp compares beadpack's forces and stress with LAMMPS's on exported
+# configurations. It is built and registered only when `lmp` is installed (tools/install-deps
+# --dev installs the Debian package lammps): without lmp there is no such test, never a
+# skipping one.
+find_program(BEADPACK_LMP lmp)
+if(BEADPACK_LMP AND TARGET beadpack_io AND TARGET beadpack)
+  add_executable(lammps_crosscheck ${CMAKE_CURRENT_SOURCE_DIR}/lammps_crosscheck.cpp)
+  target_link_libraries(lammps_crosscheck PRIVATE beadpack_engine beadpack_io GTest::gtest GTest::gtest_main
+                        beadpack_warnings)
+  target_compile_definitions(lammps_crosscheck PRIVATE BEADPACK_BINARY_DIR="${PROJECT_BINARY_DIR}"
+                             BEADPACK_EXE="$<TARGET_FILE:beadpack>" LMP_EXE="${BEADPACK_LMP}")
+  set_target_properties(lammps_crosscheck PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  add_dependencies(lammps_crosscheck beadpack)
+  add_test(NAME lammps.crosscheck COMMAND lammps_crosscheck)
+  set_tests_properties(lammps.crosscheck PROPERTIES TIMEOUT 300)
+endif()
+# ---- end of LAMMPS cross-check ----------------------------------------------------------

@@ -1,0 +1,62 @@
+#include "live_render.h"
+
+#include <cstdio>
+
+#include "beadpack/measure.h"
+
+namespace bp::app {
+
+using render::Frame;
+using render::FrameData;
+using render::View;
+using render::ViewDef;
+using render::RunInfo;
+using render::OffscreenRenderer;
+using render::MovieWriter;
+using render::MovieDef;
+using render::PngSequenceWriter;
+using render::ffmpegAvailable;
+using render::SnapshotView;
+using render::analyseSnapshot;
+using render::bandColumn;
+using render::buildFrame;
+
+LiveRecorder::LiveRecorder(View view, const ViewDef& def, int width, int height, const std::string& output,
+                           const RunInfo& info, double strainEnd, int fps)
+    : view_(view), def_(def), width_(width), height_(height), info_(info), strainEnd_(strainEnd) {
+  renderer_ = std::make_unique<OffscreenRenderer>();
+  const bool mp4 = output.size() > 4 && output.compare(output.size() - 4, 4, ".mp4") == 0;
+  if (mp4 && ffmpegAvailable()) {
+    MovieDef md;
+    md.fps = fps;
+    sink_ = std::make_unique<MovieWriter>(output, width, height, md);
+  } else {
+    std::string dir = mp4 ? output.substr(0, output.size() - 4) + "_frames" : output;
+    if (mp4) std::fprintf(stderr, "beadpack: ffmpeg not found in PATH; writing PNG frames to %s/ instead\n", dir.c_str());
+    sink_ = std::make_unique<PngSequenceWriter>(dir);
+  }
+}
+
+Frame LiveRecorder::frameOf(const System& sys, View view, int width, int height) {
+  SnapshotView sv = analyseSnapshot(takeSnapshot(sys), sys.contactLaw(), def_.slices, true);
+  if (bands_.empty() || bands_.back().strain != sv.snapshot.strain) bands_.push_back(bandColumn(sv));
+  FrameData data;
+  data.info = info_;
+  data.snapshot = &sv;
+  data.series = series_;
+  data.bands = bands_;
+  data.strain = sys.shearStrain();
+  data.strainEnd = strainEnd_;
+  return buildFrame(view, data, def_, width, height);
+}
+
+void LiveRecorder::addFrame(const System& sys) {
+  last_ = renderer_->render(frameOf(sys, view_, width_, height_));
+  sink_->add(last_);
+}
+
+render::Image LiveRecorder::still(const System& sys, View view, int width, int height) {
+  return renderer_->render(frameOf(sys, view, width, height));
+}
+
+}  // namespace bp::app

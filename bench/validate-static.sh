@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Validation of procedure S and the microstructure (issue 4; results → docs/validation.md).
+#   bench/validate-static.sh BEADPACK OUTDIR [threads]
+# S: N = 500, kappa = 8400, zeta = 0.98, seeds 1-4 (paper Table VII: mu_stat = 0.210 ± 0.007);
+#    p1 = p2 = p3 = 0 at every equilibrated tau; Phi(tau) flat (Fig. 11).
+# Force distribution of the S states vs a D run at I = 0.0032 (KS test, §IV B).
+# Bond order of the isotropic packings (Appendix C: ~12 % hcp-like, no fcc-like).
+set -euo pipefail
+bp="$1"; out="$2"; threads="${3:-1}"
+mkdir -p "$out"
+run() {  # name, command...
+  local name="$1"; shift
+  if [ -s "$out/$name.json" ]; then echo "skip $name (done)"; return; fi
+  echo "run  $name: $*"
+  local t0=$(date +%s.%N)
+  "$@" --json > "$out/$name.tmp" || { rc=$?; [ $rc -eq 3 ] || { echo "FAILED rc=$rc: $name"; return $rc; }; }
+  local t1=$(date +%s.%N)
+  python3 - "$out/$name.tmp" "$out/$name.json" "$t0" "$t1" "$*" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+d["_command"] = sys.argv[5].replace(sys.argv[5].split()[0], "beadpack", 1)
+d["_wall_seconds"] = float(sys.argv[4]) - float(sys.argv[3])
+json.dump(d, open(sys.argv[2], "w"), indent=1)
+PY
+  rm -f "$out/$name.tmp"
+}
+for seed in 1 2 3 4; do
+  run "O500-seed$seed" "$bp" prepare --n 500 --kappa 8400 --zeta 0.98 --seed "$seed" --threads "$threads" -o "$out/pack500-$seed.h5"
+  run "O500-seed$seed-analysis" "$bp" analyze "$out/pack500-$seed.h5"
+done
+run "D500-I0.0032" "$bp" shear "$out/pack500-1.h5" --inertia 0.0032 --strain 2 --snapshot-every-strain 0.1 --threads "$threads" -o "$out/D500-I0.0032.h5"
+run "D500-I0.0032-analysis" "$bp" analyze "$out/D500-I0.0032.h5" --from-strain 0.5
+for seed in 1 2 3 4; do
+  run "S500-seed$seed" "$bp" static "$out/pack500-$seed.h5" --threads "$threads" -o "$out/S500-$seed.h5"
+  run "KS-S500-seed$seed-vs-D" "$bp" compare "$out/S500-$seed.h5" "$out/D500-I0.0032.h5" --from-strain 0.5
+done
+echo "all done"

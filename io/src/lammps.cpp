@@ -1,0 +1,528 @@
+// LAMMPS data files and custom dumps (see beadpack/io/lammps.h for the mapping).
+#include "beadpack/io/lammps.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace bp::io {
+
+namespace {
+
+std::string fmt17(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+// Reads a whole file; LammpsError if it cannot be opened.
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw LammpsError("cannot open '" + path + "': " + std::strerror(errno));
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// A cursor over the lines of a text buffer (no copies of the buffer).
+struct Lines {
+  const std::string& text;
+  size_t pos = 0;
+  size_t lineNo = 0;
+  explicit Lines(const std::string& t) : text(t) {}
+  bool next(std::string_view& line) {
+    if (pos >= text.size()) return false;
+    size_t e = text.find('\n', pos);
+    if (e == std::string::npos) e = text.size();
+    line = std::string_view(text).substr(pos, e - pos);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    pos = e + 1;
+    ++lineNo;
+    return true;
+  }
+};
+
+std::vector<std::string_view> fields(std::string_view s) {
+  std::vector<std::string_view> out;
+  size_t i = 0;
+  while (i < s.size()) {
+    while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
+    size_t b = i;
+    while (i < s.size() && s[i] != ' ' && s[i] != '\t') ++i;
+    if (i > b) out.push_back(s.substr(b, i - b));
+  }
+  return out;
+}
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+  return s;
+}
+
+bool toDouble(std::string_view f, double& out) {
+  char buf[64];
+  if (f.empty() || f.size() >= sizeof buf) return false;
+  std::memcpy(buf, f.data(), f.size());
+  buf[f.size()] = '\0';
+  char* end = nullptr;
+  errno = 0;
+  out = std::strtod(buf, &end);
+  return end == buf + f.size() && std::isfinite(out);
+}
+
+bool toUint(std::string_view f, uint64_t& out) {
+  if (f.empty() || f.size() > 19) return false;
+  out = 0;
+  for (char c : f) {
+    if (c < '0' || c > '9') return false;
+    out = out * 10 + uint64_t(c - '0');
+  }
+  return true;
+}
+
+[[noreturn]] void fail(const std::string& path, size_t line, const std::string& what) {
+  throw LammpsError("'" + path + "' line " + std::to_string(line) + ": " + what);
+}
+
+}  // namespace
+
+double tsujiAlpha(double e) {
+  return 1.2728 - 4.2783 * e + 11.087 * e * e - 22.348 * e * e * e + 27.467 * std::pow(e, 4) -
+         18.022 * std::pow(e, 5) + 4.8218 * std::pow(e, 6);
+}
+
+double tsujiCoefficient(double alpha) {
+  // α(e) decreases monotonically on [−2, 1] (from ≈ 1558 to ≈ 0): bisect there, then polish
+  // with Newton steps.
+  auto d = [](double e) {
+    return -4.2783 + 2 * 11.087 * e - 3 * 22.348 * e * e + 4 * 27.467 * e * e * e -
+           5 * 18.022 * std::pow(e, 4) + 6 * 4.8218 * std::pow(e, 5);
+  };
+  // Bisection bracket on the monotone branch, then Newton polish.
+  double lo = -2.0, hi = 1.0;
+  for (int k = 0; k < 200; ++k) {
+    double mid = 0.5 * (lo + hi);
+    if (tsujiAlpha(mid) > alpha) lo = mid; else hi = mid;
+  }
+  double e = 0.5 * (lo + hi);
+  for (int k = 0; k < 5; ++k) {
+    double de = (tsujiAlpha(e) - alpha) / d(e);
+    e -= de;
+  }
+  return e;
+}
+
+GranularCoefficients granularCoefficients(const MaterialDef& material) {
+  GranularCoefficients g;
+  const double E = std::pow(material.stiffnessNumber, 1.5);
+  g.kn = 2.0 * E / 3.0;
+  const double c = material.dampingForm == DampingForm::Secant ? 1.0 / 3.0 : 0.5;
+  g.alpha = material.viscousDamping * std::sqrt(12.0 * c);
+  g.e = tsujiCoefficient(g.alpha);
+  return g;
+}
+
+// ---------------------------------------------------------------- data files
+
+std::string lammpsDataText(const Snapshot& snap, const std::string& title) {
+  const PeriodicCell c = snap.cell.withCanonicalOffset();
+  const size_t n = snap.positions.size();
+  std::string s;
+  s.reserve(n * 120 + 512);
+  s += "LAMMPS data file: " + title + " (beadpack; a = m = P = 1, atom_style sphere)\n\n";
+  s += std::to_string(n) + " atoms\n1 atom types\n\n";
+  s += "0 " + fmt17(c.L[0]) + " xlo xhi\n";
+  s += "0 " + fmt17(c.L[1]) + " ylo yhi\n";
+  s += "0 " + fmt17(c.L[2]) + " zlo zhi\n";
+  s += fmt17(c.offset) + " 0 0 xy xz yz\n\n";
+  s += "Atoms # sphere\n\n";
+  const std::string dens = fmt17(6.0 / M_PI);
+  for (size_t i = 0; i < n; ++i) {
+    const Vec3& r = snap.positions[i];
+    s += std::to_string(i + 1) + " 1 1 " + dens + " " + fmt17(r[0]) + " " + fmt17(r[1]) + " " + fmt17(r[2]) + "\n";
+  }
+  if (snap.velocities.size() == n) {
+    s += "\nVelocities\n\n";
+    for (size_t i = 0; i < n; ++i) {
+      const Vec3& v = snap.velocities[i];
+      s += std::to_string(i + 1) + " " + fmt17(v[0]) + " " + fmt17(v[1]) + " " + fmt17(v[2]) + " 0 0 0\n";
+    }
+  }
+  return s;
+}
+
+void writeLammpsData(const std::string& path, const Snapshot& snap, const std::string& title) {
+  const std::string text = lammpsDataText(snap, title);
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw LammpsError("cannot write '" + path + "': " + std::strerror(errno));
+    out << text;
+    out.flush();
+    if (!out) {
+      std::remove(tmp.c_str());
+      throw LammpsError("cannot write '" + path + "'");
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw LammpsError("cannot write '" + path + "': " + std::strerror(errno));
+  }
+}
+
+LammpsData readLammpsData(const std::string& path) {
+  const std::string text = slurp(path);
+  Lines L(text);
+  std::string_view line;
+  if (!L.next(line)) throw LammpsError("'" + path + "' is empty, not a LAMMPS data file");
+  LammpsData d;
+  uint64_t natoms = 0;
+  bool haveAtoms = false;
+  double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+  bool haveBox[3] = {false, false, false};
+  std::string section;
+  std::vector<bool> seenPos, seenVel;
+  while (L.next(line)) {
+    std::string_view t = line;
+    size_t hash = t.find('#');
+    std::string_view body = trim(hash == std::string_view::npos ? t : t.substr(0, hash));
+    if (body.empty()) continue;
+    auto f = fields(body);
+    // Section headers.
+    if (f.size() == 1 && (f[0] == "Atoms" || f[0] == "Velocities" || f[0] == "Masses")) {
+      section = std::string(f[0]);
+      if (!haveAtoms || !haveBox[0] || !haveBox[1] || !haveBox[2])
+        fail(path, L.lineNo, "section before the header (atoms, box) is complete");
+      if (section == "Atoms") {
+        d.positions.assign(natoms, Vec3{0, 0, 0});
+        d.diameters.assign(natoms, 0);
+        d.densities.assign(natoms, 0);
+        seenPos.assign(natoms, false);
+      } else if (section == "Velocities") {
+        d.velocities.assign(natoms, Vec3{0, 0, 0});
+        seenVel.assign(natoms, false);
+      }
+      continue;
+    }
+    if (section.empty()) {
+      double a, b, c;
+      if (f.size() == 2 && f[1] == "atoms") {
+        if (!toUint(f[0], natoms) || natoms == 0 || natoms > 0xffffffffull)
+          fail(path, L.lineNo, "bad atom count");
+        haveAtoms = true;
+      } else if (f.size() == 3 && f[1] == "atom" && f[2] == "types") {
+        // one type expected; nothing to store
+      } else if (f.size() == 4 && (f[2] == "xlo" || f[2] == "ylo" || f[2] == "zlo")) {
+        int ax = f[2] == "xlo" ? 0 : (f[2] == "ylo" ? 1 : 2);
+        if (!toDouble(f[0], a) || !toDouble(f[1], b) || !(b > a)) fail(path, L.lineNo, "bad box bounds");
+        lo[ax] = a; hi[ax] = b; haveBox[ax] = true;
+      } else if (f.size() == 6 && f[3] == "xy") {
+        if (!toDouble(f[0], a) || !toDouble(f[1], b) || !toDouble(f[2], c)) fail(path, L.lineNo, "bad tilt factors");
+        if (b != 0 || c != 0) fail(path, L.lineNo, "xz or yz tilt: not a Lees-Edwards cell");
+        d.cell.offset = a;
+      } else {
+        fail(path, L.lineNo, "unrecognised header line '" + std::string(body) + "'");
+      }
+      continue;
+    }
+    if (section == "Masses") continue;
+    uint64_t id;
+    if (f.empty() || !toUint(f[0], id) || id < 1 || id > natoms) fail(path, L.lineNo, "bad atom id");
+    const size_t i = size_t(id - 1);
+    if (section == "Atoms") {
+      if (f.size() < 7) fail(path, L.lineNo, "Atoms line needs id type diameter density x y z");
+      double v[5];
+      for (int k = 0; k < 5; ++k)
+        if (!toDouble(f[2 + k], v[k])) fail(path, L.lineNo, "non-numeric field '" + std::string(f[2 + k]) + "'");
+      if (seenPos[i]) fail(path, L.lineNo, "duplicate atom id " + std::to_string(id));
+      seenPos[i] = true;
+      d.diameters[i] = v[0];
+      d.densities[i] = v[1];
+      d.positions[i] = {v[2], v[3], v[4]};
+    } else {
+      if (f.size() < 4) fail(path, L.lineNo, "Velocities line needs id vx vy vz");
+      double v[3];
+      for (int k = 0; k < 3; ++k)
+        if (!toDouble(f[1 + k], v[k])) fail(path, L.lineNo, "non-numeric field '" + std::string(f[1 + k]) + "'");
+      if (seenVel[i]) fail(path, L.lineNo, "duplicate velocity id " + std::to_string(id));
+      seenVel[i] = true;
+      d.velocities[i] = {v[0], v[1], v[2]};
+    }
+  }
+  if (d.positions.size() != natoms || std::count(seenPos.begin(), seenPos.end(), true) != std::ptrdiff_t(natoms))
+    throw LammpsError("'" + path + "' is truncated: fewer Atoms lines than " + std::to_string(natoms));
+  if (!d.velocities.empty() && std::count(seenVel.begin(), seenVel.end(), true) != std::ptrdiff_t(natoms))
+    throw LammpsError("'" + path + "' is truncated: fewer Velocities lines than " + std::to_string(natoms));
+  for (int a = 0; a < 3; ++a) {
+    d.origin[a] = lo[a];
+    d.cell.L[a] = hi[a] - lo[a];
+  }
+  return d;
+}
+
+// ---------------------------------------------------------------- dumps
+
+std::vector<DumpFrame> readLammpsDump(const std::string& path, uint32_t expectN) {
+  const std::string text = slurp(path);
+  if (text.empty()) throw LammpsError("'" + path + "' is empty, not a LAMMPS dump");
+  Lines L(text);
+  std::string_view line;
+  std::vector<DumpFrame> frames;
+  auto need = [&](const char* what) {
+    if (!L.next(line)) throw LammpsError("'" + path + "' is truncated (expected " + what + ")");
+  };
+  auto item = [&](std::string_view expect) {
+    return line.rfind("ITEM: ", 0) == 0 && line.substr(6, expect.size()) == expect;
+  };
+  while (L.next(line)) {
+    if (trim(line).empty()) continue;
+    // A frame's header: TIMESTEP, and optionally TIME and UNITS (LAMMPS writes them before
+    // TIMESTEP with dump_modify time/units yes), in any order, then NUMBER OF ATOMS.
+    DumpFrame fr;
+    bool haveStep = false;
+    for (;;) {
+      if (item("TIMESTEP")) {
+        need("a timestep");
+        auto f = fields(line);
+        if (f.size() != 1 || !toUint(f[0], fr.step)) fail(path, L.lineNo, "bad timestep");
+        haveStep = true;
+      } else if (item("TIME")) {
+        need("a time");
+        auto f = fields(line);
+        if (f.size() != 1 || !toDouble(f[0], fr.time)) fail(path, L.lineNo, "bad time");
+      } else if (item("UNITS")) {
+        need("a unit style");
+      } else if (item("NUMBER OF ATOMS") && haveStep) {
+        break;
+      } else if (frames.empty() && !haveStep && fr.time < 0) {
+        throw LammpsError("'" + path + "' is not a LAMMPS dump (no 'ITEM: TIMESTEP' at line " +
+                          std::to_string(L.lineNo) + ")");
+      } else {
+        fail(path, L.lineNo, haveStep ? "expected 'ITEM: NUMBER OF ATOMS'" : "expected 'ITEM: TIMESTEP'");
+      }
+      need("ITEM: NUMBER OF ATOMS");
+    }
+    if (!item("NUMBER OF ATOMS")) fail(path, L.lineNo, "expected 'ITEM: NUMBER OF ATOMS'");
+    need("an atom count");
+    uint64_t n = 0;
+    {
+      auto f = fields(line);
+      if (f.size() != 1 || !toUint(f[0], n) || n == 0 || n > 0xffffffffull) fail(path, L.lineNo, "bad atom count");
+    }
+    if (expectN > 0 && n != expectN)
+      fail(path, L.lineNo, "dump has " + std::to_string(n) + " atoms, expected " + std::to_string(expectN));
+    if (!frames.empty() && n != frames.front().positions.size())
+      fail(path, L.lineNo, "atom count changes between frames (" + std::to_string(frames.front().positions.size()) +
+                               " then " + std::to_string(n) + ")");
+    need("ITEM: BOX BOUNDS");
+    if (!item("BOX BOUNDS")) fail(path, L.lineNo, "expected 'ITEM: BOX BOUNDS'");
+    const bool tri = line.find("xy") != std::string_view::npos;
+    double bound[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+    for (int a = 0; a < 3; ++a) {
+      need("box bounds");
+      auto f = fields(line);
+      if (f.size() != size_t(tri ? 3 : 2)) fail(path, L.lineNo, "bad box bounds line");
+      for (size_t k = 0; k < f.size(); ++k)
+        if (!toDouble(f[k], bound[a][k])) fail(path, L.lineNo, "non-numeric box bound '" + std::string(f[k]) + "'");
+    }
+    if (tri) {
+      fr.xy = bound[0][2]; fr.xz = bound[1][2]; fr.yz = bound[2][2];
+      if (fr.xz != 0 || fr.yz != 0) fail(path, L.lineNo, "xz or yz tilt: not a Lees-Edwards cell");
+      fr.lo[0] = bound[0][0] - std::min({0.0, fr.xy, fr.xz, fr.xy + fr.xz});
+      fr.hi[0] = bound[0][1] - std::max({0.0, fr.xy, fr.xz, fr.xy + fr.xz});
+      fr.lo[1] = bound[1][0] - std::min(0.0, fr.yz);
+      fr.hi[1] = bound[1][1] - std::max(0.0, fr.yz);
+      fr.lo[2] = bound[2][0];
+      fr.hi[2] = bound[2][1];
+    } else {
+      for (int a = 0; a < 3; ++a) { fr.lo[a] = bound[a][0]; fr.hi[a] = bound[a][1]; }
+    }
+    for (int a = 0; a < 3; ++a)
+      if (!(fr.hi[a] > fr.lo[a])) fail(path, L.lineNo, "empty box");
+    need("ITEM: ATOMS");
+    if (!item("ATOMS")) fail(path, L.lineNo, "expected 'ITEM: ATOMS'");
+    auto cols = fields(line.substr(12));
+    int ci = -1, cx[3] = {-1, -1, -1}, cv[3] = {-1, -1, -1}, cf[3] = {-1, -1, -1};
+    int rankx[3] = {9, 9, 9};
+    for (size_t k = 0; k < cols.size(); ++k) {
+      const std::string_view c = cols[k];
+      const int kk = int(k);
+      if (c == "id") ci = kk;
+      for (int a = 0; a < 3; ++a) {
+        const char ax = "xyz"[a];
+        if (c.size() >= 1 && c[0] == ax) {
+          std::string_view rest = c.substr(1);
+          // Preference: x over xu over xs over xsu.
+          const int rank = rest.empty() ? 0 : rest == "u" ? 1 : rest == "s" ? 2 : rest == "su" ? 3 : -1;
+          if (rank >= 0 && (cx[a] < 0 || rank < rankx[a])) { cx[a] = kk; rankx[a] = rank; }
+        }
+        if (c.size() == 2 && c[0] == 'v' && c[1] == ax) cv[a] = kk;
+        if (c.size() == 2 && c[0] == 'f' && c[1] == ax) cf[a] = kk;
+      }
+    }
+    if (ci < 0 || cx[0] < 0 || cx[1] < 0 || cx[2] < 0)
+      fail(path, L.lineNo, "dump lacks the columns id x y z (has: " + std::string(trim(line.substr(12))) + ")");
+    // Mixed scaled / unscaled coordinates are not supported.
+    const bool scaled = rankx[0] >= 2;
+    if ((rankx[1] >= 2) != scaled || (rankx[2] >= 2) != scaled)
+      fail(path, L.lineNo, "mixed scaled and unscaled coordinate columns");
+    const bool haveV = cv[0] >= 0 && cv[1] >= 0 && cv[2] >= 0;
+    const bool haveF = cf[0] >= 0 && cf[1] >= 0 && cf[2] >= 0;
+    fr.positions.assign(n, Vec3{0, 0, 0});
+    if (haveV) fr.velocities.assign(n, Vec3{0, 0, 0});
+    if (haveF) fr.forces.assign(n, Vec3{0, 0, 0});
+    std::vector<bool> seen(n, false);
+    const Vec3 len = fr.length();
+    for (uint64_t a = 0; a < n; ++a) {
+      if (!L.next(line))
+        throw LammpsError("'" + path + "' is truncated: frame at step " + std::to_string(fr.step) + " has " +
+                          std::to_string(a) + " of " + std::to_string(n) + " atoms");
+      auto f = fields(line);
+      if (f.size() != cols.size() && L.pos >= text.size() && text.back() != '\n')
+        throw LammpsError("'" + path + "' is truncated: frame at step " + std::to_string(fr.step) +
+                          " ends in the middle of an atom line");
+      if (f.size() != cols.size())
+        fail(path, L.lineNo, "expected " + std::to_string(cols.size()) + " fields, found " + std::to_string(f.size()));
+      uint64_t id;
+      if (!toUint(f[size_t(ci)], id)) fail(path, L.lineNo, "bad atom id '" + std::string(f[size_t(ci)]) + "'");
+      if (id < 1 || id > n) fail(path, L.lineNo, "atom id " + std::to_string(id) + " outside 1.." + std::to_string(n));
+      const size_t i = size_t(id - 1);
+      if (seen[i]) fail(path, L.lineNo, "duplicate atom id " + std::to_string(id));
+      seen[i] = true;
+      double x[3];
+      for (int k = 0; k < 3; ++k)
+        if (!toDouble(f[size_t(cx[k])], x[k])) fail(path, L.lineNo, "non-numeric field '" + std::string(f[size_t(cx[k])]) + "'");
+      if (scaled)
+        fr.positions[i] = {fr.lo[0] + x[0] * len[0] + x[1] * fr.xy + x[2] * fr.xz,
+                           fr.lo[1] + x[1] * len[1] + x[2] * fr.yz, fr.lo[2] + x[2] * len[2]};
+      else
+        fr.positions[i] = {x[0], x[1], x[2]};
+      if (haveV) {
+        for (int k = 0; k < 3; ++k)
+          if (!toDouble(f[size_t(cv[k])], x[k])) fail(path, L.lineNo, "non-numeric field '" + std::string(f[size_t(cv[k])]) + "'");
+        fr.velocities[i] = {x[0], x[1], x[2]};
+      }
+      if (haveF) {
+        for (int k = 0; k < 3; ++k)
+          if (!toDouble(f[size_t(cf[k])], x[k])) fail(path, L.lineNo, "non-numeric field '" + std::string(f[size_t(cf[k])]) + "'");
+        fr.forces[i] = {x[0], x[1], x[2]};
+      }
+    }
+    frames.push_back(std::move(fr));
+  }
+  if (frames.empty()) throw LammpsError("'" + path + "' is not a LAMMPS dump (no frames)");
+  return frames;
+}
+
+std::vector<double> unwrapTilt(const std::vector<DumpFrame>& frames) {
+  std::vector<double> out;
+  out.reserve(frames.size());
+  for (size_t k = 0; k < frames.size(); ++k) {
+    if (k == 0) { out.push_back(frames[0].xy); continue; }
+    const double lx = frames[k].hi[0] - frames[k].lo[0];
+    double d = frames[k].xy - frames[k - 1].xy;
+    d -= lx * std::round(d / lx);  // a flip changes xy by ±lx: not strain
+    out.push_back(out.back() + d);
+  }
+  return out;
+}
+
+Snapshot frameToSnapshot(const DumpFrame& frame, double offsetRate) {
+  Snapshot s;
+  s.step = frame.step;
+  s.time = frame.time >= 0 ? frame.time : 0.0;
+  s.cell.L = frame.length();
+  s.cell.offset = frame.xy;
+  s.cell.offsetRate = offsetRate;
+  const size_t n = frame.positions.size();
+  s.positions.resize(n);
+  const bool haveV = frame.velocities.size() == n;
+  if (haveV) s.velocities.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    Vec3 r = frame.positions[i] - Vec3{frame.lo[0], frame.lo[1], frame.lo[2]};
+    const Image im = s.cell.wrap(r);
+    s.positions[i] = r;
+    if (haveV) s.velocities[i] = frame.velocities[i] + s.cell.shiftVelocity(im);
+  }
+  return s;
+}
+
+std::vector<Vec3> snapshotForces(const Snapshot& snap, const ContactLaw& law) {
+  std::vector<Vec3> f(snap.positions.size(), Vec3{0, 0, 0});
+  for (const Contact& c : snapshotContacts(snap, law)) {
+    const double fr = c.force / c.distance;
+    const Vec3 g = fr * c.branch;  // on j (repulsive along i → j)
+    f[c.j] = f[c.j] + g;
+    f[c.i] = f[c.i] - g;
+  }
+  return f;
+}
+
+Sample measureSnapshot(const Snapshot& snap, const ContactLaw& law) {
+  Sample s;
+  s.step = snap.step;
+  s.time = snap.time;
+  s.strain = snap.strain;
+  const uint32_t n = uint32_t(snap.positions.size());
+  const PeriodicCell& c = snap.cell;
+  const double iv = 1.0 / c.volume();
+  const auto contacts = snapshotContacts(snap, law);
+  SymTensor cs;
+  std::vector<Vec3> net(n, Vec3{0, 0, 0});
+  for (const Contact& ct : contacts) {
+    const double fr = ct.force / ct.distance;
+    const Vec3& d = ct.branch;
+    const Vec3 g = fr * d;
+    cs.xx += g[0] * d[0]; cs.yy += g[1] * d[1]; cs.zz += g[2] * d[2];
+    cs.xy += g[0] * d[1]; cs.xz += g[0] * d[2]; cs.yz += g[1] * d[2];
+    net[ct.j] = net[ct.j] + g;
+    net[ct.i] = net[ct.i] - g;
+  }
+  SymTensor kin;
+  if (snap.velocities.size() == n && n > 0) {
+    const double gd = c.shearRate();
+    double u[3] = {0, 0, 0}, uu[6] = {0, 0, 0, 0, 0, 0};
+    for (uint32_t i = 0; i < n; ++i) {
+      const Vec3& v = snap.velocities[i];
+      const double fx = v[0] - gd * (snap.positions[i][1] - 0.5 * c.L[1]);
+      u[0] += fx; u[1] += v[1]; u[2] += v[2];
+      uu[0] += fx * fx; uu[1] += v[1] * v[1]; uu[2] += v[2] * v[2];
+      uu[3] += fx * v[1]; uu[4] += fx * v[2]; uu[5] += v[1] * v[2];
+    }
+    const double in = 1.0 / n;  // m = 1
+    kin.xx = uu[0] - u[0] * u[0] * in;
+    kin.yy = uu[1] - u[1] * u[1] * in;
+    kin.zz = uu[2] - u[2] * u[2] * in;
+    kin.xy = uu[3] - u[0] * u[1] * in;
+    kin.xz = uu[4] - u[0] * u[2] * in;
+    kin.yz = uu[5] - u[1] * u[2] * in;
+  }
+  s.stress = cs * iv;
+  s.stress += kin * iv;
+  s.kineticEnergy = 0.5 * kin.trace();
+  s.fluctEnergy = n > 0 ? s.kineticEnergy / n : 0.0;
+  s.mu = s.stress.yy != 0 ? -s.stress.xy / s.stress.yy : 0.0;
+  s.phi = n * M_PI / (6.0 * c.volume());
+  Connectivity cn = connectivity(contacts, n);
+  s.z = cn.z;
+  s.zBackbone = cn.zBackbone;
+  s.pn = cn.pn;
+  s.contacts = cn.contacts;
+  s.fabric = fabricTensor(contacts);
+  s.L = c.L;
+  s.offset = c.offset;
+  s.shearRate = c.shearRate();
+  double mx = 0;
+  for (const Vec3& f : net) mx = std::max(mx, norm(f));
+  s.maxNetForce = mx;
+  return s;
+}
+
+}  // namespace bp::io
