@@ -20,6 +20,7 @@ struct BenchOptions {
   double kappa = 8400;
   double dt = 0;
   double inertia = 0.01;
+  double skin = 0;
   std::string packing;
   bool json = false;
 };
@@ -83,6 +84,7 @@ int runBench(const BenchOptions& o) {
   SystemDef def = systemDefFrom(pack.params);
   def.threads = o.threads;
   def.fixedTimeStep = o.dt;
+  if (o.skin > 0) def.skin = o.skin;
   System sys(def, *pack.checkpoint);
   sys.setControl(shearRateControl(o.inertia, 1.0));
   sys.step(200);  // warm-up: first list build and sort, caches
@@ -103,6 +105,8 @@ int runBench(const BenchOptions& o) {
                    {"wall_seconds", wall},
                    {"rebuilds", sys.rebuilds() - r0},
                    {"z", z},
+                   {"skin", def.skin},
+                   {"pairs_per_bead", 0},
                    {"phi", sys.packingFraction()},
                    {"packing", source},
                    {"phase_seconds", {{"forces", ph.forces}, {"integrate", ph.integrate}, {"neighbor", ph.neighbor}}}};
@@ -127,6 +131,7 @@ void addBench(CLI::App& app, cli::CommandBody& body) {
   sub->add_option("--threads", o->threads, "OpenMP threads")->check(CLI::Range(1, 256))->capture_default_str();
   sub->add_option("--kappa", o->kappa, "stiffness number of the standard packing")->check(cli::positive())->capture_default_str();
   sub->add_option("--dt", o->dt, "time step (default: δ rule of Eq. 4)")->check(cli::positive());
+  sub->add_option("--skin", o->skin, "Verlet skin [a] (default: the packing's)")->check(cli::inRange(0.01, 1.0));
   sub->add_option("--inertia", o->inertia, "shear rate during the timing")->check(cli::positive())->capture_default_str();
   sub->add_option("--packing", o->packing, "use this packing (run file) instead of the cached standard one");
   sub->add_flag("--json", o->json, "print results as JSON on stdout");
