@@ -11,7 +11,7 @@ if(NOT TARGET beadpack_render)
     list(REMOVE_ITEM BEADPACK_CMD_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${f})
   endforeach()
 endif()
-add_executable(beadpack main.cpp cli.cpp run_common.cpp presets.cpp ${BEADPACK_CMD_SOURCES})
+add_executable(beadpack main.cpp cli.cpp run_common.cpp presets.cpp analysis.cpp report_figures.cpp ${BEADPACK_CMD_SOURCES})
 target_include_directories(beadpack PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(beadpack PRIVATE beadpack_engine beadpack_io beadpack_toymodel
                       nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus beadpack_warnings)
@@ -19,4 +19,7 @@ target_compile_definitions(beadpack PRIVATE BEADPACK_SOURCE_DIR="${PROJECT_SOURC
 if(TARGET beadpack_render)
   target_link_libraries(beadpack PRIVATE beadpack_render)
   target_compile_definitions(beadpack PRIVATE BEADPACK_WITH_RENDER=1)
+endif()
+if(BEADPACK_GUI)
+  add_subdirectory(gui)  # beadpack-gui (issue 7); skipped quietly without GLFW/OpenGL/ImGui
 endif()

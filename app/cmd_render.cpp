@@ -11,6 +11,12 @@
 #include "beadpack/render/movie.h"
 #include "beadpack/render/offscreen.h"
 #include "beadpack/render/views.h"
+#include "beadpack/procedures.h"
+#include "beadpack/toymodel/experiments.h"
+#include "beadpack/toymodel/profile.h"
+#include "beadpack/toymodel/slider_frame.h"
+#include "live_render.h"
+#include "run_common.h"
 #include "cli.h"
 
 namespace bp::app {
@@ -33,6 +39,16 @@ struct RenderOptions {
   int fps = 25;
   bool hideRattlers = false;
   bool bench = false;
+  // --live: simulate procedure D from a packing and render as it runs.
+  bool live = false;
+  double inertia = 0, strain = 0;
+  int liveFrames = 100;
+  int threads = 1;
+  // --slider: simulate the toy model (piston drive) and render it.
+  bool slider = false;
+  std::string profile = "sine";
+  double height = 0.1, wavelength = 1.0, velocity = 3e-3, damping = 0.1, friction = 0;
+  int periods = 4;
 };
 
 enum class OutputKind { Png, Folder, Movie };
@@ -97,6 +113,102 @@ void checkParent(const std::string& out) {
     throw cli::InputError("output folder " + parent.string() + " does not exist");
 }
 
+// beadpack render --live PACK --inertia I --strain G: procedure D with a frame every G/frames.
+int runLive(const RenderOptions& o, View view, const ViewDef& def, int width, int height, OutputKind kind) {
+  if (!(o.inertia > 0)) throw cli::InputError("--live needs --inertia I > 0");
+  if (!(o.strain > 0)) throw cli::InputError("--live needs --strain G > 0");
+  if (kind == OutputKind::Png) throw cli::InputError("--live writes a movie or a folder of frames, not one .png");
+  if (!viewNeedsSnapshot(view) && view != View::Series)
+    throw cli::InputError("--live renders packing, forces, profile, bands, series or dashboard views");
+  io::RunData pack = readRunOrFail(o.input);
+  if (!isEquilibratedPacking(pack))
+    throw cli::InputError("'" + o.input + "' is not an equilibrated packing from procedure O");
+  installStopHandler();
+  SystemDef sd = systemDefFrom(pack.params);
+  sd.threads = o.threads;
+  System sys(sd, *pack.checkpoint);
+  RunInfo info{pack.params.n, o.inertia, pack.params.kappa, pack.params.zeta, "D"};
+  LiveRecorder rec(view, def, width, height, o.output, info, o.strain, o.fps);
+  ShearDef d;
+  d.inertia = o.inertia;
+  d.targetStrain = o.strain;
+  d.snapshotEveryStrain = o.strain / o.liveFrames;
+  DriverCallbacks cb;
+  cb.sample = [&](const Sample& s) { rec.addSample(s); };
+  cb.snapshot = [&](const System& s) { rec.addFrame(s); };
+  cli::Progress bar("simulating + rendering", o.strain);
+  cb.progress = [&](const System& s) {
+    bar.update(s.shearStrain());
+    return !stopRequested();
+  };
+  ShearResult r = runProcedureD(sys, d, cb);
+  bar.finish();
+  if (r.interrupted) throw cli::InputError("interrupted: no movie written");
+  rec.finish();
+  std::fprintf(stderr, "beadpack render --live: %d frames of %s, strain %.3f, %llu steps -> %s\n", rec.frames(),
+               viewName(view), sys.shearStrain(), (unsigned long long)r.steps, o.output.c_str());
+  return 0;
+}
+
+// beadpack render --slider: the bumpy slider pushed by a piston, a frame every
+// (periods λ)/frames of piston travel.
+int runSliderMovie(const RenderOptions& o, int width, int height, OutputKind kind) {
+  using namespace bp::toy;
+  std::shared_ptr<const Profile> profile;
+  SliderDef sdef;
+  sdef.damping = o.damping;
+  sdef.friction = o.friction;
+  sdef.pistonVelocity = o.velocity;
+  try {
+    ProfileDef pd = parseProfileSpec(o.profile);
+    pd.height = o.height;
+    pd.wavelength = o.wavelength;
+    profile = makeProfile(pd);
+  } catch (const std::invalid_argument& e) {
+    throw cli::InputError(e.what());
+  }
+  std::unique_ptr<Slider> slider;
+  try {
+    slider = std::make_unique<Slider>(profile, sdef);
+  } catch (const std::invalid_argument& e) {
+    throw cli::InputError(e.what());
+  }
+  slider->startPiston();
+  const double L = profile->wavelength();
+  const double tEnd = o.periods * L / o.velocity;
+  const int nFrames = kind == OutputKind::Png ? 1 : o.liveFrames;
+  OffscreenRenderer renderer;
+  std::unique_ptr<FrameSink> sink;
+  if (kind == OutputKind::Movie && ffmpegAvailable()) {
+    MovieDef md;
+    md.fps = o.fps;
+    sink = std::make_unique<MovieWriter>(o.output, width, height, md);
+  } else if (kind != OutputKind::Png) {
+    std::string dir = kind == OutputKind::Movie ? o.output.substr(0, o.output.size() - 4) + "_frames" : o.output;
+    if (kind == OutputKind::Movie) std::fprintf(stderr, "beadpack render: ffmpeg not found; PNG frames in %s/\n", dir.c_str());
+    sink = std::make_unique<PngSequenceWriter>(dir);
+  }
+  ViewDef vd;
+  cli::Progress bar("slider movie", nFrames);
+  for (int k = 1; k <= nFrames; ++k) {
+    slider->advanceTo(tEnd * k / nFrames);
+    SliderFrame sf = buildSliderFrame(*slider);
+    FrameData data;
+    data.info.procedure = "slider";
+    data.slider = &sf;
+    render::Image img = renderer.render(buildFrame(View::Slider, data, vd, width, height));
+    if (sink) sink->add(img);
+    else writePng(o.output, img);
+    bar.update(k);
+    if (stopRequested()) throw cli::InputError("interrupted: no movie written");
+  }
+  bar.finish();
+  if (sink) sink->finish();
+  std::fprintf(stderr, "beadpack render --slider: %d frames, %s profile, %d periods, running mu_D = %.4f (H/lambda = %.4f)\n",
+               nFrames, o.profile.c_str(), o.periods, slider->runningFriction(), expectedDynamicFriction(*profile));
+  return 0;
+}
+
 int runRender(const RenderOptions& o) {
   // Validate everything cheap before reading the file.
   View view;
@@ -114,8 +226,15 @@ int runRender(const RenderOptions& o) {
   checkParent(o.output);
   if (kind == OutputKind::Movie && (width % 2 || height % 2))
     throw cli::InputError("an .mp4 needs an even width and height (H.264 yuv420p), got " + o.size);
+  if (o.live && o.slider) throw cli::InputError("--live and --slider exclude each other");
+  if (o.slider) {
+    if (!o.input.empty()) throw cli::InputError("--slider simulates the toy model: give no run file");
+    return runSliderMovie(o, width, height, kind);
+  }
+  if (o.input.empty()) throw cli::InputError("give a run file (or --slider)");
+  if (o.live) return runLive(o, view, def, width, height, kind);
   if (view == View::Slider)
-    throw cli::InputError("the slider view draws the toy model, not a run file (see beadpack slider)");
+    throw cli::InputError("the slider view draws the toy model, not a run file (use --slider)");
 
   io::RunData run;
   try {
@@ -236,7 +355,7 @@ int runRender(const RenderOptions& o) {
 void addRender(CLI::App& app, cli::CommandBody& body) {
   auto o = std::make_shared<RenderOptions>();
   auto* sub = app.add_subcommand("render", "Render a run file: packing, force chains, profiles, bands, series, dashboard");
-  sub->add_option("run", o->input, "run file (.h5)")->required();
+  sub->add_option("run", o->input, "run file (.h5); with --live, a packing from 'beadpack prepare'");
   sub->add_option("--view", o->view, "view: " + viewNames())->capture_default_str();
   sub->add_option("--size", o->size, "frame size WxH in pixels (32..8192 each)")->capture_default_str();
   sub->add_option("--frames", o->frames,
@@ -253,6 +372,19 @@ void addRender(CLI::App& app, cli::CommandBody& body) {
   sub->add_option("--fps", o->fps, "movie frame rate")->check(CLI::Range(1, 240))->capture_default_str();
   sub->add_flag("--hide-rattlers", o->hideRattlers, "hide rattlers (default: drawn dimmed)");
   sub->add_flag("--bench", o->bench, "print ms per frame (build and render) on stderr");
+  sub->add_flag("--live", o->live, "simulate procedure D from the packing and render as it runs (no big run file)");
+  sub->add_option("--inertia", o->inertia, "--live: inertial number I")->check(cli::positive());
+  sub->add_option("--strain", o->strain, "--live: shear strain to reach")->check(cli::positive());
+  sub->add_option("--live-frames", o->liveFrames, "--live / --slider: frames to render")->check(CLI::Range(1, 100000))->capture_default_str();
+  sub->add_option("--threads", o->threads, "--live: OpenMP threads")->check(CLI::Range(1, 256))->capture_default_str();
+  sub->add_flag("--slider", o->slider, "render the bumpy slider pushed by a piston (toy model) instead of a run");
+  sub->add_option("--profile", o->profile, "--slider: sine, sawtooth, fourier:a1,b1,..., table:FILE.csv")->capture_default_str();
+  sub->add_option("--height", o->height, "--slider: peak-to-trough height H")->check(cli::positive())->capture_default_str();
+  sub->add_option("--wavelength", o->wavelength, "--slider: wavelength λ")->check(cli::positive())->capture_default_str();
+  sub->add_option("--velocity", o->velocity, "--slider: piston velocity V")->check(cli::positive())->capture_default_str();
+  sub->add_option("--damping", o->damping, "--slider: dimensionless damping c")->check(cli::positive())->capture_default_str();
+  sub->add_option("--friction", o->friction, "--slider: Coulomb friction μ0 at the surface")->check(cli::nonNegative())->capture_default_str();
+  sub->add_option("--periods", o->periods, "--slider: wavelengths of piston travel")->check(CLI::Range(1, 10000))->capture_default_str();
   sub->callback([o, &body] { body = [o] { return runRender(*o); }; });
 }
 

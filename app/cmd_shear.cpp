@@ -29,13 +29,6 @@ struct ShearOptions {
 // Nominal single-thread throughput used for the first estimate [particle-steps/s].
 constexpr double kNominalRate = 8e6;
 
-bool isEquilibratedPacking(const io::RunData& d) {
-  if (d.params.procedure != "O" || !d.checkpoint) return false;
-  if (d.resultsJson.empty()) return false;
-  auto j = nlohmann::json::parse(d.resultsJson, nullptr, false);
-  return !j.is_discarded() && j.value("equilibrated", false);
-}
-
 int runShear(const ShearOptions& o) {
   installStopHandler();
   io::RunData run;

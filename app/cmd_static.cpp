@@ -21,14 +21,8 @@ struct StaticOptions {
 int runStatic(const StaticOptions& o) {
   requireOutputFolder(o.output);
   io::RunData pack = readRunOrFail(o.input);
-  {
-    bool eq = false;
-    if (pack.params.procedure == "O" && pack.checkpoint && !pack.resultsJson.empty()) {
-      auto j = nlohmann::json::parse(pack.resultsJson, nullptr, false);
-      eq = !j.is_discarded() && j.value("equilibrated", false);
-    }
-    if (!eq) throw cli::InputError("'" + o.input + "' is not an equilibrated packing from procedure O");
-  }
+  if (!isEquilibratedPacking(pack))
+    throw cli::InputError("'" + o.input + "' is not an equilibrated packing from procedure O");
   installStopHandler();
   io::RunData run;
   run.params = pack.params;

@@ -59,6 +59,12 @@ void Checkpointer::write(const io::RunData& run) {
   last_ = std::chrono::steady_clock::now();
 }
 
+bool isEquilibratedPacking(const io::RunData& d) {
+  if (d.params.procedure != "O" || !d.checkpoint || d.resultsJson.empty()) return false;
+  auto j = nlohmann::json::parse(d.resultsJson, nullptr, false);
+  return !j.is_discarded() && j.value("equilibrated", false);
+}
+
 nlohmann::json stateSummary(const Sample& s) {
   nlohmann::json j;
   j["phi"] = s.phi;

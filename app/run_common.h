@@ -42,6 +42,9 @@ class Checkpointer {
   std::chrono::steady_clock::time_point last_;
 };
 
+/// True for a procedure-O file with a checkpoint whose results say it equilibrated.
+bool isEquilibratedPacking(const io::RunData& d);
+
 /// The JSON summary of a packing or a state (phi, z, z*, rattlers, p_n, stress, fabric).
 nlohmann::json stateSummary(const Sample& s);
 

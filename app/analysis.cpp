@@ -1,0 +1,157 @@
+#include "analysis.h"
+
+#include <cmath>
+
+#include "beadpack/measure.h"
+#include "beadpack/statistics.h"
+#include "run_common.h"
+
+namespace bp::app {
+
+namespace {
+struct Averaged {
+  double mean = 0, error = 0;
+};
+Averaged averaged(const std::vector<double>& x) {
+  auto b = stats::blocking(x);
+  return {b.mean, b.error};
+}
+
+// Force distribution, gap network, bond order and sub-network fabrics, averaged over the
+// given snapshots.
+nlohmann::json microstructure(const std::vector<const Snapshot*>& snaps, const ContactLaw& law, int bins,
+                              double fmax) {
+  nlohmann::json j;
+  std::vector<double> forces;
+  SymTensor strong, weak;
+  std::vector<double> gaps;
+  for (int k = 0; k <= 30; ++k) gaps.push_back(0.01 * k);
+  std::vector<double> zh(gaps.size(), 0.0), f12h(gaps.size(), 0.0);
+  double fcc = 0, hcp = 0, q4 = 0, q6 = 0;
+  bool crystal = false;
+  for (const Snapshot* s : snaps) {
+    auto contacts = snapshotContacts(*s, law);
+    auto f = normalisedForces(contacts);
+    forces.insert(forces.end(), f.begin(), f.end());
+    strong += fabricTensor(contacts, 1.0, 1e300);
+    weak += fabricTensor(contacts, 0.0, 1.0);
+    GapNetwork g = gapNetwork(*s, gaps);
+    for (size_t k = 0; k < gaps.size(); ++k) { zh[k] += g.z[k]; f12h[k] += g.F12[k]; }
+    BondOrder b = bondOrder(*s);
+    fcc += b.fccFraction;
+    hcp += b.hcpFraction;
+    q4 += stats::mean(b.q4);
+    q6 += stats::mean(b.q6);
+    crystal = crystal || b.crystallised;
+  }
+  const double ns = double(snaps.size());
+  strong = strong * (1.0 / ns);
+  weak = weak * (1.0 / ns);
+  std::vector<double> hist(bins, 0.0), centres(bins);
+  const double w = fmax / bins;
+  size_t above = 0;
+  for (double f : forces) {
+    const int k = int(f / w);
+    if (k < bins) hist[k] += 1.0; else ++above;
+  }
+  for (int k = 0; k < bins; ++k) {
+    centres[k] = (k + 0.5) * w;
+    hist[k] = forces.empty() ? 0.0 : hist[k] / (forces.size() * w);  // probability density
+  }
+  double m2 = 0, m3 = 0;
+  for (double f : forces) { m2 += f * f; m3 += f * f * f; }
+  if (!forces.empty()) { m2 /= forces.size(); m3 /= forces.size(); }
+  j["force_distribution"] = {{"bin_centres", centres}, {"density", hist}, {"fraction_above_range", forces.empty() ? 0.0 : double(above) / forces.size()},
+                             {"moments", {{"f2", m2}, {"f3", m3}}}, {"contacts", forces.size()}};
+  j["fabric_strong"] = {{"F12", strong.xy}, {"F11_F22", strong.xx - strong.yy}, {"F33", strong.zz - 1.0 / 3.0}};
+  j["fabric_weak"] = {{"F12", weak.xy}, {"F11_F22", weak.xx - weak.yy}, {"F33", weak.zz - 1.0 / 3.0}};
+  for (size_t k = 0; k < gaps.size(); ++k) { zh[k] /= ns; f12h[k] /= ns; }
+  j["gap_network"] = {{"h", gaps}, {"z", zh}, {"F12", f12h}};
+  j["bond_order"] = {{"Q4_mean", q4 / ns}, {"Q6_mean", q6 / ns}, {"fcc_fraction", fcc / ns},
+                     {"hcp_fraction", hcp / ns}, {"crystallised", crystal}};
+  j["snapshots_used"] = snaps.size();
+  return j;
+}
+
+}  // namespace
+
+nlohmann::json analyzeRun(const io::RunData& run, const std::string& file, const AnalysisOptions& o) {
+  SystemDef def = systemDefFrom(run.params);
+  ContactLaw law(def.material);
+  nlohmann::json j;
+  j["file"] = file;
+  j["procedure"] = run.params.procedure;
+  j["n"] = run.params.n;
+
+  if (run.params.procedure == "D" || run.params.procedure == "imported") {
+    const auto& S = run.series;
+    if (S.size() < 16) throw cli::InputError("'" + file + "' has only " + std::to_string(S.size()) +
+                                             " time-series rows: too few to analyse (shear longer)");
+    std::vector<double> strain, mu, phi, z, dec, s12, s11, s33, f12, f1122, f33;
+    for (const Sample& s : S) {
+      strain.push_back(s.strain);
+      mu.push_back(s.mu);
+      phi.push_back(s.phi);
+      z.push_back(s.z);
+      const double gd = run.params.inertia > 0 ? run.params.inertia : s.shearRate;
+      dec.push_back(gd != 0 ? s.fluctEnergy / (gd * gd) : 0.0);
+      s12.push_back(-s.stress.xy);
+      s11.push_back(s.stress.xx / run.params.pressure);
+      s33.push_back(s.stress.zz / run.params.pressure);
+      f12.push_back(s.fabric.xy);
+      f1122.push_back(s.fabric.xx - s.fabric.yy);
+      f33.push_back(s.fabric.zz - 1.0 / 3.0);
+    }
+    size_t start = 0;
+    bool found = true;
+    if (o.fromStrain >= 0) {
+      while (start < S.size() && strain[start] < o.fromStrain) ++start;
+      if (S.size() - start < 16) throw cli::InputError("fewer than 16 samples after --from-strain");
+    } else {
+      start = stats::steadyStart({s12, phi, z, dec}, 2.5, found);
+    }
+    auto tail = [&](const std::vector<double>& x) { return std::vector<double>(x.begin() + start, x.end()); };
+    auto put = [&](const char* key, const char* errKey, const std::vector<double>& x) {
+      Averaged a = averaged(tail(x));
+      j[key] = a.mean;
+      if (errKey) j[errKey] = a.error;
+      return a;
+    };
+    Averaged amu = put("mu", "mu_err", mu);
+    put("phi", "phi_err", phi);
+    put("z", "z_err", z);
+    put("fluct_energy", "fluct_energy_err", dec);
+    put("sigma11", "sigma11_err", s11);
+    put("sigma33", "sigma33_err", s33);
+    auto mt = tail(mu);
+    j["dmu_over_mu"] = stats::standardDeviation(mt) / amu.mean;
+    j["mu_top_percentile"] = stats::topFractionMean(mt, 0.01);
+    auto pt = tail(phi);
+    j["dphi_over_phi"] = stats::standardDeviation(pt) / stats::mean(pt);
+    std::vector<double> pn(13, 0.0);
+    for (size_t k = start; k < S.size(); ++k)
+      for (int n = 0; n < 13; ++n) pn[n] += S[k].pn[n] / double(S.size() - start);
+    j["p_n"] = pn;
+    Averaged a12 = averaged(tail(f12)), a1122 = averaged(tail(f1122)), a33 = averaged(tail(f33));
+    j["fabric"] = {{"F12", a12.mean}, {"F12_err", a12.error}, {"F11_F22", a1122.mean}, {"F11_F22_err", a1122.error},
+                   {"F33", a33.mean}, {"F33_err", a33.error}};
+    j["steady_from_strain"] = strain[start];
+    j["steady_detected"] = found;
+    j["samples_used"] = S.size() - start;
+    j["strain_range"] = {strain.front(), strain.back()};
+    j["inertia"] = run.params.inertia;
+    std::vector<const Snapshot*> snaps;
+    for (const Snapshot& s : run.snapshots)
+      if (s.strain >= strain[start]) snaps.push_back(&s);
+    if (!snaps.empty() && o.microstructure) j["microstructure"] = microstructure(snaps, law, o.forceBins, o.forceMax);
+  } else {
+    if (run.series.empty() && run.snapshots.empty())
+      throw cli::InputError("'" + file + "' holds no state to analyse");
+    const Sample& s = !run.increments.empty() ? run.increments.back() : run.series.back();
+    j.update(stateSummary(s));
+    if (!run.snapshots.empty() && o.microstructure) j["microstructure"] = microstructure({&run.snapshots.back()}, law, o.forceBins, o.forceMax);
+  }
+  return j;
+}
+
+}  // namespace bp::app

@@ -1,0 +1,44 @@
+# beadpack-gui: the classroom GUI (GLFW + Dear ImGui) over the same engine, toy model and
+# renderer as the CLI. Optional: skipped quietly when GLFW, OpenGL or Dear ImGui is missing,
+# so everything else builds and tests without them.
+find_package(OpenGL QUIET)
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(GLFW3 QUIET IMPORTED_TARGET glfw3)
+endif()
+find_path(IMGUI_INCLUDE_DIR imgui.h PATH_SUFFIXES imgui)
+find_library(IMGUI_LIBRARY imgui)
+find_library(STB_LIBRARY stb)  # Debian builds imgui against the system stb_truetype / stb_rect_pack
+if(NOT OpenGL_OpenGL_FOUND AND NOT OPENGL_FOUND)
+  message(STATUS "beadpack-gui: OpenGL not found, GUI not built")
+  return()
+endif()
+if(NOT TARGET PkgConfig::GLFW3)
+  message(STATUS "beadpack-gui: GLFW 3 not found, GUI not built")
+  return()
+endif()
+if(NOT IMGUI_INCLUDE_DIR OR NOT IMGUI_LIBRARY OR NOT EXISTS ${IMGUI_INCLUDE_DIR}/backends/imgui_impl_glfw.h)
+  message(STATUS "beadpack-gui: Dear ImGui (with GLFW/OpenGL3 backends) not found, GUI not built")
+  return()
+endif()
+if(NOT TARGET beadpack_render OR NOT TARGET beadpack_toymodel)
+  message(STATUS "beadpack-gui: needs the render and toymodel layers, GUI not built")
+  return()
+endif()
+message(STATUS "beadpack-gui: building (imgui ${IMGUI_LIBRARY})")
+
+add_executable(beadpack-gui
+  main.cpp
+  lesson.cpp
+  sim_thread.cpp
+  lesson_shear.cpp
+  lesson_slider.cpp
+  lesson_collision.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/../presets.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/../cli.cpp)
+target_include_directories(beadpack-gui PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..
+                           ${IMGUI_INCLUDE_DIR} ${IMGUI_INCLUDE_DIR}/backends)
+target_link_libraries(beadpack-gui PRIVATE beadpack_engine beadpack_toymodel beadpack_render beadpack_warnings
+                      ${IMGUI_LIBRARY} $<$<BOOL:${STB_LIBRARY}>:${STB_LIBRARY}> PkgConfig::GLFW3 OpenGL::GL ${CMAKE_DL_LIBS} Threads::Threads
+                      nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
+target_compile_definitions(beadpack-gui PRIVATE BEADPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GLFW_INCLUDE_NONE)

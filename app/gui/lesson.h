@@ -1,0 +1,100 @@
+// Lessons of beadpack-gui (Box2D samples style): each lesson is a class derived from Lesson
+// with Step / DrawControls / Reset / Draw, and registers itself with one line:
+//
+//   static int reg = registerLesson("shear", "Shear a bead pack", [] { return make<ShearLesson>(); });
+//
+// The base class owns the lesson's worker thread (SimThread) and handles play / pause /
+// single step; Step() is the one sync point where the UI takes the worker's latest frame data.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "beadpack/render/frame.h"
+#include "presets.h"
+#include "sim_thread.h"
+
+namespace bp::gui {
+
+/// Bad input for a lesson: unknown key, malformed or out-of-range value, unusable preset. One line.
+struct SettingError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// Where and how large the lesson draws this frame.
+struct DrawContext {
+  int width = 0, height = 0;  ///< framebuffer [px] (the Frame's size)
+  render::Rect area;          ///< the lesson's part of the window (right of the control panel) [px]
+  float fontSize = 14;        ///< tick-label size [px]
+  double time = 0;            ///< wall-clock seconds since start (animations)
+};
+
+/// Mouse state over the lesson area, this frame (only when ImGui does not want the mouse).
+struct MouseInput {
+  float x = 0, y = 0;     ///< cursor [px]
+  float dx = 0, dy = 0;   ///< motion since last frame [px]
+  bool left = false;      ///< left button held
+  bool pressed = false;   ///< left button went down this frame
+  float wheel = 0;        ///< scroll steps this frame
+};
+
+class Lesson {
+ public:
+  virtual ~Lesson() = default;
+  /// Fills settings from a preset before Start (throws SettingError).
+  virtual void ApplyPreset(const app::Preset& p) = 0;
+  /// One `key=value` setting before Start (throws SettingError naming the key).
+  virtual void Set(const std::string& key, const std::string& value) = 0;
+  /// "key — meaning" lines for --help, F1 and errors.
+  virtual std::string Keys() const = 0;
+  /// Starts the worker with the current settings.
+  virtual void Start() = 0;
+  /// Per frame, UI thread: take the worker's newest data (the sync point). Never blocks.
+  virtual void Step() = 0;
+  /// The lesson's ImGui controls (inside the control panel).
+  virtual void DrawControls() = 0;
+  /// Restart the simulation with the current settings.
+  virtual void Reset() = 0;
+  /// Describe this frame for the renderer (scenes, plots, text) inside ctx.area.
+  virtual void Draw(render::Frame& f, const DrawContext& ctx) = 0;
+  /// Mouse over the lesson area (orbit, zoom, dragging).
+  virtual void Mouse(const MouseInput&, const DrawContext&) {}
+  /// One line for the status bar (phase, steps/s).
+  virtual std::string Status() const { return {}; }
+
+  // Play / pause / single step, common to all lessons.
+  void setPlaying(bool p) { sim_.setPlaying(p); }
+  bool playing() const { return sim_.playing(); }
+  void singleStep() { sim_.requestStep(); }
+  /// Stops the worker (before destruction of the derived members).
+  void stopWorker() { sim_.stop(); }
+
+ protected:
+  SimThread sim_;
+};
+
+struct LessonEntry {
+  std::string name;   ///< "shear" (the --lesson name)
+  std::string title;  ///< "Shear a bead pack"
+  std::function<std::unique_ptr<Lesson>()> create;
+};
+/// Registers a lesson; returns its index (use: static int reg = registerLesson(...)).
+int registerLesson(const std::string& name, const std::string& title, std::function<std::unique_ptr<Lesson>()> create);
+/// All registered lessons, in registration order (sorted by name for determinism).
+const std::vector<LessonEntry>& lessons();
+/// The entry of a lesson, or nullptr.
+const LessonEntry* findLesson(const std::string& name);
+/// "shear, slider, collision".
+std::string lessonNames();
+
+// ---- value parsing for Set (throw SettingError with the key named) ----
+double parseNumber(const std::string& key, const std::string& v, double lo, double hi);
+long long parseInteger(const std::string& key, const std::string& v, long long lo, long long hi);
+bool parseBool(const std::string& key, const std::string& v);
+/// One of the choices (exact), else SettingError listing them.
+std::string parseChoice(const std::string& key, const std::string& v, const std::vector<std::string>& choices);
+
+}  // namespace bp::gui

@@ -1,0 +1,527 @@
+// Lesson "shear" — Shear a bead pack. Procedure O (a gas compressed isotropically to a
+// random close packing) runs first, then procedure D (constant inertial number I) or S
+// (stepwise imposed shear stress). The worker thread owns the System; the UI receives a
+// ShearData (analysed snapshot, series, band columns, averages) at the sync point.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+#include <imgui.h>
+
+#include "beadpack/procedures.h"
+#include "beadpack/render/plot.h"
+#include "beadpack/render/views.h"
+#include "beadpack/statistics.h"
+#include "gui_util.h"
+#include "lesson.h"
+
+namespace bp::gui {
+
+namespace {
+
+constexpr unsigned kMaxBeads = 4000;  // the GUI's limit (issue 7)
+constexpr unsigned kMinBeads = 50;
+
+/// What the user chooses (Box2D-style Def: one line and unit per field).
+struct ShearSettings {
+  unsigned n = 400;                 ///< beads [-]; 50..4000
+  double kappa = 8400;              ///< stiffness number κ [-]; 8400 (100 kPa glass) .. 39000
+  double zeta = 0.98;               ///< viscous damping ζ [-]; 0.05..0.98
+  double inertia = 0.02;            ///< inertial number I of procedure D [-]; 1e-3..0.3
+  unsigned long long seed = 1;      ///< RNG seed of the initial gas [-]
+  double phi0 = 0.3;                ///< packing fraction of the initial gas [-]
+  bool procedureS = false;          ///< false: D after O; true: S after O
+  double strain = 2.0;              ///< D/S: pause at this accumulated strain [-]
+  double dtau = 0.02;               ///< S: τ increment [P]; paper 0.005
+  int stepsPerTick = 100;           ///< speed: time steps per worker tick [-]
+  int threads = 1;                  ///< OpenMP threads of the engine [-] (1: best on a loaded machine)
+};
+
+/// What the UI receives from the worker at the sync point.
+struct ShearData {
+  bool valid = false;
+  std::shared_ptr<const render::SnapshotView> view;  ///< analysed current configuration
+  std::vector<Sample> oSeries;                       ///< procedure O, every 200 steps (x = time)
+  std::vector<Sample> series;                        ///< procedure D / S samples (x = strain)
+  std::vector<render::BandColumn> bands;             ///< band map columns
+  render::RunInfo info;
+  std::string phase;         ///< "O", "D", "S"
+  std::string status;        ///< one line: what is happening
+  uint64_t steps = 0;        ///< time steps so far
+  double strain = 0;         ///< γ
+  double stepsPerSecond = 0; ///< measured on the worker
+  double tau = 0, tauMax = 0; ///< S: current τ and the largest equilibrated τ [P]
+  bool finished = false;     ///< target strain reached
+  size_t steadyFrom = 0;     ///< first sample of the steady part
+  stats::BlockingResult mu, phi, z;  ///< averages over the steady part
+};
+
+/// The worker's simulation (only the worker touches it).
+struct ShearRun {
+  ShearSettings s;
+  std::unique_ptr<System> sys;
+  char phase = 'O';
+  std::vector<Sample> oSeries, series;
+  std::vector<render::BandColumn> bands;
+  uint64_t sampleEvery = 100;
+  double nextBand = 0;
+  double tau = 0, tauMax = 0;
+  uint64_t incrementStart = 0;
+  bool finished = false;
+  bool skipO = false;
+  std::chrono::steady_clock::time_point lastPublish{}, rateClock{};
+  uint64_t rateSteps = 0;
+  double stepsPerSecond = 0;
+};
+
+class ShearLesson : public Lesson {
+ public:
+  ~ShearLesson() override { stopWorker(); }
+
+  void ApplyPreset(const app::Preset& p) override {
+    if (p.packing.n) {
+      if (*p.packing.n > kMaxBeads || *p.packing.n < kMinBeads)
+        throw SettingError("preset '" + p.name + "': n = " + std::to_string(*p.packing.n) +
+                           " is beyond the GUI's range 50..4000 (use the beadpack CLI for larger packings)");
+      pending_.n = *p.packing.n;
+    }
+    if (p.packing.kappa) pending_.kappa = *p.packing.kappa;
+    if (p.packing.zeta) pending_.zeta = *p.packing.zeta;
+    if (p.packing.seed) pending_.seed = *p.packing.seed;
+    if (p.packing.phi0) pending_.phi0 = *p.packing.phi0;
+    if (p.shear.inertia) pending_.inertia = *p.shear.inertia;
+    if (p.shear.strain) pending_.strain = *p.shear.strain;
+    if (p.statics.dtau) pending_.dtau = *p.statics.dtau;
+    if (p.view.colorBy && !render::parseColorBy(*p.view.colorBy, view_.colorBy))
+      throw SettingError("preset '" + p.name + "': unknown color_by '" + *p.view.colorBy + "'");
+    if (p.view.camera && !render::parseCameraPreset(*p.view.camera, view_.camera))
+      throw SettingError("preset '" + p.name + "': unknown camera '" + *p.view.camera + "'");
+  }
+
+  void Set(const std::string& k, const std::string& v) override {
+    if (k == "n") pending_.n = unsigned(parseInteger(k, v, kMinBeads, kMaxBeads));
+    else if (k == "kappa") pending_.kappa = parseNumber(k, v, 100, 1e7);
+    else if (k == "zeta") pending_.zeta = parseNumber(k, v, 0, 10);
+    else if (k == "inertia") pending_.inertia = parseNumber(k, v, 1e-4, 1);
+    else if (k == "seed") pending_.seed = (unsigned long long)parseInteger(k, v, 0, (1LL << 62));
+    else if (k == "phi0") pending_.phi0 = parseNumber(k, v, 0.05, 0.5);
+    else if (k == "procedure") pending_.procedureS = parseChoice(k, v, {"D", "S"}) == "S";
+    else if (k == "strain") pending_.strain = parseNumber(k, v, 0.01, 100);
+    else if (k == "dtau") pending_.dtau = parseNumber(k, v, 1e-4, 0.5);
+    else if (k == "speed") pending_.stepsPerTick = int(parseInteger(k, v, 1, 20000));
+    else if (k == "threads") pending_.threads = int(parseInteger(k, v, 1, 64));
+    else if (k == "chains") chains_ = parseBool(k, v);
+    else if (k == "color") {
+      if (!render::parseColorBy(v, view_.colorBy))
+        throw SettingError("color: unknown value '" + v + "' (choose velocity, contacts, force, uniform)");
+    } else if (k == "camera") {
+      if (!render::parseCameraPreset(v, view_.camera))
+        throw SettingError("camera: unknown value '" + v + "' (choose oblique, front, side, top)");
+    } else if (k == "orbit") orbit_ = float(parseNumber(k, v, -360, 360));
+    else if (k == "zoom") view_.zoom = float(parseNumber(k, v, 0.2, 5));
+    else throw SettingError("unknown key '" + k + "' for lesson shear (keys: " + keyList() + ")");
+  }
+
+  static std::string keyList() {
+    return "n, kappa, zeta, inertia, seed, phi0, procedure, strain, dtau, speed, threads, chains, color, camera, orbit, zoom";
+  }
+  std::string Keys() const override {
+    return "n (50..4000 beads), kappa (κ), zeta (ζ), inertia (I), seed, phi0, procedure (D|S), strain (stop at γ),\n"
+           "dtau (S: τ step), speed (steps per tick), threads, chains (on|off), color (velocity|contacts|force|uniform),\n"
+           "camera (oblique|front|side|top), orbit (deg), zoom";
+  }
+
+  void Start() override {
+    settings_ = pending_;
+    sim_.start([this] { tick(); });
+    post(settings_);
+  }
+
+  void Reset() override {
+    settings_ = pending_;
+    post(settings_);
+  }
+
+  void Step() override {
+    if (data_.take(shown_)) ++received_;
+  }
+
+  std::string Status() const override {
+    if (!shown_.valid) return "preparing the gas...";
+    return shown_.status + fmt("   |   %.0f steps/s", shown_.stepsPerSecond);
+  }
+
+  void DrawControls() override {
+    ImGui::TextWrapped("A random gas is compressed to a packing (procedure O), then sheared at constant "
+                       "inertial number I (D) or by raising the shear stress step by step (S).");
+    ImGui::Separator();
+    ImGui::Text("Packing (applied on Reset)");
+    int n = int(pending_.n);
+    if (ImGui::SliderInt("N beads", &n, int(kMinBeads), int(kMaxBeads))) pending_.n = unsigned(n);
+    float kappa = float(pending_.kappa), zeta = float(pending_.zeta), inertia = float(pending_.inertia);
+    if (ImGui::SliderFloat("κ stiffness", &kappa, 1000, 100000, "%.0f", ImGuiSliderFlags_Logarithmic))
+      pending_.kappa = kappa;
+    if (ImGui::SliderFloat("ζ damping", &zeta, 0.0f, 1.5f, "%.2f")) pending_.zeta = zeta;
+    int seed = int(pending_.seed);
+    if (ImGui::InputInt("seed", &seed)) pending_.seed = (unsigned long long)std::max(0, seed);
+    ImGui::Text("Shear");
+    int proc = pending_.procedureS ? 1 : 0;
+    ImGui::RadioButton("D: constant I", &proc, 0);
+    ImGui::SameLine();
+    ImGui::RadioButton("S: stepwise τ", &proc, 1);
+    pending_.procedureS = proc == 1;
+    if (ImGui::SliderFloat("I inertial no.", &inertia, 0.001f, 0.3f, "%.4f", ImGuiSliderFlags_Logarithmic))
+      pending_.inertia = inertia;
+    float strain = float(pending_.strain), dtau = float(pending_.dtau);
+    if (ImGui::SliderFloat("stop at strain", &strain, 0.1f, 20.0f, "%.2f", ImGuiSliderFlags_Logarithmic))
+      pending_.strain = strain;
+    if (pending_.procedureS && ImGui::SliderFloat("δτ / P", &dtau, 0.002f, 0.1f, "%.3f", ImGuiSliderFlags_Logarithmic))
+      pending_.dtau = dtau;
+    if (ImGui::Button("Apply & reset all (R)")) Reset();
+    ImGui::SameLine();
+    bool inO = shown_.valid && shown_.phase == "O";
+    if (!inO) ImGui::BeginDisabled();
+    if (ImGui::Button("Skip to shear")) sim_.post([this] { run_.skipO = true; });
+    if (!inO) ImGui::EndDisabled();
+    int spt = pending_.stepsPerTick;
+    if (ImGui::SliderInt("speed (steps/tick)", &spt, 1, 5000, "%d", ImGuiSliderFlags_Logarithmic)) {
+      pending_.stepsPerTick = spt;
+      sim_.post([this, spt] { run_.s.stepsPerTick = spt; });
+    }
+    ImGui::Separator();
+    ImGui::Text("View (drag to orbit, wheel to zoom)");
+    const char* colors[] = {"non-affine velocity", "contacts", "mean force", "uniform"};
+    int c = int(view_.colorBy);
+    if (ImGui::Combo("colour", &c, colors, 4)) view_.colorBy = render::ColorBy(c);
+    ImGui::Checkbox("force chains", &chains_);
+    const char* cams[] = {"oblique", "front", "side", "top"};
+    int cam = int(view_.camera);
+    if (ImGui::Combo("camera", &cam, cams, 4)) {
+      view_.camera = render::CameraPreset(cam);
+      orbit_ = 0, elevation_ = 0, view_.zoom = 1;
+    }
+    ImGui::Separator();
+    if (shown_.valid) {
+      ImGui::Text("phase %s   steps %llu   γ = %.3f", shown_.phase.c_str(), (unsigned long long)shown_.steps,
+                  shown_.strain);
+      if (shown_.series.size() >= 16) {
+        ImGui::Text("steady part from γ = %.2f:", shown_.series[shown_.steadyFrom].strain);
+        ImGui::Text("  μ = %.4f ± %.4f", shown_.mu.mean, shown_.mu.error);
+        ImGui::Text("  Φ = %.4f ± %.4f", shown_.phi.mean, shown_.phi.error);
+        ImGui::Text("  z = %.3f ± %.3f", shown_.z.mean, shown_.z.error);
+      }
+      if (shown_.phase == "S") ImGui::Text("τ = %.3f P, largest equilibrated τ = %.3f P", shown_.tau, shown_.tauMax);
+    }
+  }
+
+  void Mouse(const MouseInput& m, const DrawContext&) override {
+    if (!inside(view3d_, m.x, m.y) && !dragging_) return;
+    if (m.pressed) dragging_ = true;
+    if (!m.left) dragging_ = false;
+    if (dragging_) {
+      orbit_ += 0.4f * m.dx;
+      elevation_ = std::clamp(elevation_ + 0.3f * m.dy, -80.0f, 70.0f);
+    }
+    if (m.wheel != 0 && inside(view3d_, m.x, m.y)) view_.zoom = std::clamp(view_.zoom * std::pow(0.9f, m.wheel), 0.2f, 5.0f);
+  }
+
+  void Draw(render::Frame& f, const DrawContext& ctx) override {
+    using render::Rect;
+    const float fs = ctx.fontSize;
+    const Rect A = ctx.area;
+    const float titleH = 2.4f * fs;
+    const ShearData& d = shown_;
+    std::string title = "Shear a bead pack";
+    if (d.valid) title += "   —   " + render::titleLine(d.info, d.strain) + "    procedure " + d.phase;
+    f.text({A.x + fs, A.y + 1.7f * fs}, title, 1.25f * fs, kInk, 0, 1);
+    const float gap = 0.5f * fs;
+    const float top = A.y + titleH, H = A.h - titleH - gap;
+    const float topH = 0.56f * H, botH = H - topH - gap;
+    const float w3d = 0.44f * A.w, wProf = 0.22f * A.w, wBand = A.w - w3d - wProf - 2 * gap;
+    view3d_ = {A.x, top, w3d, topH};
+    Rect prof{A.x + w3d + gap, top, wProf, topH}, band{prof.x + wProf + gap, top, wBand, topH};
+    Rect bot{A.x, top + topH + gap, A.w, botH};
+    for (const Rect& r : {view3d_, prof, band}) panelBackground(f, r);
+    if (!d.valid || !d.view) {
+      placeholder(f, view3d_, "Packing", "building the gas...", fs);
+      return;
+    }
+    draw3D(f, d, fs);
+    if (d.phase == "O")
+      placeholder(f, prof, "Velocity profile (cf. Fig. 4)", "shows once shearing starts", fs);
+    else
+      render::addProfilePanel(f, prof, d.view->profile, fs);
+    if (d.bands.size() < 2)
+      placeholder(f, band, "Local shear rate, space-time (cf. Fig. 5)", "fills in as the strain grows", fs);
+    else
+      render::addBandsPanel(f, band, d.bands, std::max(settings_.strain, d.strain), view_, fs);
+    drawSeries(f, bot, d, fs);
+  }
+
+ private:
+  static bool inside(const render::Rect& r, float x, float y) {
+    return x >= r.x && y >= r.y && x < r.x + r.w && y < r.y + r.h;
+  }
+
+  void post(const ShearSettings& s) {
+    sim_.post([this, s] {
+      run_ = ShearRun{};
+      run_.s = s;
+      SystemDef def;
+      def.material.stiffnessNumber = s.kappa;
+      def.material.viscousDamping = s.zeta;
+      def.threads = s.threads;
+      AssembleDef a;
+      a.n = s.n;
+      a.seed = s.seed;
+      a.phi0 = s.phi0;
+      run_.sys = std::make_unique<System>(makeGasSystem(def, a));
+      run_.sys->setControl(isotropicControl(1.0));
+      run_.rateClock = std::chrono::steady_clock::now();
+      publish(true);
+    });
+  }
+
+  // ---- worker side ----
+  void tick() {
+    ShearRun& r = run_;
+    if (!r.sys) return;
+    System& sys = *r.sys;
+    const uint64_t chunk = uint64_t(std::max(1, r.s.stepsPerTick));
+    uint64_t done = 0;
+    while (done < chunk && !r.finished) {
+      if (r.phase == 'O') {
+        // Equilibrium is tested every 200 steps, as in runProcedureO.
+        uint64_t k = std::min<uint64_t>(chunk - done, 200 - sys.stepCount() % 200);
+        sys.step(k);
+        done += k;
+        if (sys.stepCount() % 200 == 0) {
+          r.oSeries.push_back(measure(sys));
+          EquilibriumStatus st = checkEquilibrium(sys, EquilibriumCriteria{});
+          if (st.ok || r.skipO) startShear();
+        }
+      } else if (r.phase == 'D') {
+        uint64_t k = std::min<uint64_t>(chunk - done, r.sampleEvery - sys.stepCount() % r.sampleEvery);
+        sys.step(k);
+        done += k;
+        if (sys.stepCount() % r.sampleEvery == 0) sampleShear();
+      } else {  // S
+        uint64_t k = std::min<uint64_t>(chunk - done, 200 - sys.stepCount() % 200);
+        sys.step(k);
+        done += k;
+        if (sys.stepCount() % 200 == 0) {
+          sampleShear();
+          EquilibriumStatus st = checkEquilibrium(sys, EquilibriumCriteria{});
+          if (st.ok) {  // equilibrated under τ: record it and raise τ by δτ
+            r.tauMax = r.tau;
+            r.tau += r.s.dtau;
+            sys.setControl(shearStressControl(r.tau, 1.0));
+            r.incrementStart = sys.stepCount();
+          }
+        }
+      }
+    }
+    r.rateSteps += done;
+    auto now = std::chrono::steady_clock::now();
+    double dt = std::chrono::duration<double>(now - r.rateClock).count();
+    if (dt > 0.5) {
+      r.stepsPerSecond = double(r.rateSteps) / dt;
+      r.rateSteps = 0;
+      r.rateClock = now;
+    }
+    if (r.finished) sim_.setPlaying(false);
+    publish(!sim_.playing() || r.finished);
+  }
+
+  void startShear() {
+    ShearRun& r = run_;
+    System& sys = *r.sys;
+    r.phase = r.s.procedureS ? 'S' : 'D';
+    if (r.phase == 'D') {
+      sys.setControl(shearRateControl(r.s.inertia, 1.0));
+      ShearDef sd;
+      sd.inertia = r.s.inertia;
+      r.sampleEvery = std::max<uint64_t>(1, sampleInterval(sys, sd));
+    } else {
+      r.tau = 0;
+      sys.setControl(shearStressControl(0.0, 1.0));
+    }
+    r.incrementStart = sys.stepCount();
+    r.nextBand = sys.shearStrain();
+    sampleShear();
+  }
+
+  void sampleShear() {
+    ShearRun& r = run_;
+    System& sys = *r.sys;
+    r.series.push_back(measure(sys));
+    const double g = sys.shearStrain();
+    if (g >= r.nextBand && r.phase == 'D') {
+      render::SnapshotView sv = render::analyseSnapshot(takeSnapshot(sys), sys.contactLaw(), 20, false);
+      r.bands.push_back(render::bandColumn(sv));
+      r.nextBand = g + 0.02;
+    }
+    if (std::abs(g) >= r.s.strain) r.finished = true;
+  }
+
+  void publish(bool force) {
+    ShearRun& r = run_;
+    auto now = std::chrono::steady_clock::now();
+    if (!force && now - r.lastPublish < std::chrono::milliseconds(33)) return;
+    r.lastPublish = now;
+    System& sys = *r.sys;
+    ShearData d;
+    d.valid = true;
+    d.view = std::make_shared<render::SnapshotView>(render::analyseSnapshot(takeSnapshot(sys), sys.contactLaw(), 20, true));
+    d.oSeries = r.oSeries;
+    d.series = r.series;
+    d.bands = r.bands;
+    d.phase = std::string(1, r.phase);
+    d.info = {sys.size(), r.phase == 'D' ? r.s.inertia : 0.0, r.s.kappa, r.s.zeta, d.phase};
+    d.steps = sys.stepCount();
+    d.strain = sys.shearStrain();
+    d.stepsPerSecond = r.stepsPerSecond;
+    d.tau = r.tau;
+    d.tauMax = r.tauMax;
+    d.finished = r.finished;
+    const double phiNow = sys.packingFraction();
+    if (r.phase == 'O')
+      d.status = fmt("Procedure O: compressing the gas, Φ = %.3f, step %llu", phiNow, (unsigned long long)d.steps);
+    else if (r.phase == 'D')
+      d.status = fmt("Procedure D: shearing at I = %g, γ = %.3f of %.2f", r.s.inertia, d.strain, r.s.strain);
+    else
+      d.status = fmt("Procedure S: τ = %.3f P (largest equilibrated %.3f P), γ = %.3f", r.tau, r.tauMax, d.strain);
+    if (r.finished) d.status += "  — done (raise 'stop at strain' and reset to go further)";
+    if (r.series.size() >= 16) {
+      std::vector<double> mu, phi, z;
+      for (const Sample& s : r.series) mu.push_back(s.mu), phi.push_back(s.phi), z.push_back(s.z);
+      bool found = false;
+      d.steadyFrom = std::min(stats::steadyStart({mu, phi, z}, 2.5, found), r.series.size() - 8);
+      auto tail = [&](const std::vector<double>& x) { return std::vector<double>(x.begin() + long(d.steadyFrom), x.end()); };
+      d.mu = stats::blocking(tail(mu));
+      d.phi = stats::blocking(tail(phi));
+      d.z = stats::blocking(tail(z));
+    }
+    data_.publish(std::move(d));
+  }
+
+  // ---- UI side ----
+  void draw3D(render::Frame& f, const ShearData& d, float fs) {
+    using render::Rect;
+    const Rect r = view3d_;
+    const float capH = 1.9f * fs, barW = 6.0f * fs;
+    Rect vp{r.x, r.y + capH, r.w - barW, r.h - capH};
+    render::ViewDef vd = view_;
+    vd.orbit = orbit_;
+    render::Scene3D sc = chains_ ? render::buildForceScene(*d.view, vd, vp) : render::buildPackingScene(*d.view, vd, vp);
+    sc.viewport = vp;
+    sc.camera = render::cameraFor(vd.camera, d.view->snapshot.cell, vp.w / std::max(1.0f, vp.h), orbit_, vd.zoom);
+    sc.camera.elevation = std::clamp(sc.camera.elevation + elevation_, -85.0f, 85.0f);
+    f.scenes.push_back(std::move(sc));
+    std::string cap = chains_ ? "Force chains, f = F_N/⟨F_N⟩ > 1" : std::string("Packing, coloured by ") + render::colorByName(vd.colorBy);
+    cap += fmt("    Φ = %.3f", d.view->snapshot.positions.empty() ? 0.0 : packingFraction(d));
+    f.text({r.x + 0.5f * fs, r.y + 1.35f * fs}, cap, 1.1f * fs, kInk, 0, 1);
+    render::ColorBar bar;
+    bar.map = render::ColorMap::Viridis;
+    bar.fontSize = fs;
+    if (chains_) {
+      bar.label = "f = F_N / ⟨F_N⟩";
+      bar.ticks = render::linearTicks(vd.forceThreshold, vd.forceColorMax, 4);
+    } else if (vd.colorBy != render::ColorBy::Uniform) {
+      render::BeadColoring bc = render::beadColoring(*d.view, vd.colorBy);
+      bar.label = bc.label;
+      bar.ticks = render::linearTicks(bc.lo, bc.hi, vd.colorBy == render::ColorBy::Contacts ? 6 : 4);
+    } else {
+      return;
+    }
+    bar.rect = {r.x + r.w - barW + 0.8f * fs, vp.y + 0.12f * vp.h, 0.9f * fs, 0.76f * vp.h};
+    render::addColorBar(f, bar);
+  }
+
+  static double packingFraction(const ShearData& d) {
+    const auto& L = d.view->snapshot.cell;
+    double vol = L.L[0] * L.L[1] * L.L[2];
+    return double(d.view->snapshot.positions.size()) * M_PI / 6.0 / vol;
+  }
+
+  void drawSeries(render::Frame& f, const render::Rect& r, const ShearData& d, float fs) {
+    using render::Curve;
+    const bool o = d.phase == "O" || d.series.empty();
+    const std::vector<Sample>& S = o ? d.oSeries : d.series;
+    const float gap = 0.5f * fs, w = (r.w - 2 * gap) / 3;
+    struct Q {
+      const char* name;
+      const char* symbol;
+      double Sample::*field;
+      render::Rgba color;
+      const stats::BlockingResult* avg;
+    } qs[3] = {{"friction μ = −σ₁₂/σ₂₂", "μ", &Sample::mu, kRed, &d.mu},
+               {"packing fraction Φ", "Φ", &Sample::phi, kBlue, &d.phi},
+               {"coordination z", "z", &Sample::z, kGreen, &d.z}};
+    for (int i = 0; i < 3; ++i) {
+      render::Rect pr{r.x + float(i) * (w + gap), r.y, w, r.h};
+      panelBackground(f, pr);
+      render::PlotDef p;
+      p.rect = pr;
+      p.fontSize = fs;
+      p.legend = render::Legend::BottomRight;
+      p.x.label = o ? "time t (procedure O)" : "strain γ";
+      p.y.label = qs[i].symbol;
+      Curve raw;
+      raw.color = qs[i].color;
+      raw.width = 1.5f;
+      raw.label = qs[i].symbol;
+      for (const Sample& s : S) {
+        raw.x.push_back(o ? s.time : s.strain);
+        raw.y.push_back(s.*qs[i].field);
+      }
+      if (raw.x.empty()) {
+        placeholder(f, pr, qs[i].name, "no samples yet", fs);
+        continue;
+      }
+      const bool stats = !o && d.series.size() >= 16;
+      p.title = qs[i].name;
+      if (stats) p.title += fmt("  =  %.4f ± %.4f", qs[i].avg->mean, qs[i].avg->error);
+      p.curves.push_back(raw);
+      if (stats) {
+        Curve run;
+        run.color = kInk;
+        run.width = 2.2f;
+        run.dash = 6;
+        run.label = "running mean";
+        double sum = 0;
+        for (size_t k = d.steadyFrom; k < S.size(); ++k) {
+          sum += S[k].*qs[i].field;
+          run.x.push_back(S[k].strain);
+          run.y.push_back(sum / double(k - d.steadyFrom + 1));
+        }
+        p.curves.push_back(run);
+      }
+      if (!o) {
+        p.x.autoRange = false;
+        p.x.min = 0;
+        p.x.max = std::max(settings_.strain, d.strain);
+      }
+      render::PlotArea pa = render::addPlot(f, p);
+      if (stats) errorBar(f, pa, S.back().strain, qs[i].avg->mean, qs[i].avg->error, kInk, fs);
+    }
+  }
+
+  ShearSettings pending_, settings_;  // UI: chosen / last applied
+  render::ViewDef view_;
+  bool chains_ = false;
+  float orbit_ = 0, elevation_ = 0;
+  bool dragging_ = false;
+  render::Rect view3d_;
+  ShearData shown_;      // UI copy
+  long received_ = 0;
+  Latest<ShearData> data_;
+  ShearRun run_;         // worker only
+};
+
+int reg = registerLesson("shear", "Shear a bead pack", [] { return std::unique_ptr<Lesson>(new ShearLesson); });
+
+}  // namespace
+
+}  // namespace bp::gui

@@ -1,0 +1,459 @@
+// Lesson "slider" — the bumpy slider of paper §III E 3 (Fig. 12): a point on a periodic
+// profile pushed by a force F (it settles where the reaction R balances W + F, so F/W = tan of
+// R's angle, up to μ_S) or by a piston at speed V (μ_D = work / (W × travel)). The height
+// oscillates but does not grow while the travel does: friction without dilatancy.
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <thread>
+
+#include <imgui.h>
+
+#include "beadpack/render/plot.h"
+#include "beadpack/render/views.h"
+#include "beadpack/toymodel/experiments.h"
+#include "beadpack/toymodel/slider_frame.h"
+#include "gui_util.h"
+#include "lesson.h"
+
+namespace bp::gui {
+
+namespace {
+
+constexpr int kDrawnPoints = 8;  // control points of a drawn profile over one period
+
+struct SliderSettings {
+  std::string profile = "sine";                  ///< sine | sawtooth | fourier | drawn
+  double height = 0.1;                           ///< H [m] (sine, sawtooth); typical 0.1 λ
+  double wavelength = 1.0;                       ///< λ [m]
+  std::vector<double> fourier{0.0, 0.05, 0.0, 0.015};  ///< a1, b1, a2, b2 [m]
+  std::vector<double> drawn;                     ///< h at k λ / 8, k = 0..7 [m]
+  double damping = 0.1;                          ///< c [-] viscous damping
+  double friction = 0.0;                         ///< μ0 [-] Coulomb friction at the surface
+  bool piston = false;                           ///< piston drive (else force drive)
+  double forceRatio = 0.15;                      ///< F/W in force mode [-]
+  double velocity = 3e-3;                        ///< piston speed V [m/s]
+  double speed = 0;                              ///< simulated seconds per wall second; 0: automatic
+};
+
+struct SweepPoint {
+  double velocity = 0, inertia = 0, muDynamic = 0, expected = 0;
+};
+
+struct SliderData {
+  bool valid = false;
+  toy::SliderFrame frame;
+  toy::SliderForces forces;
+  std::vector<double> t, x1, x2;  ///< history for the plots
+  double slope = 0;               ///< h′ at the slider
+  double muStatic = -1;           ///< measured μ_S (< 0: not measured)
+  double muStaticExpected = 0, muDynamicExpected = 0;
+  double inertia = 0;             ///< I_toy of the piston run
+  double running = 0;             ///< running μ_D
+  std::vector<SweepPoint> sweep;
+  std::string status, profileName;
+  std::string error;              ///< a setting the model refused (shown in the window)
+};
+
+std::shared_ptr<const toy::Profile> buildProfile(const SliderSettings& s) {
+  toy::ProfileDef d;
+  d.height = s.height;
+  d.wavelength = s.wavelength;
+  if (s.profile == "drawn") {
+    d.kind = "table";
+    for (int k = 0; k <= kDrawnPoints; ++k) {
+      d.tableX.push_back(s.wavelength * k / kDrawnPoints);
+      d.tableH.push_back(s.drawn[size_t(k % kDrawnPoints)]);
+    }
+  } else {
+    d.kind = s.profile;
+    d.coefficients = s.fourier;
+  }
+  return toy::makeProfile(d);
+}
+
+class SliderLesson : public Lesson {
+ public:
+  SliderLesson() {
+    for (int k = 0; k < kDrawnPoints; ++k)
+      pending_.drawn.push_back(0.05 * std::sin(2 * M_PI * k / kDrawnPoints) + 0.02 * std::cos(4 * M_PI * k / kDrawnPoints));
+  }
+  ~SliderLesson() override {
+    cancel_ = true;
+    stopWorker();
+  }
+
+  void ApplyPreset(const app::Preset& p) override {
+    if (p.slider.profile) Set("profile", *p.slider.profile);
+    if (p.slider.height) pending_.height = *p.slider.height;
+    if (p.slider.wavelength) pending_.wavelength = *p.slider.wavelength;
+    if (p.slider.velocity) pending_.velocity = *p.slider.velocity;
+    if (p.slider.damping) pending_.damping = *p.slider.damping;
+    if (p.slider.friction) pending_.friction = *p.slider.friction;
+  }
+
+  void Set(const std::string& k, const std::string& v) override {
+    if (k == "profile") {
+      if (v.rfind("fourier:", 0) == 0) {
+        toy::ProfileDef d;
+        try {
+          d = toy::parseProfileSpec(v);
+        } catch (const std::exception& e) {
+          throw SettingError(std::string("profile: ") + e.what());
+        }
+        pending_.profile = "fourier";
+        pending_.fourier = d.coefficients;
+      } else {
+        pending_.profile = parseChoice(k, v, {"sine", "sawtooth", "fourier", "drawn"});
+      }
+    } else if (k == "height") pending_.height = parseNumber(k, v, 1e-3, 10);
+    else if (k == "wavelength") pending_.wavelength = parseNumber(k, v, 1e-2, 100);
+    else if (k == "damping") pending_.damping = parseNumber(k, v, 0.01, 10);
+    else if (k == "friction") pending_.friction = parseNumber(k, v, 0, 2);
+    else if (k == "mode") pending_.piston = parseChoice(k, v, {"force", "piston"}) == "piston";
+    else if (k == "force") pending_.forceRatio = parseNumber(k, v, 0, 5);
+    else if (k == "velocity") pending_.velocity = parseNumber(k, v, 1e-5, 10);
+    else if (k == "speed") pending_.speed = parseNumber(k, v, 0, 1e6);
+    else throw SettingError("unknown key '" + k + "' for lesson slider (keys: profile, height, wavelength, damping, friction, mode, force, velocity, speed)");
+  }
+
+  std::string Keys() const override {
+    return "profile (sine|sawtooth|fourier|fourier:a1,b1,...|drawn), height (H), wavelength (λ), damping, friction (μ0),\n"
+           "mode (force|piston), force (F/W), velocity (piston V), speed (sim s per wall s, 0 = auto)";
+  }
+
+  void Start() override {
+    sim_.start([this] { tick(); });
+    Reset();
+  }
+
+  void Reset() override {
+    cancel_ = true;  // stop a sweep in progress
+    SliderSettings s = pending_;
+    sim_.post([this, s] {
+      cancel_ = false;
+      rebuild(s);
+    });
+  }
+
+  void Step() override { data_.take(shown_); }
+
+  std::string Status() const override { return shown_.status; }
+
+  void DrawControls() override {
+    ImGui::TextWrapped("A slider on a bumpy, frictionless profile needs a force to move: the profile gives it "
+                       "friction, yet on average it does not rise (no dilatancy).");
+    ImGui::Separator();
+    const char* kinds[] = {"sine", "sawtooth", "fourier", "drawn"};
+    int kind = 0;
+    for (int i = 0; i < 4; ++i)
+      if (pending_.profile == kinds[i]) kind = i;
+    bool changed = false;
+    if (ImGui::Combo("profile", &kind, kinds, 4)) pending_.profile = kinds[kind], changed = true;
+    float H = float(pending_.height), damping = float(pending_.damping), mu0 = float(pending_.friction);
+    if (pending_.profile == "sine" || pending_.profile == "sawtooth") {
+      if (ImGui::SliderFloat("height H / λ", &H, 0.01f, 0.5f, "%.3f")) pending_.height = H;
+      changed |= ImGui::IsItemDeactivatedAfterEdit();
+    } else if (pending_.profile == "fourier") {
+      for (size_t i = 0; i < pending_.fourier.size(); ++i) {
+        float c = float(pending_.fourier[i]);
+        std::string label = (i % 2 ? "b" : "a") + std::to_string(i / 2 + 1);
+        if (ImGui::SliderFloat(label.c_str(), &c, -0.1f, 0.1f, "%.3f")) pending_.fourier[i] = c;
+        changed |= ImGui::IsItemDeactivatedAfterEdit();
+      }
+    } else {
+      changed |= drawEditor();
+    }
+    if (ImGui::SliderFloat("damping c", &damping, 0.02f, 2.0f, "%.2f", ImGuiSliderFlags_Logarithmic)) pending_.damping = damping;
+    changed |= ImGui::IsItemDeactivatedAfterEdit();
+    if (ImGui::SliderFloat("surface μ0", &mu0, 0.0f, 0.5f, "%.2f")) pending_.friction = mu0;
+    changed |= ImGui::IsItemDeactivatedAfterEdit();
+    ImGui::Separator();
+    int mode = pending_.piston ? 1 : 0;
+    ImGui::RadioButton("force F", &mode, 0);
+    ImGui::SameLine();
+    ImGui::RadioButton("piston at speed V", &mode, 1);
+    if ((mode == 1) != pending_.piston) pending_.piston = mode == 1, changed = true;
+    if (!pending_.piston) {
+      float fr = float(pending_.forceRatio);
+      float hi = float(std::max(0.5, 1.3 * shown_.muStaticExpected));
+      if (ImGui::SliderFloat("F / W", &fr, 0.0f, hi, "%.3f")) {
+        pending_.forceRatio = fr;
+        double F = fr;
+        sim_.post([this, F] {
+          if (slider_) slider_->setForce(F * slider_->def().weight);
+        });
+      }
+      ImGui::TextWrapped("The slider moves to where R balances W + F. Beyond F/W = μ_S there is no equilibrium.");
+    } else {
+      float V = float(pending_.velocity);
+      if (ImGui::SliderFloat("piston V [λ/s]", &V, 1e-4f, 1.0f, "%.4f", ImGuiSliderFlags_Logarithmic)) pending_.velocity = V;
+      changed |= ImGui::IsItemDeactivatedAfterEdit();
+    }
+    float sp = float(pending_.speed);
+    if (ImGui::SliderFloat("playback ×", &sp, 0.0f, 1000.0f, sp == 0 ? "auto" : "%.2f", ImGuiSliderFlags_Logarithmic)) {
+      pending_.speed = sp;
+      double s = sp;
+      sim_.post([this, s] { speed_ = s > 0 ? s : autoSpeed(current_); });
+    }
+    if (changed) Reset();
+    ImGui::Separator();
+    if (ImGui::Button("Measure μ_S (force ramp)")) sim_.post([this] { measureStatic(); });
+    ImGui::SameLine();
+    if (ImGui::Button("μ_D vs V")) sim_.post([this] { sweep(); });
+    const SliderData& d = shown_;
+    if (d.valid) {
+      ImGui::Text("μ_S: measured %s   analytic %.4f", d.muStatic < 0 ? "—" : fmt("%.4f", d.muStatic).c_str(), d.muStaticExpected);
+      ImGui::Text("μ_D: running %.4f   slow limit %.4f", d.running, d.muDynamicExpected);
+      if (!d.error.empty()) ImGui::TextColored({0.9f, 0.2f, 0.2f, 1}, "%s", d.error.c_str());
+    }
+  }
+
+  void Draw(render::Frame& f, const DrawContext& ctx) override {
+    using render::Rect;
+    const float fs = ctx.fontSize;
+    const Rect A = ctx.area;
+    const SliderData& d = shown_;
+    f.text({A.x + fs, A.y + 1.7f * fs}, "Bumpy slider — friction without dilatancy" + (d.valid ? "   (" + d.profileName + ")" : std::string()),
+           1.25f * fs, kInk, 0, 1);
+    const float top = A.y + 2.4f * fs, gap = 0.5f * fs, H = A.h - 2.4f * fs - gap;
+    Rect scene{A.x, top, A.w, 0.5f * H};
+    panelBackground(f, scene);
+    if (!d.valid) {
+      placeholder(f, scene, "", d.error.empty() ? "starting..." : d.error, fs);
+      return;
+    }
+    render::addSliderPanel(f, {scene.x, scene.y, scene.w, scene.h - 3.2f * fs}, d.frame, fs);
+    // The force balance: W, F, R and R's angle from the vertical against the local slope.
+    const auto& fo = d.forces;
+    double R = std::hypot(fo.reaction.x, fo.reaction.y);
+    double ang = std::atan2(fo.reaction.x, fo.reaction.y) * 180 / M_PI;  // from vertical, + leans back against F
+    double slopeAng = std::atan(d.slope) * 180 / M_PI;
+    std::string l = fmt("W = %.3f    ", std::hypot(fo.weight.x, fo.weight.y));
+    l += (d.frame.hasPiston ? fmt("P = %.3f    ", fo.piston) : fmt("F = %.3f    ", fo.drive.x));
+    l += fmt("R = %.3f    R tilted %.1f° from vertical (tan = %.3f)    surface slope %.1f°", R, -ang,
+             std::tan(-ang * M_PI / 180), slopeAng);
+    f.text({scene.x + fs, scene.y + scene.h - 1.2f * fs}, l, 1.1f * fs, kInk, 0, 1);
+    std::string m = fmt("μ_S measured %s, analytic tan(φ0+ψmax) = %.4f", d.muStatic < 0 ? "(press Measure)" : fmt("%.4f", d.muStatic).c_str(),
+                        d.muStaticExpected);
+    m += fmt("      μ_D running %.4f, slow limit (total rise / λ) = %.4f", d.running, d.muDynamicExpected);
+    f.text({scene.x + fs, scene.y + scene.h - 2.6f * fs}, m, 1.05f * fs, kGrey, 0, 1);
+
+    const float by = top + scene.h + gap, bh = A.h - (by - A.y);
+    const float w = (A.w - 2 * gap) / 3;
+    auto plot = [&](float x, const std::string& title, const std::string& ylab, const std::vector<double>& xs,
+                    const std::vector<double>& ys, const render::Rgba& c) {
+      Rect pr{x, by, w, bh};
+      panelBackground(f, pr);
+      render::PlotDef p;
+      p.rect = pr;
+      p.fontSize = fs;
+      p.title = title;
+      p.x.label = "time t [s]";
+      p.y.label = ylab;
+      p.legend = render::Legend::None;
+      render::Curve cv;
+      cv.x = xs, cv.y = ys, cv.color = c;
+      p.curves.push_back(cv);
+      if (xs.size() < 2) {
+        placeholder(f, pr, title, "press play", fs);
+        return;
+      }
+      render::addPlot(f, p);
+    };
+    plot(A.x, "Height of the slider x₂(t)", "x₂ [λ]", d.t, d.x2, kBlue);
+    plot(A.x + w + gap, "Horizontal travel x₁(t)", "x₁ [λ]", d.t, d.x1, kRed);
+    Rect pr{A.x + 2 * (w + gap), by, w, bh};
+    panelBackground(f, pr);
+    if (d.sweep.empty()) {
+      placeholder(f, pr, "μ_D against piston speed", "press “μ_D vs V”", fs);
+    } else {
+      render::PlotDef p;
+      p.rect = pr;
+      p.fontSize = fs;
+      p.title = "μ_D against piston speed";
+      p.x.label = "log₁₀ I_toy = log₁₀ (V/λ)√(MH/W)";
+      p.y.label = "μ_D";
+      p.y.includeZero = true;
+      p.legend = render::Legend::TopLeft;
+      render::Curve meas, exp;
+      meas.color = kRed, meas.markers = true, meas.label = "measured (piston)";
+      exp.color = kInk, exp.dash = 6, exp.label = "slow limit H/λ";
+      for (const auto& s : d.sweep) {
+        meas.x.push_back(std::log10(s.inertia));
+        meas.y.push_back(s.muDynamic);
+        exp.x.push_back(std::log10(s.inertia));
+        exp.y.push_back(s.expected);
+      }
+      p.curves = {meas, exp};
+      render::addPlot(f, p);
+    }
+  }
+
+ private:
+  static double autoSpeed(const SliderSettings& s) {
+    // Force mode: a few times real time; piston: about one wavelength every 4 s.
+    return s.piston ? std::max(1.0, 0.25 * s.wavelength / s.velocity) : 3.0;
+  }
+
+  /// The drawn profile's editor: drag the control points up and down. Returns true on release.
+  bool drawEditor() {
+    ImGui::Text("drag the points (one period):");
+    const ImVec2 size(ImGui::GetContentRegionAvail().x, 110);
+    const ImVec2 p0 = ImGui::GetCursorScreenPos();
+    ImGui::InvisibleButton("profile-editor", size);
+    const bool active = ImGui::IsItemActive();
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    dl->AddRectFilled(p0, {p0.x + size.x, p0.y + size.y}, IM_COL32(245, 240, 230, 255));
+    const double hmax = 0.15;  // ± range of the editor [λ]
+    auto toScreen = [&](int k, double h) {
+      return ImVec2(p0.x + size.x * float(k) / kDrawnPoints, p0.y + size.y * float(0.5 - 0.5 * h / hmax));
+    };
+    if (ImGui::IsItemClicked()) {
+      float mx = ImGui::GetIO().MousePos.x;
+      drag_ = std::clamp(int(std::lround((mx - p0.x) / size.x * kDrawnPoints)), 0, kDrawnPoints) % kDrawnPoints;
+    }
+    if (active && drag_ >= 0) {
+      double h = (0.5 - (ImGui::GetIO().MousePos.y - p0.y) / size.y) * 2 * hmax;
+      pending_.drawn[size_t(drag_)] = std::clamp(h, -hmax, hmax);
+    }
+    for (int k = 0; k < kDrawnPoints; ++k) {
+      ImVec2 a = toScreen(k, pending_.drawn[size_t(k)]), b = toScreen(k + 1, pending_.drawn[size_t((k + 1) % kDrawnPoints)]);
+      dl->AddLine(a, b, IM_COL32(90, 64, 30, 255), 2.0f);
+    }
+    for (int k = 0; k <= kDrawnPoints; ++k)
+      dl->AddCircleFilled(toScreen(k, pending_.drawn[size_t(k % kDrawnPoints)]), 5.0f,
+                          k % kDrawnPoints == drag_ ? IM_COL32(220, 60, 40, 255) : IM_COL32(40, 80, 160, 255));
+    bool released = ImGui::IsItemDeactivated() && drag_ >= 0;
+    if (!active) drag_ = -1;
+    return released;
+  }
+
+  // ---- worker side ----
+  void rebuild(const SliderSettings& s) {
+    current_ = s;
+    error_.clear();
+    history_t_.clear(), history_x1_.clear(), history_x2_.clear();
+    muStatic_ = -1;
+    sweep_.clear();
+    try {
+      profile_ = buildProfile(s);
+      toy::SliderDef def = toy::defaultSliderDef();
+      def.damping = s.damping;
+      def.friction = s.friction;
+      def.pistonVelocity = s.velocity;
+      slider_ = std::make_unique<toy::Slider>(profile_, def);
+      if (s.piston) slider_->startPiston();
+      else slider_->setForce(s.forceRatio * def.weight);
+    } catch (const std::exception& e) {
+      slider_.reset();
+      error_ = std::string("this profile cannot be used: ") + e.what();
+    }
+    speed_ = s.speed > 0 ? s.speed : autoSpeed(s);
+    last_ = std::chrono::steady_clock::now();
+    publish();
+  }
+
+  void tick() {
+    auto now = std::chrono::steady_clock::now();
+    double wall = std::min(0.05, std::chrono::duration<double>(now - last_).count());
+    last_ = now;
+    if (!sim_.playing()) wall = 1.0 / 60;  // single step: one display frame of simulated time
+    if (slider_) {
+      slider_->step(std::max(1e-6, wall * speed_));
+      const auto& st = slider_->state();
+      history_t_.push_back(st.time);
+      history_x1_.push_back(st.position.x / profile_->wavelength());
+      history_x2_.push_back(st.position.y / profile_->wavelength());
+      if (history_t_.size() > 4000) {  // keep every other point: the whole run stays visible
+        auto thin = [](std::vector<double>& v) {
+          std::vector<double> w;
+          for (size_t i = 0; i < v.size(); i += 2) w.push_back(v[i]);
+          v.swap(w);
+        };
+        thin(history_t_), thin(history_x1_), thin(history_x2_);
+      }
+    }
+    publish();
+    std::this_thread::sleep_for(std::chrono::milliseconds(8));  // the model is cheap: do not spin
+  }
+
+  void measureStatic() {
+    if (!profile_) return;
+    status_ = "measuring μ_S...";
+    publish();
+    toy::StaticResult r = toy::measureStaticFriction(profile_, slider_->def());
+    muStatic_ = r.muStatic;
+    status_.clear();
+    publish();
+  }
+
+  void sweep() {
+    if (!profile_) return;
+    sweep_.clear();
+    const double vs[] = {1e-3, 3e-3, 1e-2, 3e-2, 0.1, 0.3, 1.0};
+    for (double v : vs) {
+      if (cancel_) break;
+      status_ = fmt("μ_D sweep: piston at V = %g ...", v);
+      publish();
+      toy::SliderDef def = slider_->def();
+      def.pistonVelocity = v * profile_->wavelength();
+      toy::PistonRunDef run;
+      run.transientPeriods = 1;
+      run.periods = 3;
+      toy::DynamicResult r = toy::measureDynamicFriction(profile_, def, run);
+      sweep_.push_back({def.pistonVelocity, r.inertia, r.muDynamic, r.muDynamicExpected});
+    }
+    status_.clear();
+    publish();
+  }
+
+  void publish() {
+    SliderData d;
+    d.error = error_;
+    d.status = status_;
+    if (slider_) {
+      d.valid = true;
+      d.frame = toy::buildSliderFrame(*slider_);
+      d.forces = slider_->forces();
+      d.t = history_t_, d.x1 = history_x1_, d.x2 = history_x2_;
+      d.slope = profile_->slope(slider_->state().position.x);
+      d.muStatic = muStatic_;
+      d.muStaticExpected = toy::expectedStaticFriction(*profile_, slider_->def().friction);
+      d.muDynamicExpected = toy::expectedDynamicFriction(*profile_);
+      d.running = slider_->runningFriction();
+      d.inertia = slider_->inertiaNumber();
+      d.sweep = sweep_;
+      d.profileName = profile_->describe();
+      if (d.status.empty())
+        d.status = current_.piston ? fmt("piston at V = %g, I_toy = %.3g, playback ×%.3g", current_.velocity, d.inertia, speed_)
+                                   : fmt("force F/W = %.3f (%s), playback ×%.3g", d.frame.muApplied,
+                                         toy::contactName(d.frame.contact), speed_);
+    }
+    data_.publish(std::move(d));
+  }
+
+  SliderSettings pending_;  // UI
+  int drag_ = -1;
+  SliderData shown_;
+  Latest<SliderData> data_;
+  std::atomic<bool> cancel_{false};
+  // worker only
+  SliderSettings current_;
+  std::shared_ptr<const toy::Profile> profile_;
+  std::unique_ptr<toy::Slider> slider_;
+  double speed_ = 1;
+  std::chrono::steady_clock::time_point last_{};
+  std::vector<double> history_t_, history_x1_, history_x2_;
+  double muStatic_ = -1;
+  std::vector<SweepPoint> sweep_;
+  std::string status_, error_;
+};
+
+int reg = registerLesson("slider", "Bumpy slider", [] { return std::unique_ptr<Lesson>(new SliderLesson); });
+
+}  // namespace
+
+}  // namespace bp::gui

@@ -1,0 +1,465 @@
+// beadpack-gui: the classroom GUI. One window: a control panel (Dear ImGui) on the left, the
+// lesson drawn by beadpack's renderer on the right. Per frame: input → Step (the sync point
+// with the lesson's worker thread) → Draw (frame description → GlRenderer) → UI → swap.
+//
+//   beadpack-gui [--lesson shear|slider|collision] [--preset P] [--set key=value ...]
+//   beadpack-gui --lesson NAME --frames N --screenshot out.png     (automation: exits 0)
+#include <GL/gl.h>
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "beadpack/render/font.h"
+#include "beadpack/render/gl_renderer.h"
+#include "beadpack/render/image_io.h"
+#include "beadpack/render/movie.h"
+#include "cli.h"
+#include "lesson.h"
+#include "presets.h"
+
+namespace {
+
+using namespace bp;
+
+struct Options {
+  std::string lesson = "shear";
+  std::string preset;
+  std::vector<std::pair<std::string, std::string>> sets;
+  long frames = 0;          ///< automation: run this many frames, then exit
+  std::string screenshot;   ///< automation: PNG of the last frame
+  std::string record;       ///< start recording an MP4 here at once
+  int width = 1600, height = 900;
+  bool paused = false;
+};
+
+const char* kUsage =
+    "usage: beadpack-gui [--lesson NAME] [--preset P] [--set key=value ...] [--size WxH] [--paused]\n"
+    "                    [--frames N [--screenshot out.png]] [--record out.mp4] [--list] [--help]\n"
+    "Lessons: shear (Shear a bead pack), slider (Bumpy slider), collision (Two beads colliding).\n"
+    "Keys: space play/pause, → single step, R reset, Ctrl-P screenshot, F1 help.\n"
+    "Without a display use `beadpack render` / `beadpack demo` (offscreen).\n";
+
+/// Parses the command line; errors go to `errors` (one line each).
+Options parseArgs(int argc, char** argv, std::vector<std::string>& errors, bool& help, bool& list) {
+  Options o;
+  auto value = [&](int& i, const std::string& flag) -> std::string {
+    if (i + 1 >= argc) {
+      errors.push_back(flag + " needs a value");
+      return {};
+    }
+    return argv[++i];
+  };
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a == "--help" || a == "-h") help = true;
+    else if (a == "--list") list = true;
+    else if (a == "--lesson") o.lesson = value(i, a);
+    else if (a == "--preset") o.preset = value(i, a);
+    else if (a == "--paused") o.paused = true;
+    else if (a == "--screenshot") o.screenshot = value(i, a);
+    else if (a == "--record") o.record = value(i, a);
+    else if (a == "--set") {
+      std::string kv = value(i, a);
+      size_t eq = kv.find('=');
+      if (eq == std::string::npos || eq == 0 || eq + 1 == kv.size())
+        errors.push_back("malformed --set '" + kv + "' (expected key=value, e.g. --set n=400)");
+      else
+        o.sets.push_back({kv.substr(0, eq), kv.substr(eq + 1)});
+    } else if (a == "--frames") {
+      try {
+        o.frames = long(gui::parseInteger("--frames", value(i, a), 1, 1000000));
+      } catch (const gui::SettingError& e) {
+        errors.push_back(e.what());
+      }
+    } else if (a == "--size") {
+      std::string s = value(i, a);
+      if (std::sscanf(s.c_str(), "%dx%d", &o.width, &o.height) != 2 || o.width < 640 || o.height < 400 ||
+          o.width > 4096 || o.height > 4096)
+        errors.push_back("--size must be WxH within 640x400..4096x4096, got '" + s + "'");
+    } else errors.push_back("unknown argument '" + a + "' (see --help)");
+  }
+  if (!o.screenshot.empty() && o.frames == 0) errors.push_back("--screenshot needs --frames N");
+  return o;
+}
+
+/// Creates the lesson and applies preset and settings; errors are collected, the lesson is
+/// created with its defaults if its name was valid (else the first lesson).
+std::unique_ptr<gui::Lesson> makeLesson(const Options& o, std::string& name, std::vector<std::string>& errors) {
+  const gui::LessonEntry* e = gui::findLesson(o.lesson);
+  if (!e) {
+    errors.push_back("unknown lesson '" + o.lesson + "' (lessons: " + gui::lessonNames() + ")");
+    e = &gui::lessons().front();
+  }
+  name = e->name;
+  auto lesson = e->create();
+  if (!o.preset.empty()) {
+    try {
+      lesson->ApplyPreset(app::loadPreset(o.preset));
+    } catch (const std::exception& ex) {
+      std::string what = ex.what();
+      errors.push_back("preset: " + what);
+    }
+  }
+  for (const auto& [k, v] : o.sets) {
+    try {
+      lesson->Set(k, v);
+    } catch (const gui::SettingError& ex) {
+      errors.push_back(std::string("--set ") + ex.what());
+    }
+  }
+  return lesson;
+}
+
+void* glLoader(const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }
+
+std::string glfwError;
+void onGlfwError(int, const char* msg) { glfwError = msg ? msg : "unknown"; }
+
+/// The back buffer as an image (rows top to bottom), cropped to even sides for the encoder.
+render::Image readWindow(int w, int h, bool even) {
+  if (even) w &= ~1, h &= ~1;
+  render::Image img;
+  img.width = w, img.height = h;
+  img.rgb.resize(size_t(w) * size_t(h) * 3);
+  std::vector<uint8_t> raw(img.rgb.size());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, raw.data());
+  for (int y = 0; y < h; ++y)
+    std::copy(raw.begin() + long(y) * w * 3, raw.begin() + long(y + 1) * w * 3, img.rgb.begin() + long(h - 1 - y) * w * 3);
+  return img;
+}
+
+void loadFonts() {
+  ImGuiIO& io = ImGui::GetIO();
+  std::string path;
+  try {
+    path = render::findFontFile();
+  } catch (const std::exception&) {
+    return;  // ImGui's built-in font (no Greek letters)
+  }
+  static ImVector<ImWchar> ranges;
+  ImFontGlyphRangesBuilder b;
+  b.AddRanges(io.Fonts->GetGlyphRangesDefault());
+  static const ImWchar extra[] = {0x0370, 0x03FF, 0x2070, 0x209F, 0x2190, 0x21FF, 0x2200, 0x22FF, 0x2010, 0x206F, 0x27E8, 0x27E9, 0};
+  b.AddRanges(extra);
+  b.BuildRanges(&ranges);
+  io.Fonts->AddFontFromFileTTF(path.c_str(), 17.0f, nullptr, ranges.Data);
+}
+
+struct App {
+  Options opt;
+  std::string lessonName;
+  std::unique_ptr<gui::Lesson> lesson;
+  std::vector<std::string> errors;  ///< shown in the window (interactive) until dismissed
+  std::string message;              ///< last screenshot / recording message
+  bool help = false;
+  bool screenshotRequested = false;
+  std::unique_ptr<render::MovieWriter> movie;
+  std::string moviePath;
+  int shotCounter = 0;
+
+  void switchLesson(const std::string& name) {
+    if (lesson) lesson->stopWorker();
+    lesson.reset();
+    stopRecording();
+    lessonName = name;
+    lesson = gui::findLesson(name)->create();
+    lesson->Start();
+  }
+  void reset() { lesson->Reset(); }
+  std::string nextName(const char* ext) {
+    for (;; ++shotCounter) {
+      std::string p = "beadpack-gui-" + lessonName + "-" + std::to_string(shotCounter) + ext;
+      if (FILE* f = std::fopen(p.c_str(), "rb")) std::fclose(f);
+      else return p;
+    }
+  }
+  void startRecording(const std::string& path, int w, int h) {
+    try {
+      if (!render::ffmpegAvailable()) throw render::OutputError("ffmpeg not found: recording needs ffmpeg in PATH");
+      movie = std::make_unique<render::MovieWriter>(path, w & ~1, h & ~1, render::MovieDef{30, 20, "veryfast", "ffmpeg"});
+      moviePath = path;
+      message = "recording " + path + " ...";
+    } catch (const std::exception& e) {
+      movie.reset();
+      errors.push_back(std::string("recording: ") + e.what());
+    }
+  }
+  void stopRecording() {
+    if (!movie) return;
+    try {
+      int n = movie->frames();
+      movie->finish();
+      message = "saved " + moviePath + " (" + std::to_string(n) + " frames)";
+    } catch (const std::exception& e) {
+      errors.push_back(std::string("recording: ") + e.what());
+    }
+    movie.reset();
+  }
+};
+
+void drawPanel(App& app, float width, float height) {
+  ImGui::SetNextWindowPos({0, 0});
+  ImGui::SetNextWindowSize({width, height});
+  ImGui::Begin("beadpack", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar);
+  ImGui::Text("beadpack — frictionless bead packs");
+  int current = 0;
+  const auto& ls = gui::lessons();
+  std::vector<std::string> titles;
+  for (size_t i = 0; i < ls.size(); ++i) {
+    titles.push_back(ls[i].title);
+    if (ls[i].name == app.lessonName) current = int(i);
+  }
+  if (ImGui::BeginCombo("lesson", titles[size_t(current)].c_str())) {
+    for (size_t i = 0; i < ls.size(); ++i)
+      if (ImGui::Selectable(titles[i].c_str(), int(i) == current) && int(i) != current) app.switchLesson(ls[i].name);
+    ImGui::EndCombo();
+  }
+  if (!app.errors.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.8f, 0.1f, 0.1f, 1));
+    for (const auto& e : app.errors) ImGui::TextWrapped("%s", e.c_str());
+    ImGui::PopStyleColor();
+    if (ImGui::SmallButton("dismiss")) app.errors.clear();
+  }
+  ImGui::Separator();
+  bool playing = app.lesson->playing();
+  if (ImGui::Button(playing ? "Pause (space)" : "Play (space)")) app.lesson->setPlaying(!playing);
+  ImGui::SameLine();
+  if (ImGui::Button("Step (→)")) app.lesson->singleStep();
+  ImGui::SameLine();
+  if (ImGui::Button("Reset (R)")) app.reset();
+  if (ImGui::Button("Screenshot (Ctrl-P)")) app.screenshotRequested = true;
+  ImGui::SameLine();
+  if (!app.movie) {
+    if (ImGui::Button("Record MP4")) app.startRecording(app.nextName(".mp4"), int(ImGui::GetIO().DisplaySize.x * ImGui::GetIO().DisplayFramebufferScale.x), int(ImGui::GetIO().DisplaySize.y * ImGui::GetIO().DisplayFramebufferScale.y));
+  } else if (ImGui::Button("Stop recording")) {
+    app.stopRecording();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Help (F1)")) app.help = !app.help;
+  if (!app.message.empty()) ImGui::TextWrapped("%s", app.message.c_str());
+  ImGui::Separator();
+  app.lesson->DrawControls();
+  ImGui::End();
+}
+
+void drawHelp(App& app) {
+  if (!app.help) return;
+  ImGui::SetNextWindowSize({620, 0}, ImGuiCond_Appearing);
+  ImGui::Begin("Help", &app.help);
+  ImGui::TextWrapped("Keys: space play/pause, → single step, R reset (applies the settings), Ctrl-P screenshot "
+                     "(PNG in the current folder), F1 this help.");
+  ImGui::TextWrapped("Shear: drag the 3D view to orbit, scroll to zoom. The plots show μ, Φ and z against strain; "
+                     "the dashed line is the running mean over the steady part, the bar its blocking error.");
+  ImGui::TextWrapped("Slider: choose a profile (or draw one), push it with a force or a piston, and compare the "
+                     "measured μ_S and μ_D with the analytic values.");
+  ImGui::Separator();
+  ImGui::TextWrapped("Settings of this lesson (--set key=value):\n%s", app.lesson->Keys().c_str());
+  ImGui::End();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> errors;
+  bool help = false, list = false;
+  Options opt = parseArgs(argc, argv, errors, help, list);
+  if (help) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  if (list) {
+    for (const auto& e : gui::lessons()) std::printf("%-10s %s\n", e.name.c_str(), e.title.c_str());
+    for (const auto& p : app::listPresets()) std::printf("preset     %s\n", p.c_str());
+    return 0;
+  }
+  const bool automation = opt.frames > 0;
+  App app;
+  app.opt = opt;
+  app.lesson = makeLesson(opt, app.lessonName, errors);
+  if (automation && !errors.empty()) {
+    for (const auto& e : errors) std::fprintf(stderr, "beadpack-gui: error: %s\n", e.c_str());
+    return 2;
+  }
+  app.errors = errors;
+
+  glfwSetErrorCallback(onGlfwError);
+  if (!glfwInit()) {
+    std::fprintf(stderr, "beadpack-gui: no display (%s); for images and movies without a display use `beadpack render` or `beadpack demo`\n",
+                 glfwError.c_str());
+    return 2;
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  glfwWindowHint(GLFW_SAMPLES, 4);
+  GLFWwindow* window = glfwCreateWindow(opt.width, opt.height, "beadpack — frictionless bead packs", nullptr, nullptr);
+  if (!window) {
+    glfwWindowHint(GLFW_SAMPLES, 0);
+    window = glfwCreateWindow(opt.width, opt.height, "beadpack — frictionless bead packs", nullptr, nullptr);
+  }
+  if (!window) {
+    std::fprintf(stderr, "beadpack-gui: cannot open an OpenGL 3.3 window (%s); without a display use `beadpack render`\n",
+                 glfwError.c_str());
+    glfwTerminate();
+    return 2;
+  }
+  glfwMakeContextCurrent(window);
+  glfwSwapInterval(automation ? 0 : 1);
+
+  int rc = 0;
+  {
+    std::unique_ptr<render::GlRenderer> renderer;
+    try {
+      renderer = std::make_unique<render::GlRenderer>(glLoader);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "beadpack-gui: %s\n", e.what());
+      glfwDestroyWindow(window);
+      glfwTerminate();
+      return 2;
+    }
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini in the teacher's folder
+    ImGui::StyleColorsLight();
+    ImGui::GetStyle().FrameRounding = 3;
+    loadFonts();
+    ImGui_ImplGlfw_InitForOpenGL(window, true);
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+
+    app.lesson->Start();
+    if (opt.paused) app.lesson->setPlaying(false);
+    int fbw = 0, fbh = 0;
+    glfwGetFramebufferSize(window, &fbw, &fbh);
+    if (!opt.record.empty()) app.startRecording(opt.record, fbw, fbh);
+
+    const auto t0 = std::chrono::steady_clock::now();
+    long frame = 0;
+    double lastX = 0, lastY = 0;
+    glfwGetCursorPos(window, &lastX, &lastY);
+    while (!glfwWindowShouldClose(window)) {
+      // ---- input ----
+      glfwPollEvents();
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui_ImplGlfw_NewFrame();
+      ImGui::NewFrame();
+      ImGuiIO& io = ImGui::GetIO();
+      if (!io.WantTextInput) {
+        if (ImGui::IsKeyPressed(GLFW_KEY_SPACE, false)) app.lesson->setPlaying(!app.lesson->playing());
+        if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT, true)) app.lesson->singleStep();
+        if (ImGui::IsKeyPressed(GLFW_KEY_R, false) && !io.KeyCtrl) app.reset();
+        if (ImGui::IsKeyPressed(GLFW_KEY_P, false) && io.KeyCtrl) app.screenshotRequested = true;
+        if (ImGui::IsKeyPressed(GLFW_KEY_F1, false)) app.help = !app.help;
+      }
+      glfwGetFramebufferSize(window, &fbw, &fbh);
+      if (fbw <= 0 || fbh <= 0) {  // minimised
+        glfwWaitEventsTimeout(0.1);
+        ImGui::EndFrame();
+        continue;
+      }
+      // ---- step: the one sync point with the worker ----
+      app.lesson->Step();
+
+      // ---- draw: the lesson's frame description through beadpack's renderer ----
+      const float panelW = std::min(420.0f, 0.3f * float(fbw));
+      const float statusH = 30;
+      gui::DrawContext ctx;
+      ctx.width = fbw, ctx.height = fbh;
+      ctx.area = {panelW + 8, 6, float(fbw) - panelW - 14, float(fbh) - statusH - 10};
+      ctx.fontSize = std::clamp(float(fbh) / 900.0f * 14.0f, 11.0f, 22.0f);
+      ctx.time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      double mx = 0, my = 0;
+      glfwGetCursorPos(window, &mx, &my);
+      int ww = 1, wh = 1;
+      glfwGetWindowSize(window, &ww, &wh);
+      const float sx = float(fbw) / float(std::max(1, ww)), sy = float(fbh) / float(std::max(1, wh));
+      if (!io.WantCaptureMouse) {
+        gui::MouseInput m;
+        m.x = float(mx) * sx, m.y = float(my) * sy;
+        m.dx = float(mx - lastX) * sx, m.dy = float(my - lastY) * sy;
+        m.left = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+        m.pressed = ImGui::IsMouseClicked(0);
+        m.wheel = io.MouseWheel;
+        app.lesson->Mouse(m, ctx);
+      }
+      lastX = mx, lastY = my;
+      render::Frame f;
+      f.width = fbw, f.height = fbh;
+      f.background = {0.92f, 0.92f, 0.94f, 1};
+      try {
+        app.lesson->Draw(f, ctx);
+      } catch (const std::exception& e) {
+        f.text({ctx.area.x + 20, ctx.area.y + 40}, std::string("cannot draw: ") + e.what(), 16, {0.8f, 0.1f, 0.1f, 1});
+      }
+      std::string status = (app.lesson->playing() ? "▶ running   " : "❚❚ paused   ") + app.lesson->Status();
+      f.text({ctx.area.x + 6, float(fbh) - 10}, status, ctx.fontSize, {0.2f, 0.2f, 0.2f, 1}, 0, 1);
+      glViewport(0, 0, fbw, fbh);
+      glClearColor(0.92f, 0.92f, 0.94f, 1);
+      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      try {
+        renderer->draw(f);
+      } catch (const std::exception& e) {
+        app.errors.push_back(std::string("renderer: ") + e.what());
+      }
+
+      // ---- UI ----
+      drawPanel(app, panelW / sx, float(wh));
+      drawHelp(app);
+      ImGui::Render();
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+
+      // ---- screenshot / recording (the back buffer, UI included) ----
+      ++frame;
+      const bool last = automation && frame >= opt.frames;
+      if (app.screenshotRequested || (last && !opt.screenshot.empty())) {
+        std::string path = last && !opt.screenshot.empty() ? opt.screenshot : app.nextName(".png");
+        try {
+          render::writePng(path, readWindow(fbw, fbh, false));
+          app.message = "saved " + path;
+        } catch (const std::exception& e) {
+          if (automation) {
+            std::fprintf(stderr, "beadpack-gui: error: %s\n", e.what());
+            rc = 2;
+          }
+          app.errors.push_back(e.what());
+        }
+        app.screenshotRequested = false;
+      }
+      if (app.movie) {
+        try {
+          app.movie->add(readWindow(fbw, fbh, true));
+        } catch (const std::exception& e) {
+          app.errors.push_back(std::string("recording: ") + e.what());
+          app.movie->abort();
+          app.movie.reset();
+        }
+      }
+      glfwSwapBuffers(window);
+      if (last) {
+        double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::fprintf(stderr, "beadpack-gui: lesson %s, %ld frames in %.2f s (%.1f fps), %dx%d, %s\n", app.lessonName.c_str(),
+                     frame, s, double(frame) / s, fbw, fbh, app.lesson->Status().c_str());
+        break;
+      }
+    }
+    app.stopRecording();
+    app.lesson->stopWorker();
+    app.lesson.reset();
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+  }
+  glfwDestroyWindow(window);
+  glfwTerminate();
+  return rc;
+}
