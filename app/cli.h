@@ -61,6 +61,8 @@ using CommandBody = std::function<int()>;
 // Each subcommand adds itself to the app; the body is stored and run by main().
 namespace bp::app {
 void addCollide(CLI::App& app, bp::cli::CommandBody& body);
+void addSweep(CLI::App& app, bp::cli::CommandBody& body);
+void addReport(CLI::App& app, bp::cli::CommandBody& body);
 void addExportLammps(CLI::App& app, bp::cli::CommandBody& body);
 void addImportLammps(CLI::App& app, bp::cli::CommandBody& body);
 void addInfo(CLI::App& app, bp::cli::CommandBody& body);

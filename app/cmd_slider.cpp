@@ -9,7 +9,9 @@
 #include <vector>
 
 #include "beadpack/toymodel/experiments.h"
+#include "beadpack/statistics.h"
 #include "cli.h"
+#include "run_common.h"
 
 namespace bp::app {
 
@@ -27,7 +29,41 @@ struct SliderOptions {
   std::string sweep;
   bool heightGiven = false;
   bool wavelengthGiven = false;
+  // The equivalent slider of a packing (issue 10): from a D run (μ*) and an S run (μ_stat),
+  // or given directly.
+  std::string fromRun, staticFile;
+  double muStatic = 0, muDynamic = 0;
 };
+
+// μ* of a procedure-D run: the steady part's mean of -σ12/σ22 (as `beadpack analyze`).
+double dynamicFrictionOf(const std::string& path, double& err) {
+  io::RunData run = readRunOrFail(path);
+  if (run.params.procedure != "D" && run.params.procedure != "imported")
+    throw cli::InputError("'" + path + "' is not a shear run (procedure D)");
+  std::vector<double> mu, s12, phi, z;
+  for (const Sample& x : run.series) {
+    mu.push_back(x.mu);
+    s12.push_back(-x.stress.xy);
+    phi.push_back(x.phi);
+    z.push_back(x.z);
+  }
+  bool found = false;
+  const size_t start = mu.size() >= 16 ? stats::steadyStart({s12, phi, z}, 2.5, found) : 0;
+  if (!found) throw cli::InputError("'" + path + "' has no steady part (shear it longer: beadpack shear --resume)");
+  auto b = stats::blocking(std::vector<double>(mu.begin() + start, mu.end()));
+  err = b.error;
+  return b.mean;
+}
+
+// μ_stat of a procedure-S run that completed (reached τ_max).
+double staticFrictionOf(const std::string& path) {
+  io::RunData run = readRunOrFail(path);
+  if (run.params.procedure != "S") throw cli::InputError("'" + path + "' is not a procedure-S run (beadpack static)");
+  auto j = nlohmann::json::parse(run.resultsJson.empty() ? "{}" : run.resultsJson, nullptr, false);
+  if (j.is_discarded() || !j.value("complete", false) || !j.contains("mu_stat"))
+    throw cli::InputError("'" + path + "' did not reach tau_max (procedure S incomplete)");
+  return j["mu_stat"].get<double>();
+}
 
 // JSON number, or null for a value that was not measured or is infinite.
 nlohmann::json num(double v, bool measured = true) {
@@ -51,8 +87,38 @@ std::vector<double> parseVelocities(const std::string& list) {
   return v;
 }
 
-int runSlider(const SliderOptions& o) {
+int runSlider(const SliderOptions& opt) {
   using namespace bp::toy;
+  SliderOptions o = opt;
+  nlohmann::json equivalent;
+  const bool fromPacking = !o.fromRun.empty() || o.muStatic > 0 || o.muDynamic > 0;
+  if (fromPacking) {
+    if (!o.profile.empty()) throw cli::InputError("--profile cannot be combined with --from-run / --mu-static / --mu-dynamic");
+    if (o.heightGiven) throw cli::InputError("--height is not allowed for the equivalent slider: H = μ_D λ");
+    double muD = o.muDynamic, muS = o.muStatic, muDErr = 0;
+    if (!o.fromRun.empty()) {
+      if (o.muDynamic > 0) throw cli::InputError("give --from-run or --mu-dynamic, not both");
+      muD = dynamicFrictionOf(o.fromRun, muDErr);
+    }
+    if (!o.staticFile.empty()) {
+      if (o.muStatic > 0) throw cli::InputError("give --static or --mu-static, not both");
+      muS = staticFrictionOf(o.staticFile);
+    }
+    if (!(muD > 0)) throw cli::InputError("the equivalent slider needs μ_D (--from-run RUN.h5 or --mu-dynamic)");
+    if (!(muS > 0)) throw cli::InputError("the equivalent slider needs μ_S (--static STATIC.h5 or --mu-static)");
+    if (muD > muS)
+      throw cli::InputError("μ_D = " + std::to_string(muD) + " exceeds μ_S = " + std::to_string(muS) +
+                            ": no equivalent slider (a packing has μ_stat ≥ μ*)");
+    char spec[96];
+    std::snprintf(spec, sizeof spec, "equivalent:%.17g,%.17g", muS, muD);
+    o.profile = spec;
+    equivalent = {{"mu_static_packing", muS}, {"mu_dynamic_packing", muD}, {"mu_dynamic_packing_err", muDErr},
+                  {"slope", muS}, {"rising_fraction", muD / muS}, {"drop_height", muD * o.wavelength},
+                  {"wavelength", o.wavelength},
+                  {"note", "as N grows mu_stat -> mu* (paper Table VII, Eq. 20): f -> 1 and the profile tends to the sawtooth"}};
+  } else if (o.profile.empty()) {
+    throw cli::InputError("give --profile, or --from-run/--mu-dynamic with --static/--mu-static");
+  }
   ProfileDef pd;
   std::shared_ptr<const Profile> profile;
   try {
@@ -150,6 +216,11 @@ int runSlider(const SliderOptions& o) {
   j["velocity"] = o.velocity;
   j["periods"] = o.periods;
   j["energy_balance_error"] = num(dy.energyBalanceError, doPiston);
+  if (fromPacking) {
+    equivalent["round_trip_static"] = num(doForce ? st.muStatic / equivalent["mu_static_packing"].get<double>() : NAN, doForce);
+    equivalent["round_trip_dynamic"] = num(doPiston ? dy.muDynamic / equivalent["mu_dynamic_packing"].get<double>() : NAN, doPiston);
+    j["equivalent"] = equivalent;
+  }
   if (o.json) {
     cli::printJson(j);
     return 0;
@@ -173,6 +244,14 @@ int runSlider(const SliderOptions& o) {
   } else {
     std::printf("  take-offs during the ramp  %ld\n", st.takeoffs);
   }
+  if (fromPacking) {
+    const double muS = equivalent["mu_static_packing"], muD = equivalent["mu_dynamic_packing"];
+    std::printf("Equivalent slider of the packing (Fig. 12b): slope s = μ_S = %.4f over a fraction f = μ_D/μ_S = %.3f\n"
+                "  of the wavelength, then a drop H = μ_D λ = %.4f. Measured back: μ_S %.4f (%+.1f %%), μ_D %.4f (%+.1f %%).\n",
+                muS, muD / muS, muD * o.wavelength, st.muStatic, 100 * (st.muStatic / muS - 1), dy.muDynamic,
+                100 * (dy.muDynamic / muD - 1));
+    std::printf("  As N grows, μ_stat → μ* (paper Table VII): f → 1 and the profile tends to the sawtooth.\n");
+  }
   return 0;
 }
 }  // namespace
@@ -183,7 +262,11 @@ void addSlider(CLI::App& app, cli::CommandBody& body) {
       "slider", "Bumpy slider toy model (Fig. 12): static μ_S, dynamic μ_D, friction without dilatancy");
   sub->add_option("--profile", opts->profile,
                   "sine | sawtooth | fourier:a1,b1,a2,b2,... (lengths) | table:FILE.csv (x,h over one period)")
-      ->required();
+      ;
+  sub->add_option("--from-run", opts->fromRun, "equivalent slider: μ_D = μ* of this procedure-D run");
+  sub->add_option("--static", opts->staticFile, "equivalent slider: μ_S = μ_stat of this procedure-S run");
+  sub->add_option("--mu-static", opts->muStatic, "equivalent slider: μ_S given directly")->check(cli::positive());
+  sub->add_option("--mu-dynamic", opts->muDynamic, "equivalent slider: μ_D given directly")->check(cli::positive());
   auto* hOpt = sub->add_option("--height", opts->height, "peak-to-trough height H (sine, sawtooth), > 0")
                    ->check(cli::positive())->capture_default_str();
   auto* lOpt = sub->add_option("--wavelength", opts->wavelength, "wavelength λ, > 0")

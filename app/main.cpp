@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "beadpack 0.1.0");
   bp::cli::CommandBody body;
   bp::app::addCollide(app, body);
+  bp::app::addSweep(app, body);
+  bp::app::addReport(app, body);
   bp::app::addExportLammps(app, body);
   bp::app::addImportLammps(app, body);
   bp::app::addInfo(app, body);

@@ -1,6 +1,8 @@
 #include "report_figures.h"
 
 #ifdef BEADPACK_WITH_RENDER
+#include <algorithm>
+#include <cmath>
 #include <exception>
 
 #include "beadpack/render/frame.h"
@@ -56,6 +58,29 @@ bool renderFigures(const std::vector<Figure>& figures, std::string& why) {
         c.width = s.markers && !s.line ? 2.5f : 2.0f;
         c.label = s.label;
         p.curves.push_back(std::move(c));
+      }
+      // The y range follows the data points (markers and error bars), not the fitted curves.
+      double lo = 1e300, hi = -1e300;
+      for (const FigureSeries& s : fig.series) {
+        if (!s.markers) continue;
+        for (size_t i = 0; i < s.y.size(); ++i) {
+          const double e = i < s.yErr.size() && std::isfinite(s.yErr[i]) ? s.yErr[i] : 0.0;
+          for (double v : {s.y[i] - e, s.y[i] + e, s.y[i]})
+            if (std::isfinite(v) && (!fig.yLog || v > 0)) lo = std::min(lo, v), hi = std::max(hi, v);
+        }
+      }
+      if (fig.includeZeroY) lo = std::min(lo, 0.0), hi = std::max(hi, 0.0);
+      if (lo < hi) {
+        p.y.autoRange = false;
+        if (fig.yLog) {
+          const double pad = std::pow(hi / lo, 0.08);
+          p.y.min = lo / pad;
+          p.y.max = hi * pad;
+        } else {
+          const double pad = 0.08 * (hi - lo);
+          p.y.min = lo - pad;
+          p.y.max = hi + pad;
+        }
       }
       render::addPlot(frame, p);
       render::writePng(fig.file, renderer.render(frame));

@@ -8,6 +8,8 @@ add_library(beadpack_engine STATIC
   src/measure.cpp
   src/procedures.cpp
   src/statistics.cpp
+  src/fit.cpp
 )
 target_include_directories(beadpack_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(beadpack_engine PUBLIC OpenMP::OpenMP_CXX PRIVATE beadpack_warnings)
+find_package(Eigen3 REQUIRED NO_MODULE)
+target_link_libraries(beadpack_engine PUBLIC OpenMP::OpenMP_CXX PRIVATE beadpack_warnings Eigen3::Eigen)

@@ -48,3 +48,16 @@ if(BEADPACK_LMP AND TARGET beadpack_io AND TARGET beadpack)
   set_tests_properties(lammps.crosscheck PROPERTIES TIMEOUT 300)
 endif()
 # ---- end of LAMMPS cross-check ----------------------------------------------------------
+
+# ---- beadpack-gui (issue 7) ---------------------------------------------------------------
+# tests/gui/*.sh run the GUI's automation flags under xvfb-run (screenshots non-blank and
+# changing with a setting, bad input, no display). Registered only when the GUI is built.
+if(TARGET beadpack-gui)
+  file(GLOB BEADPACK_GUI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.sh)
+  foreach(script ${BEADPACK_GUI_TESTS})
+    get_filename_component(name ${script} NAME_WE)
+    add_test(NAME gui.${name} COMMAND bash ${script} $<TARGET_FILE:beadpack-gui> ${CMAKE_BINARY_DIR}/gui-tests/${name})
+    set_tests_properties(gui.${name} PROPERTIES TIMEOUT 300)
+  endforeach()
+endif()
+# ---- end of beadpack-gui ------------------------------------------------------------------

@@ -27,8 +27,9 @@ std::string fmt(const char* f, A... a) {
 }
 
 /// A light panel background with a thin border, to separate the parts of a lesson.
-inline void panelBackground(render::Frame& f, const render::Rect& r) {
-  f.fillRect(r, kPanel);
+/// fill = false for panels holding a 3D scene (fills are drawn over scenes).
+inline void panelBackground(render::Frame& f, const render::Rect& r, bool fill = true) {
+  if (fill) f.fillRect(r, kPanel);
   render::Polyline b;
   b.points = {{r.x, r.y}, {r.x + r.w, r.y}, {r.x + r.w, r.y + r.h}, {r.x, r.y + r.h}, {r.x, r.y}};
   b.color = {0.8f, 0.8f, 0.83f, 1};

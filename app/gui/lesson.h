@@ -62,6 +62,8 @@ class Lesson {
   virtual void Draw(render::Frame& f, const DrawContext& ctx) = 0;
   /// Mouse over the lesson area (orbit, zoom, dragging).
   virtual void Mouse(const MouseInput&, const DrawContext&) {}
+  /// True once the lesson shows what it is about (shear: procedure O done); --wait-ready.
+  virtual bool Ready() const { return true; }
   /// One line for the status bar (phase, steps/s).
   virtual std::string Status() const { return {}; }
 

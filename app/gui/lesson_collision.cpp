@@ -65,6 +65,7 @@ class CollisionLesson : public Lesson {
     sim_.post([this, s] { compute(s); });
   }
   void Step() override { data_.take(shown_); }
+  bool Ready() const override { return shown_.valid; }
   std::string Status() const override {
     if (!shown_.valid) return "computing collisions...";
     return fmt("e_N = %.4f at ζ = %.2f, V = %g  (contact time %.3g, max deflection %.3g a)", shown_.result.restitution,
@@ -103,7 +104,8 @@ class CollisionLesson : public Lesson {
     const float top = A.y + 2.4f * fs, gap = 0.5f * fs, H = A.h - 2.4f * fs - gap;
     Rect anim{A.x, top, 0.55f * A.w, 0.48f * H}, hist{anim.x + anim.w + gap, top, A.w - anim.w - gap, anim.h};
     Rect pv{A.x, top + anim.h + gap, 0.5f * (A.w - gap), H - anim.h - gap}, pz{pv.x + pv.w + gap, pv.y, pv.w, pv.h};
-    for (const Rect& r : {anim, hist, pv, pz}) panelBackground(f, r);
+    panelBackground(f, anim, false);
+    for (const Rect& r : {hist, pv, pz}) panelBackground(f, r);
     if (!d.valid) {
       placeholder(f, anim, "", "computing...", fs);
       return;
@@ -182,7 +184,8 @@ class CollisionLesson : public Lesson {
     // a deflection of ~1e-3 a can be seen.
     const float capH = 1.9f * fs;
     render::Scene3D sc;
-    sc.viewport = {r.x, r.y + capH, r.w, r.h - capH};
+    sc.viewport = r;  // caption drawn over the scene
+    (void)capH;
     sc.background = {0.97f, 0.97f, 0.98f, 1};
     sc.camera.target = {0, 0, 0};
     sc.camera.distance = 6.5f;

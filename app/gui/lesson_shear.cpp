@@ -36,6 +36,7 @@ struct ShearSettings {
   double dtau = 0.02;               ///< S: τ increment [P]; paper 0.005
   int stepsPerTick = 100;           ///< speed: time steps per worker tick [-]
   int threads = 1;                  ///< OpenMP threads of the engine [-] (1: best on a loaded machine)
+  bool skipO = false;               ///< start shearing the gas without waiting for equilibrium (demos)
 };
 
 /// What the UI receives from the worker at the sync point.
@@ -112,6 +113,7 @@ class ShearLesson : public Lesson {
     else if (k == "speed") pending_.stepsPerTick = int(parseInteger(k, v, 1, 20000));
     else if (k == "threads") pending_.threads = int(parseInteger(k, v, 1, 64));
     else if (k == "chains") chains_ = parseBool(k, v);
+    else if (k == "skip_o") pending_.skipO = parseBool(k, v);
     else if (k == "color") {
       if (!render::parseColorBy(v, view_.colorBy))
         throw SettingError("color: unknown value '" + v + "' (choose velocity, contacts, force, uniform)");
@@ -124,12 +126,12 @@ class ShearLesson : public Lesson {
   }
 
   static std::string keyList() {
-    return "n, kappa, zeta, inertia, seed, phi0, procedure, strain, dtau, speed, threads, chains, color, camera, orbit, zoom";
+    return "n, kappa, zeta, inertia, seed, phi0, procedure, strain, dtau, speed, threads, chains, skip_o, color, camera, orbit, zoom";
   }
   std::string Keys() const override {
     return "n (50..4000 beads), kappa (κ), zeta (ζ), inertia (I), seed, phi0, procedure (D|S), strain (stop at γ),\n"
            "dtau (S: τ step), speed (steps per tick), threads, chains (on|off), color (velocity|contacts|force|uniform),\n"
-           "camera (oblique|front|side|top), orbit (deg), zoom";
+           "camera (oblique|front|side|top), orbit (deg), zoom, skip_o (on: shear without waiting for O's equilibrium)";
   }
 
   void Start() override {
@@ -146,6 +148,8 @@ class ShearLesson : public Lesson {
   void Step() override {
     if (data_.take(shown_)) ++received_;
   }
+
+  bool Ready() const override { return shown_.valid && shown_.phase != "O" && shown_.view; }
 
   std::string Status() const override {
     if (!shown_.valid) return "preparing the gas...";
@@ -233,7 +237,7 @@ class ShearLesson : public Lesson {
     const float titleH = 2.4f * fs;
     const ShearData& d = shown_;
     std::string title = "Shear a bead pack";
-    if (d.valid) title += "   —   " + render::titleLine(d.info, d.strain) + "    procedure " + d.phase;
+    if (d.valid) title += "   —   " + render::titleLine(d.info, d.strain);
     f.text({A.x + fs, A.y + 1.7f * fs}, title, 1.25f * fs, kInk, 0, 1);
     const float gap = 0.5f * fs;
     const float top = A.y + titleH, H = A.h - titleH - gap;
@@ -242,7 +246,8 @@ class ShearLesson : public Lesson {
     view3d_ = {A.x, top, w3d, topH};
     Rect prof{A.x + w3d + gap, top, wProf, topH}, band{prof.x + wProf + gap, top, wBand, topH};
     Rect bot{A.x, top + topH + gap, A.w, botH};
-    for (const Rect& r : {view3d_, prof, band}) panelBackground(f, r);
+    panelBackground(f, view3d_, false);
+    for (const Rect& r : {prof, band}) panelBackground(f, r);
     if (!d.valid || !d.view) {
       placeholder(f, view3d_, "Packing", "building the gas...", fs);
       return;
@@ -268,6 +273,7 @@ class ShearLesson : public Lesson {
     sim_.post([this, s] {
       run_ = ShearRun{};
       run_.s = s;
+      run_.skipO = s.skipO;
       SystemDef def;
       def.material.stiffnessNumber = s.kappa;
       def.material.viscousDamping = s.zeta;
@@ -411,12 +417,14 @@ class ShearLesson : public Lesson {
     using render::Rect;
     const Rect r = view3d_;
     const float capH = 1.9f * fs, barW = 6.0f * fs;
+    // The scene fills the whole panel (its white background is the panel); caption and colour
+    // bar are drawn over it (texts and fills come after scenes). The camera frames the inner part.
     Rect vp{r.x, r.y + capH, r.w - barW, r.h - capH};
     render::ViewDef vd = view_;
     vd.orbit = orbit_;
     render::Scene3D sc = chains_ ? render::buildForceScene(*d.view, vd, vp) : render::buildPackingScene(*d.view, vd, vp);
-    sc.viewport = vp;
-    sc.camera = render::cameraFor(vd.camera, d.view->snapshot.cell, vp.w / std::max(1.0f, vp.h), orbit_, vd.zoom);
+    sc.viewport = r;
+    sc.camera = render::cameraFor(vd.camera, d.view->snapshot.cell, r.w / std::max(1.0f, r.h), orbit_, vd.zoom * 1.1f);
     sc.camera.elevation = std::clamp(sc.camera.elevation + elevation_, -85.0f, 85.0f);
     f.scenes.push_back(std::move(sc));
     std::string cap = chains_ ? "Force chains, f = F_N/⟨F_N⟩ > 1" : std::string("Packing, coloured by ") + render::colorByName(vd.colorBy);
@@ -435,7 +443,7 @@ class ShearLesson : public Lesson {
     } else {
       return;
     }
-    bar.rect = {r.x + r.w - barW + 0.8f * fs, vp.y + 0.12f * vp.h, 0.9f * fs, 0.76f * vp.h};
+    bar.rect = {r.x + r.w - barW - 0.4f * fs, vp.y + 0.12f * vp.h, 0.9f * fs, 0.76f * vp.h};
     render::addColorBar(f, bar);
   }
 

@@ -141,6 +141,7 @@ class SliderLesson : public Lesson {
   void Step() override { data_.take(shown_); }
 
   std::string Status() const override { return shown_.status; }
+  bool Ready() const override { return shown_.valid; }
 
   void DrawControls() override {
     ImGui::TextWrapped("A slider on a bumpy, frictionless profile needs a force to move: the profile gives it "

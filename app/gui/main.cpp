@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -38,11 +39,15 @@ struct Options {
   std::string record;       ///< start recording an MP4 here at once
   int width = 1600, height = 900;
   bool paused = false;
+  int samples = -1;         ///< MSAA samples of the window; -1: 4, or 0 on software GL (llvmpipe)
+  double waitReady = 0;     ///< automation: wait up to this many seconds for the lesson to be ready
 };
 
 const char* kUsage =
     "usage: beadpack-gui [--lesson NAME] [--preset P] [--set key=value ...] [--size WxH] [--paused]\n"
-    "                    [--frames N [--screenshot out.png]] [--record out.mp4] [--list] [--help]\n"
+    "                    [--frames N [--screenshot out.png]] [--record out.mp4] [--samples 0..16]\n"
+    "                    [--wait-ready SECONDS] [--list] [--help]\n"
+    "       beadpack-gui --image-info A.png | --image-diff A.png B.png   (test helpers, no display)\n"
     "Lessons: shear (Shear a bead pack), slider (Bumpy slider), collision (Two beads colliding).\n"
     "Keys: space play/pause, → single step, R reset, Ctrl-P screenshot, F1 help.\n"
     "Without a display use `beadpack render` / `beadpack demo` (offscreen).\n";
@@ -64,6 +69,19 @@ Options parseArgs(int argc, char** argv, std::vector<std::string>& errors, bool&
     else if (a == "--lesson") o.lesson = value(i, a);
     else if (a == "--preset") o.preset = value(i, a);
     else if (a == "--paused") o.paused = true;
+    else if (a == "--samples") {
+      try {
+        o.samples = int(gui::parseInteger("--samples", value(i, a), 0, 16));
+      } catch (const gui::SettingError& e) {
+        errors.push_back(e.what());
+      }
+    } else if (a == "--wait-ready") {
+      try {
+        o.waitReady = gui::parseNumber("--wait-ready", value(i, a), 0, 3600);
+      } catch (const gui::SettingError& e) {
+        errors.push_back(e.what());
+      }
+    }
     else if (a == "--screenshot") o.screenshot = value(i, a);
     else if (a == "--record") o.record = value(i, a);
     else if (a == "--set") {
@@ -269,7 +287,35 @@ void drawHelp(App& app) {
 
 }  // namespace
 
+/// Test helpers: how much of an image is not background, and how two images differ.
+int imageTool(int argc, char** argv) {
+  try {
+    std::string mode = argv[1];
+    if (mode == "--image-info" && argc == 3) {
+      render::Image a = render::readPng(argv[2]);
+      std::map<uint32_t, long> hist;
+      for (size_t i = 0; i + 2 < a.rgb.size(); i += 3)
+        ++hist[(uint32_t(a.rgb[i] >> 3) << 10) | (uint32_t(a.rgb[i + 1] >> 3) << 5) | uint32_t(a.rgb[i + 2] >> 3)];
+      long top = 0;
+      for (auto& [c, n] : hist) top = std::max(top, n);
+      const double px = double(a.width) * a.height;
+      std::printf("width=%d height=%d colours=%zu non_background=%.4f\n", a.width, a.height, hist.size(), 1 - double(top) / px);
+      return 0;
+    }
+    if (mode == "--image-diff" && argc == 4) {
+      render::ImageDiff d = render::compareImages(render::readPng(argv[2]), render::readPng(argv[3]), 16);
+      std::printf("same_size=%d max_diff=%d fraction_over=%.5f\n", int(d.sameSize), d.maxDiff, d.fractionOver);
+      return 0;
+    }
+    std::fprintf(stderr, "beadpack-gui: error: usage --image-info A.png | --image-diff A.png B.png\n");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "beadpack-gui: error: %s\n", e.what());
+  }
+  return 2;
+}
+
 int main(int argc, char** argv) {
+  if (argc >= 2 && (std::string(argv[1]) == "--image-info" || std::string(argv[1]) == "--image-diff")) return imageTool(argc, argv);
   std::vector<std::string> errors;
   bool help = false, list = false;
   Options opt = parseArgs(argc, argv, errors, help, list);
@@ -302,8 +348,20 @@ int main(int argc, char** argv) {
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-  glfwWindowHint(GLFW_SAMPLES, 4);
+  glfwWindowHint(GLFW_SAMPLES, opt.samples < 0 ? 4 : opt.samples);
   GLFWwindow* window = glfwCreateWindow(opt.width, opt.height, "beadpack — frictionless bead packs", nullptr, nullptr);
+  if (window && opt.samples < 0) {
+    // Software GL (llvmpipe under Xvfb or in a VM) pays 3× per frame for MSAA: drop it there.
+    glfwMakeContextCurrent(window);
+    const char* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    std::string rs = r ? r : "";
+    if (rs.find("llvmpipe") != std::string::npos || rs.find("softpipe") != std::string::npos) {
+      glfwMakeContextCurrent(nullptr);
+      glfwDestroyWindow(window);
+      glfwWindowHint(GLFW_SAMPLES, 0);
+      window = glfwCreateWindow(opt.width, opt.height, "beadpack — frictionless bead packs", nullptr, nullptr);
+    }
+  }
   if (!window) {
     glfwWindowHint(GLFW_SAMPLES, 0);
     window = glfwCreateWindow(opt.width, opt.height, "beadpack — frictionless bead packs", nullptr, nullptr);
@@ -345,6 +403,8 @@ int main(int argc, char** argv) {
 
     const auto t0 = std::chrono::steady_clock::now();
     long frame = 0;
+    bool counting = opt.waitReady <= 0;  // automation: count frames from when the lesson is ready
+    auto tCount = t0;
     double lastX = 0, lastY = 0;
     glfwGetCursorPos(window, &lastX, &lastY);
     while (!glfwWindowShouldClose(window)) {
@@ -419,7 +479,15 @@ int main(int argc, char** argv) {
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
       // ---- screenshot / recording (the back buffer, UI included) ----
-      ++frame;
+      if (automation && !counting) {
+        const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (app.lesson->Ready() || waited >= opt.waitReady) {
+          counting = true;
+          tCount = std::chrono::steady_clock::now();
+          if (!app.lesson->Ready()) std::fprintf(stderr, "beadpack-gui: warning: lesson not ready after %.0f s\n", waited);
+        }
+      }
+      if (!automation || counting) ++frame;
       const bool last = automation && frame >= opt.frames;
       if (app.screenshotRequested || (last && !opt.screenshot.empty())) {
         std::string path = last && !opt.screenshot.empty() ? opt.screenshot : app.nextName(".png");
@@ -446,7 +514,7 @@ int main(int argc, char** argv) {
       }
       glfwSwapBuffers(window);
       if (last) {
-        double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - tCount).count();
         std::fprintf(stderr, "beadpack-gui: lesson %s, %ld frames in %.2f s (%.1f fps), %dx%d, %s\n", app.lessonName.c_str(),
                      frame, s, double(frame) / s, fbw, fbh, app.lesson->Status().c_str());
         break;

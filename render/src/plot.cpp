@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace bp::render {
 
@@ -18,15 +19,35 @@ float textWidth(const std::string& s, float size) {
   return 0.58f * size * float(glyphs);
 }
 
+double axisValue(const Axis& ax, double v) {
+  if (!ax.log) return v;
+  return v > 0 ? std::log10(v) : std::numeric_limits<double>::quiet_NaN();
+}
+
 void resolveRange(const Axis& ax, const std::vector<Curve>& curves, bool isX, double& lo, double& hi) {
-  lo = ax.min;
-  hi = ax.max;
+  lo = axisValue(ax, ax.min);
+  hi = axisValue(ax, ax.max);
+  if (ax.log && !(std::isfinite(lo) && std::isfinite(hi))) lo = -1, hi = 0;
   if (ax.autoRange) {
     double a = 1e300, b = -1e300;
-    for (const Curve& c : curves)
-      for (double v : isX ? c.x : c.y)
-        if (std::isfinite(v)) a = std::min(a, v), b = std::max(b, v);
-    if (a <= b) {
+    auto take = [&](double v) {
+      v = axisValue(ax, v);
+      if (std::isfinite(v)) a = std::min(a, v), b = std::max(b, v);
+    };
+    for (const Curve& c : curves) {
+      const auto& vs = isX ? c.x : c.y;
+      for (size_t i = 0; i < vs.size(); ++i) {
+        take(vs[i]);
+        if (!isX && i < c.yErr.size() && c.yErr[i] > 0 && std::isfinite(c.yErr[i]))
+          take(vs[i] - c.yErr[i]), take(vs[i] + c.yErr[i]);
+      }
+    }
+    if (ax.log && a <= b) {
+      // Whole or half decades around the data.
+      double pad = 0.05 * std::max(b - a, 0.2);
+      lo = a - pad;
+      hi = b + pad;
+    } else if (a <= b) {
       if (ax.includeZero) a = std::min(a, 0.0), b = std::max(b, 0.0);
       double pad = 0.05 * (b - a);
       if (pad == 0) pad = std::max(1e-3, 0.05 * std::abs(a));
@@ -48,6 +69,9 @@ void resolveRange(const Axis& ax, const std::vector<Curve>& curves, bool isX, do
     hi = m + 0.5;
   }
 }
+
+// Ticks of an axis as (position in axis coordinates, label).
+std::vector<std::pair<double, std::string>> axisTicks(const Axis& ax, double lo, double hi, int target);
 
 }  // namespace
 
@@ -93,6 +117,43 @@ std::string formatTick(double v, double step) {
   return s;
 }
 
+namespace {
+std::vector<std::pair<double, std::string>> axisTicks(const Axis& ax, double lo, double hi, int target) {
+  std::vector<std::pair<double, std::string>> out;
+  if (!ax.log) {
+    auto t = niceTicks(lo, hi, target);
+    double step = t.size() > 1 ? t[1] - t[0] : 0;
+    for (double v : t) out.push_back({v, formatTick(v, step)});
+    return out;
+  }
+  if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi)) return out;
+  const double decades = hi - lo;
+  const int every = std::max(1, int(std::ceil(decades / std::max(1, target))));
+  std::vector<double> mult{1.0};
+  if (decades <= 2.5) mult = {1.0, 2.0, 5.0};
+  if (decades < 0.7) mult = {1.0, 1.5, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0};
+  for (int k = int(std::floor(lo)) - 1; k <= int(std::ceil(hi)); ++k) {
+    if (mult.size() == 1 && k % every != 0) continue;
+    for (double m : mult) {
+      const double v = m * std::pow(10.0, k), t = std::log10(v);
+      if (t < lo - 1e-9 || t > hi + 1e-9) continue;
+      char buf[32];
+      const double av = std::abs(v);
+      if (av >= 1e5 || av < 1e-3) std::snprintf(buf, sizeof buf, "%.0e", v);
+      else std::snprintf(buf, sizeof buf, "%.*f", std::max(0, int(std::ceil(-std::log10(v) - 1e-9)) + (m == 1.5 ? 1 : 0)), v);
+      out.push_back({t, buf});
+    }
+  }
+  if (out.size() < 2 && decades > 0) {  // very narrow: linear ticks in the data
+    auto t = niceTicks(std::pow(10.0, lo), std::pow(10.0, hi), target);
+    double step = t.size() > 1 ? t[1] - t[0] : 0;
+    out.clear();
+    for (double v : t) out.push_back({std::log10(v), formatTick(v, step)});
+  }
+  return out;
+}
+}  // namespace
+
 PlotArea layoutPlot(const PlotDef& def) {
   float fs = def.fontSize;
   float left = def.y.label.empty() ? 3.6f * fs : 5.0f * fs;
@@ -113,12 +174,15 @@ PlotArea addPlot(Frame& f, const PlotDef& def) {
   float fs = def.fontSize;
 
   f.fillRect(A, {1, 1, 1, 1});
-  auto xt = niceTicks(pa.x0, pa.x1, std::max(2, int(A.w / (6 * fs))));
-  auto yt = niceTicks(pa.y0, pa.y1, std::max(2, int(A.h / (3 * fs))));
-  double xs = xt.size() > 1 ? xt[1] - xt[0] : 0, ys = yt.size() > 1 ? yt[1] - yt[0] : 0;
+  // Ticks in axis coordinates (log10 on a log axis); `lin` maps them without the log.
+  PlotArea lin = pa;
+  auto xt = axisTicks(def.x, pa.x0, pa.x1, std::max(2, int(A.w / (6 * fs))));
+  auto yt = axisTicks(def.y, pa.y0, pa.y1, std::max(2, int(A.h / (3 * fs))));
+  pa.xLog = def.x.log;
+  pa.yLog = def.y.log;
   if (def.grid) {
-    for (double v : xt) f.line(pa.map(v, pa.y0), pa.map(v, pa.y1), kGrid, 1);
-    for (double v : yt) f.line(pa.map(pa.x0, v), pa.map(pa.x1, v), kGrid, 1);
+    for (auto& [v, l] : xt) f.line(lin.map(v, pa.y0), lin.map(v, pa.y1), kGrid, 1);
+    for (auto& [v, l] : yt) f.line(lin.map(pa.x0, v), lin.map(pa.x1, v), kGrid, 1);
   }
 
   // Curves, clipped to the plot area.
@@ -130,7 +194,7 @@ PlotArea addPlot(Frame& f, const PlotDef& def) {
       pl.dash = c.dash;
       pl.clip = A;
       for (size_t i = 0; i < c.x.size() && i < c.y.size(); ++i) {
-        if (!std::isfinite(c.x[i]) || !std::isfinite(c.y[i])) {
+        if (!std::isfinite(axisValue(def.x, c.x[i])) || !std::isfinite(axisValue(def.y, c.y[i]))) {
           if (pl.points.size() > 1) f.lines.push_back(pl);
           pl.points.clear();
           continue;
@@ -139,10 +203,27 @@ PlotArea addPlot(Frame& f, const PlotDef& def) {
       }
       if (pl.points.size() > 1) f.lines.push_back(pl);
     }
+    if (!c.yErr.empty()) {
+      const float cap = std::max(3.0f, c.width * 2.0f);
+      for (size_t i = 0; i < c.x.size() && i < c.y.size() && i < c.yErr.size(); ++i) {
+        const double e = c.yErr[i];
+        if (!(e > 0) || !std::isfinite(e) || !std::isfinite(axisValue(def.x, c.x[i]))) continue;
+        double lo = c.y[i] - e, hi = c.y[i] + e;
+        if (def.y.log && !(lo > 0)) lo = std::pow(10.0, pa.y0 - 1);
+        P2 a = pa.map(c.x[i], lo), b = pa.map(c.x[i], hi);
+        if (a.x < A.x || a.x > A.x + A.w) continue;
+        a.y = std::clamp(a.y, A.y, A.y + A.h);
+        b.y = std::clamp(b.y, A.y, A.y + A.h);
+        const float w = std::max(1.0f, c.width * 0.6f);
+        f.line(a, b, c.color, w, A);
+        f.line({a.x - cap, a.y}, {a.x + cap, a.y}, c.color, w, A);
+        f.line({b.x - cap, b.y}, {b.x + cap, b.y}, c.color, w, A);
+      }
+    }
     if (c.markers) {
       float m = std::max(2.5f, c.width * 1.6f);
       for (size_t i = 0; i < c.x.size() && i < c.y.size(); ++i) {
-        if (!std::isfinite(c.x[i]) || !std::isfinite(c.y[i])) continue;
+        if (!std::isfinite(axisValue(def.x, c.x[i])) || !std::isfinite(axisValue(def.y, c.y[i]))) continue;
         P2 p = pa.map(c.x[i], c.y[i]);
         if (p.x < A.x || p.x > A.x + A.w || p.y < A.y || p.y > A.y + A.h) continue;
         f.fillRect({p.x - m, p.y - m, 2 * m, 2 * m}, c.color, true);
@@ -158,15 +239,15 @@ PlotArea addPlot(Frame& f, const PlotDef& def) {
   box.width = 1.2f;
   f.lines.push_back(box);
   float tick = 0.35f * fs;
-  for (double v : xt) {
-    P2 p = pa.map(v, pa.y0);
+  for (auto& [v, label] : xt) {
+    P2 p = lin.map(v, pa.y0);
     f.line(p, {p.x, p.y - tick}, kInk, 1.2f);
-    if (def.xTickLabels) f.text({p.x, p.y + 0.45f * fs}, formatTick(v, xs), fs, kInk, 0.5f, 0);
+    if (def.xTickLabels) f.text({p.x, p.y + 0.45f * fs}, label, fs, kInk, 0.5f, 0);
   }
-  for (double v : yt) {
-    P2 p = pa.map(pa.x0, v);
+  for (auto& [v, label] : yt) {
+    P2 p = lin.map(pa.x0, v);
     f.line(p, {p.x + tick, p.y}, kInk, 1.2f);
-    f.text({p.x - 0.4f * fs, p.y}, formatTick(v, ys), fs, kInk, 1, 0.5f);
+    f.text({p.x - 0.4f * fs, p.y}, label, fs, kInk, 1, 0.5f);
   }
   if (!def.x.label.empty() && def.xTickLabels)
     f.text({A.x + A.w / 2, A.y + A.h + 1.75f * fs}, def.x.label, 1.1f * fs, kInk, 0.5f, 0);
@@ -194,12 +275,14 @@ PlotArea addPlot(Frame& f, const PlotDef& def) {
       const Curve& c = *entries[i];
       float cy = y + pad + row * (float(i) + 0.5f) - 0.1f * fs;
       if (c.line) {
-        Polyline pl;
-        pl.points = {{x + pad, cy}, {x + pad + sample, cy}};
-        pl.color = c.color;
-        pl.width = c.width;
-        pl.dash = c.dash > 0 ? std::min(c.dash, sample / 3) : 0;
-        f.lines.push_back(pl);
+        // Drawn as overlay bars: lines are drawn before overlays, so a Polyline here would
+        // sit under the legend's (overlay) background.
+        const float h = std::max(1.5f, c.width), x0 = x + pad;
+        if (c.dash > 0) {
+          for (int k = 0; k < 3; ++k) f.fillRect({x0 + k * sample / 2.5f, cy - h / 2, sample / 5, h}, c.color, true);
+        } else {
+          f.fillRect({x0, cy - h / 2, sample, h}, c.color, true);
+        }
       }
       if (c.markers) {
         float m = std::max(2.5f, c.width * 1.6f);

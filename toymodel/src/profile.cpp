@@ -266,6 +266,61 @@ std::shared_ptr<const Profile> makeSawtoothProfile(double height, double wavelen
   return std::make_shared<SawtoothProfile>(height, wavelength);
 }
 
+
+// Equivalent slider (Fig. 12b), drop at s = 0 ≡ λ: flat on [0, s0 - w], a parabolic fillet
+// on [s0 - w, s0 + w] where the slope grows linearly from 0 to m (constant curvature m/2w, so
+// an equilibrium at any F/W < m has the same restoring stiffness), then the ramp of slope m up
+// to λ. The fillet rises by m w, so h(λ⁻) - h(0) = m (λ - s0) = H exactly.
+class EquivalentProfile final : public Profile {
+ public:
+  EquivalentProfile(double muS, double muD, double lambda)
+      : Profile(lambda, true), m_(muS), H_(muD * lambda), s0_(lambda * (1.0 - muD / muS)) {
+    w_ = std::min({0.02 * lambda, 0.5 * s0_, 0.5 * (lambda - s0_)});
+    stats_.height = H_;
+    stats_.maxSlope = m_;
+    stats_.minSlope = 0.0;
+    stats_.totalRise = H_;
+    stats_.lowestX = 0.5 * std::max(0.0, s0_ - w_);
+    stats_.humps = 1;
+  }
+  std::string describe() const override {
+    return "equivalent slope=" + fmt(m_) + " f=" + fmt(1.0 - s0_ / lambda_) + " H=" + fmt(H_) + " λ=" + fmt(lambda_);
+  }
+  std::string kind() const override { return "equivalent"; }
+
+ protected:
+  double hLocal(double s) const override {
+    if (w_ <= 0) return m_ * (s - s0_) - H_ / 2;  // f = 1: the sawtooth
+    if (s <= s0_ - w_) return -H_ / 2;
+    if (s >= s0_ + w_) return m_ * (s - s0_) - H_ / 2;
+    const double u = s - s0_ + w_;
+    return m_ * u * u / (4 * w_) - H_ / 2;
+  }
+  double dhLocal(double s) const override {
+    if (w_ <= 0) return m_;
+    if (s <= s0_ - w_) return 0.0;
+    if (s >= s0_ + w_) return m_;
+    return m_ * (s - s0_ + w_) / (2 * w_);
+  }
+  double d2hLocal(double s) const override {
+    if (w_ <= 0 || s <= s0_ - w_ || s >= s0_ + w_) return 0.0;
+    return m_ / (2 * w_);
+  }
+
+ private:
+  double m_, H_, s0_, w_ = 0;
+};
+
+std::shared_ptr<const Profile> makeEquivalentProfile(double muStatic, double muDynamic, double wavelength) {
+  requirePositive(wavelength, "wavelength λ");
+  if (!(std::isfinite(muStatic) && std::isfinite(muDynamic) && muStatic > 0 && muDynamic > 0))
+    throw std::invalid_argument("equivalent slider: μ_S and μ_D must be finite and > 0");
+  if (muDynamic > muStatic)
+    throw std::invalid_argument("equivalent slider: μ_D = " + fmt(muDynamic) + " exceeds μ_S = " + fmt(muStatic) +
+                                " (a packing has μ_stat ≥ μ*)");
+  return std::make_shared<EquivalentProfile>(muStatic, muDynamic, wavelength);
+}
+
 std::shared_ptr<const Profile> makeFourierProfile(const std::vector<double>& coefficients,
                                                   double wavelength) {
   requirePositive(wavelength, "wavelength λ");
@@ -380,6 +435,15 @@ ProfileDef parseProfileSpec(const std::string& spec) {
                                   std::to_string(d.coefficients.size()) + ")");
     return d;
   }
+  if (spec.rfind("equivalent:", 0) == 0) {
+    d.kind = "equivalent";
+    std::stringstream ss(spec.substr(11));
+    std::string a, b, extra;
+    if (!std::getline(ss, a, ',') || !std::getline(ss, b, ',') || std::getline(ss, extra, ',') ||
+        !parseNumber(a, d.muStatic) || !parseNumber(b, d.muDynamic))
+      throw std::invalid_argument("equivalent: expected equivalent:MU_S,MU_D (two finite numbers)");
+    return d;
+  }
   if (spec.rfind("table:", 0) == 0) {
     d.kind = "table";
     std::string path = spec.substr(6);
@@ -396,6 +460,7 @@ std::shared_ptr<const Profile> makeProfile(const ProfileDef& def) {
   if (def.kind == "sawtooth") return makeSawtoothProfile(def.height, def.wavelength);
   if (def.kind == "fourier") return makeFourierProfile(def.coefficients, def.wavelength);
   if (def.kind == "table") return makeTableProfile(def.tableX, def.tableH);
+  if (def.kind == "equivalent") return makeEquivalentProfile(def.muStatic, def.muDynamic, def.wavelength);
   throw std::invalid_argument("unknown profile kind '" + def.kind + "'");
 }
 

@@ -2,6 +2,7 @@
 // curves (solid or dashed, optional markers), a legend and colour bars. No GL.
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <utility>
 #include <vector>
@@ -17,6 +18,8 @@ struct Axis {
   double min = 0, max = 1;  ///< range (used when autoRange is false, or as the fallback)
   bool autoRange = true;  ///< fit the range to the curves (with 5 % padding, then nice ticks)
   bool includeZero = false;  ///< keep 0 inside an automatic range
+  bool log = false;       ///< logarithmic (base 10) axis: min/max and data must be > 0;
+                          ///< ticks at decades (and 2, 5 × 10^k when few decades are shown)
 };
 
 /// A data series.
@@ -28,6 +31,7 @@ struct Curve {
   bool markers = false;      ///< square markers at the points
   bool line = true;          ///< draw the connecting line
   std::string label;         ///< legend entry ("" = none)
+  std::vector<double> yErr;  ///< vertical error bars ±yErr[i] (empty = none; ≤ 0 or non-finite: none there)
 };
 
 /// Legend placement inside the plot area.
@@ -49,8 +53,11 @@ struct PlotDef {
 /// The plot area and its data → pixel mapping, returned so callers can draw more into it.
 struct PlotArea {
   Rect area;                     ///< inside the axes [px]
-  double x0 = 0, x1 = 1, y0 = 0, y1 = 1;  ///< data range
+  double x0 = 0, x1 = 1, y0 = 0, y1 = 1;  ///< data range (log10 of it on a log axis)
+  bool xLog = false, yLog = false;        ///< log axes: map() takes data values and applies log10
   P2 map(double x, double y) const {
+    if (xLog) x = x > 0 ? std::log10(x) : -1e30;
+    if (yLog) y = y > 0 ? std::log10(y) : -1e30;
     return {float(area.x + (x - x0) / (x1 - x0) * area.w), float(area.y + area.h - (y - y0) / (y1 - y0) * area.h)};
   }
 };

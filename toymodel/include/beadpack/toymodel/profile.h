@@ -70,6 +70,14 @@ std::shared_ptr<const Profile> makeSineProfile(double height, double wavelength)
 /// h = H (x/λ − floor(x/λ)) − H/2: a steady rise of slope H/λ over the whole wavelength, then a
 /// vertical drop (Fig. 12b). μ_S = μ_D = H/λ.
 std::shared_ptr<const Profile> makeSawtoothProfile(double height, double wavelength);
+/// The equivalent slider of a packing (paper Fig. 12b): flat, then a steady rise of slope
+/// s = μ_S over the fraction f = μ_D/μ_S of the wavelength, then a vertical drop of
+/// H = μ_D λ. The flat-to-ramp corner is rounded over min(0.04 λ, …) by a parabolic fillet
+/// (slope rising linearly) that keeps the total rise exactly H and the largest slope μ_S, so that
+/// μ_S = s and, in the slow damped limit, μ_D = H/λ. f = 1 is the sawtooth.
+/// Throws std::invalid_argument unless 0 < μ_D ≤ μ_S.
+std::shared_ptr<const Profile> makeEquivalentProfile(double muStatic, double muDynamic, double wavelength);
+
 /// h = Σ_k a_k cos(2πkx/λ) + b_k sin(2πkx/λ), coefficients {a1, b1, a2, b2, ...} in metres.
 /// H follows from them. Throws std::invalid_argument on an odd count, non-finite or all-zero list.
 std::shared_ptr<const Profile> makeFourierProfile(const std::vector<double>& coefficients,
@@ -87,15 +95,16 @@ void readProfileTable(const std::string& path, std::vector<double>& x, std::vect
 
 /// Which profile to build: the scene description shared by the CLI, the GUI and the tests.
 struct ProfileDef {
-  std::string kind = "sine";         ///< "sine", "sawtooth", "fourier" or "table"
+  std::string kind = "sine";         ///< "sine", "sawtooth", "fourier", "table" or "equivalent"
   double height = 0.1;               ///< H [m] (sine, sawtooth); typical 0.1 λ
   double wavelength = 1.0;           ///< λ [m] (sine, sawtooth, fourier); typical 1
   std::vector<double> coefficients;  ///< fourier: a1, b1, a2, b2, ... [m]
   std::vector<double> tableX;        ///< table: sample positions over one period [m]
   std::vector<double> tableH;        ///< table: heights at tableX [m]
+  double muStatic = 0, muDynamic = 0;  ///< equivalent: the packing's μ_stat and μ* [-]
 };
 
-/// Parses "sine", "sawtooth", "fourier:a1,b1,..." or "table:FILE.csv" (reads the file) into a
+/// Parses "sine", "sawtooth", "fourier:a1,b1,...", "equivalent:muS,muD" or "table:FILE.csv" (reads the file) into a
 /// ProfileDef with the default H and λ. Throws std::invalid_argument on malformed input.
 ProfileDef parseProfileSpec(const std::string& spec);
 

@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# beadpack sweep / report: bad input (one line, exit 2, nothing overwritten), a tiny sweep
+# (N = 80, two I values, small strain), skip of finished points on a rerun, resume of an
+# interrupted point, and the report with its figures.
+set -u
+bp="$1"; scratch="$2"; rm -rf "$scratch"; mkdir -p "$scratch"
+fail=0
+check_bad() {  # expected-substring args...
+  want="$1"; shift
+  "$bp" "$@" >"$scratch/out" 2>"$scratch/err"; rc=$?
+  lines=$(wc -l <"$scratch/err")
+  if [ $rc -ne 2 ] || [ "$lines" -ne 1 ] || ! grep -q -- "$want" "$scratch/err"; then
+    echo "FAIL: '$*' gave rc=$rc with $lines stderr lines (wanted '$want'):"; cat "$scratch/err"; fail=1
+  fi
+}
+D="$scratch/sw"
+base=(--n 80 --kappa 8400 --threads 1)
+common=("${base[@]}" --strain 0.6)
+check_bad "empty list" sweep --inertia "" "${common[@]}" -o "$D"
+check_bad "empty entry" sweep --inertia "0.1,,0.05" "${common[@]}" -o "$D"
+check_bad "not a number" sweep --inertia "0.1,abc" "${common[@]}" -o "$D"
+check_bad "must be > 0" sweep --inertia "0.1,0" "${common[@]}" -o "$D"
+check_bad "must be > 0" sweep --inertia "-0.1" "${common[@]}" -o "$D"
+check_bad "duplicate" sweep --inertia "0.1,0.10" "${common[@]}" -o "$D"
+check_bad "duplicate" sweep --inertia 0.1 --seeds 1,1 "${common[@]}" -o "$D"
+check_bad "not a number" sweep --inertia 0.1 --sizes 80,x --kappa 8400 -o "$D"
+check_bad "neither 'auto' nor a number" sweep --inertia 0.1 --n 80 --strain fast -o "$D"
+check_bad "does not exist" sweep --inertia 0.1 "${common[@]}" -o "$scratch/no/such/dir"
+check_bad "no sweep" report "$scratch"
+[ -e "$D" ] && { echo "FAIL: bad input created $D"; fail=1; }
+
+# A tiny sweep: two points.
+"$bp" sweep --inertia 0.2,0.1 "${common[@]}" -o "$D" >"$scratch/out1" 2>"$scratch/err1"; rc=$?
+[ $rc -eq 0 ] || { echo "FAIL: sweep rc=$rc"; cat "$scratch/err1"; fail=1; }
+grep -q "estimated" "$scratch/err1" || { echo "FAIL: no time estimate"; fail=1; }
+for f in sweep.json report.md fig6-mu-vs-I.png fig8-phi-vs-I.png fig13-z-vs-I.png fig16-fabric-vs-I.png \
+         runs/N80-s1-I0.2.h5 runs/N80-s1-I0.1.h5 packings/N80-s1.h5; do
+  if [ "$f" != "${f%.png}" ] && ! "$bp" --help | grep -q "render"; then continue; fi  # no renderer: no PNGs
+  [ -s "$D/$f" ] || { echo "FAIL: missing $D/$f"; fail=1; }
+done
+grep -q "| 80 | 0.1 |" "$D/report.md" || { echo "FAIL: report lacks the I = 0.1 row"; fail=1; }
+grep -q "Eq. 12" "$D/report.md" || { echo "FAIL: report lacks the fit section"; fail=1; }
+
+# Rerun: everything is done, nothing is recomputed or overwritten.
+before=$(stat -c %Y "$D/runs/N80-s1-I0.1.h5")
+"$bp" sweep --inertia 0.2,0.1 "${common[@]}" -o "$D" >/dev/null 2>"$scratch/err2" || { echo "FAIL: rerun"; fail=1; }
+grep -q "2 done" "$scratch/err2" || { echo "FAIL: rerun did not skip the finished points"; cat "$scratch/err2"; fail=1; }
+[ "$(stat -c %Y "$D/runs/N80-s1-I0.1.h5")" = "$before" ] || { echo "FAIL: a finished run was rewritten"; fail=1; }
+
+# Another sweep's folder: different kappa → exit 2, nothing touched.
+check_bad "holds a sweep with kappa = 8400" sweep --inertia 0.2 --n 80 --kappa 39000 --strain 0.6 -o "$D"
+[ "$(stat -c %Y "$D/runs/N80-s1-I0.1.h5")" = "$before" ] || { echo "FAIL: foreign sweep touched a run"; fail=1; }
+
+# Extend one point: interrupt it (SIGINT) mid-way, then resume from its checkpoint.
+"$bp" sweep --inertia 0.02 "${base[@]}" --strain 3 --checkpoint-every 1 -o "$D" >/dev/null 2>"$scratch/err3" &
+pid=$!
+for i in $(seq 1 100); do [ -e "$D/runs/N80-s1-I0.02.h5" ] && break; sleep 0.1; done
+sleep 0.5; kill -INT $pid; wait $pid; rc=$?
+if [ $rc -eq 130 ]; then
+  grep -q "interrupted" "$scratch/err3" || { echo "FAIL: no interruption message"; fail=1; }
+  "$bp" sweep --inertia 0.02 "${base[@]}" --strain 3 -o "$D" >/dev/null 2>"$scratch/err4" || { echo "FAIL: resume"; cat "$scratch/err4"; fail=1; }
+  grep -q "1 to resume" "$scratch/err4" || { echo "FAIL: interrupted point not resumed"; cat "$scratch/err4"; fail=1; }
+elif [ $rc -ne 0 ]; then
+  echo "FAIL: interrupted sweep rc=$rc"; cat "$scratch/err3"; fail=1
+fi
+grep -q "| 80 | 0.02 |" "$D/report.md" || { echo "FAIL: report lacks the extended point"; fail=1; }
+# Rebuild the report from the finished runs.
+rm -f "$D/report.md"
+"$bp" report "$D" >/dev/null 2>"$scratch/err5" || { echo "FAIL: report rc"; cat "$scratch/err5"; fail=1; }
+[ -s "$D/report.md" ] || { echo "FAIL: report did not rebuild report.md"; fail=1; }
+grep -q "3 lowest I" "$D/report.md" || { echo "FAIL: fit selection not explained"; fail=1; }
+exit $fail
