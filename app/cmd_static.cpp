@@ -14,6 +14,7 @@ struct StaticOptions {
   std::string input, output;
   double dtau = 0.005;
   uint64_t budget = 4000000;
+  double maxStrain = 0.5;
   int threads = 1;
   bool json = false;
 };
@@ -38,6 +39,7 @@ int runStatic(const StaticOptions& o) {
   d.pressure = run.params.pressure;
   d.tauStep = o.dtau;
   d.maxStepsPerIncrement = o.budget;
+  d.maxStrainPerIncrement = o.maxStrain;
   if (!o.json)
     std::fprintf(stderr, "procedure S: N = %u, kappa = %g, dtau = %g, budget %llu steps per increment\n", sys.size(),
                  run.params.kappa, o.dtau, (unsigned long long)o.budget);
@@ -90,6 +92,7 @@ int runStatic(const StaticOptions& o) {
                    {"interrupted", r.interrupted},
                    {"failed_at_tau", r.interrupted ? nlohmann::json() : nlohmann::json(r.tauMax + d.tauStep)},
                    {"budget_per_increment", o.budget},
+                   {"failure", r.flowReason.empty() ? "not equilibrated within the budget" : "the sample flowed: " + r.flowReason},
                    {"wall_seconds", wall},
                    {"complete", !r.interrupted},
                    {"output", o.output}};
@@ -117,6 +120,9 @@ void addStatic(CLI::App& app, cli::CommandBody& body) {
   sub->add_option("--max-steps-per-increment", o->budget,
                   "step budget per increment (paper: 5e7; default keeps N = 500 within minutes)")
       ->check(CLI::Range(uint64_t(1), uint64_t(1) << 60))->capture_default_str();
+  sub->add_option("--max-strain-per-increment", o->maxStrain,
+                  "an increment straining more than this has flowed (failure), not equilibrated")
+      ->check(cli::positive())->capture_default_str();
   sub->add_option("--threads", o->threads, "OpenMP threads")->check(CLI::Range(1, 256))->capture_default_str();
   sub->add_option("-o,--output", o->output, "output file (HDF5)")->required();
   sub->add_flag("--json", o->json, "print results as JSON on stdout");

@@ -116,6 +116,7 @@ struct SweepOptions {
   int threads = 1;
   bool statics = false, dryRun = false, noReport = false;
   double checkpointSeconds = 120;
+  double discard = 1.0;  // strain always left out of the averages
   double rate = 6e6;  // assumed particle-steps/s per thread for the first estimate
 };
 
@@ -408,15 +409,27 @@ bool shearPoint(const Folder& F, const Point& p, int threads, double checkpointS
 }
 
 /// Analysis of a finished run, cached in analysis/NAME.json (recomputed when the run moved on).
-nlohmann::json pointAnalysis(const Folder& F, const Point& p, const io::RunData& run) {
+/// The steady part starts where `analyze` detects it, but never before `discard` (the start-up
+/// transient, γ ≲ 0.2–0.5, is shorter than the detector's 5 % step in long runs).
+nlohmann::json pointAnalysis(const Folder& F, const Point& p, const io::RunData& run, double discard) {
   const fs::path cache = F.analysis(p);
   const double strain = run.checkpoint ? run.checkpoint->strain : 0.0;
   if (fs::exists(cache)) {
     auto j = readJsonFile(cache);
-    if (j.contains("_strain_reached") && near(j["_strain_reached"].get<double>(), strain)) return j;
+    if (j.contains("_strain_reached") && near(j["_strain_reached"].get<double>(), strain) &&
+        j.contains("_discard") && near(j["_discard"].get<double>(), discard))
+      return j;
   }
   nlohmann::json j = analyzeRun(run, F.run(p).string());
+  if (j["steady_from_strain"].get<double>() < discard && discard < 0.8 * strain) {
+    AnalysisOptions ao;
+    ao.fromStrain = discard;
+    const bool detected = j["steady_detected"].get<bool>();
+    j = analyzeRun(run, F.run(p).string(), ao);
+    j["steady_detected"] = detected;
+  }
   j["_strain_reached"] = strain;
+  j["_discard"] = discard;
   if (!run.resultsJson.empty()) {
     auto r = nlohmann::json::parse(run.resultsJson, nullptr, false);
     if (!r.is_discarded()) {
@@ -515,7 +528,7 @@ struct Collected {
   double wallTotal = 0, stepsTotal = 0;
 };
 
-Collected collect(const Folder& F) {
+Collected collect(const Folder& F, double discard) {
   Collected C;
   if (!fs::exists(F.manifest()))
     throw cli::InputError(F.dir.string() + " holds no sweep (no sweep.json): run 'beadpack sweep -o " +
@@ -541,7 +554,7 @@ Collected collect(const Folder& F) {
       C.pending.push_back(p.name() + b);
       continue;
     }
-    auto j = pointAnalysis(F, p, run);
+    auto j = pointAnalysis(F, p, run, discard);
     j["_strain_target"] = p.strain;
     byPoint[{p.n, p.inertia}].push_back(j);
     C.wallTotal += j.value("_wall_seconds", 0.0);
@@ -610,8 +623,8 @@ std::string nowText() {
   return b;
 }
 
-void writeReport(const Folder& F, const std::string& command) {
-  Collected C = collect(F);
+void writeReport(const Folder& F, const std::string& command, double discard) {
+  Collected C = collect(F, discard);
   const int k = paperKappa(C.kappa);
   std::ostringstream md;
   md << "# beadpack sweep report\n\n";
@@ -640,7 +653,7 @@ void writeReport(const Folder& F, const std::string& command) {
 
   // Points.
   md << "\n## Steady states (Table IV layout)\n\n"
-     << "Averages over the steady part (detected by `analyze`), error bars by blocking. Δμ/μ*, ΔΦ/Φ: standard deviations "
+     << "Averages over the steady part (detected by `analyze`, but never before strain " << f4(discard, 2) << "), error bars by blocking. Δμ/μ*, ΔΦ/Φ: standard deviations "
         "of the time series over their means; μ*,100: mean of the top percentile. 'paper': ";
   md << "Table IV where (I, N) match at κ1; else Table III (N = 4000; interpolated between its entries as a power law "
         "in μ* − μ0 when I falls between them); Φ from Eq. 17 with Table VI otherwise. Differences in units of the "
@@ -792,7 +805,7 @@ void writeReport(const Folder& F, const std::string& command) {
   }
   md << "| static | 4000 | paper (S, " << kappaName(k) << ") | | ";
   for (int i = 0; i <= 10; ++i) md << f4(kPnStatic[k][i], 1) << " | ";
-  md << "\n\n(The paper notes that p_n depends on κ; its D rows are for κ1.)\n";
+  md << "\n\n(The paper's D rows are for κ1; it reports z decreasing with growing κ (§IV A), so a softer κ gives a larger z.)\n";
 
   // Fabric (Table IX).
   md << "\n## Fabric (Fig. 16, Table IX)\n\n| N | I | F12 | F11 − F22 | F33 − 1/3 | paper −F12 (Table IX, N = 4000) |\n|---|---|---|---|---|---|\n";
@@ -1278,7 +1291,7 @@ int runSweep(const SweepOptions& o0, const std::set<std::string>& given, const s
     if (ok) {
       io::RunData run = readRunOrFail(F.run(s.p).string());
       try {
-        auto j = pointAnalysis(F, s.p, run);
+        auto j = pointAnalysis(F, s.p, run, o.discard);
         std::fprintf(stderr, "       mu* = %.4f ± %.4f, Phi = %.5f ± %.5f, z = %.3f\n", j["mu"].get<double>(),
                      j["mu_err"].get<double>(), j["phi"].get<double>(), j["phi_err"].get<double>(), j["z"].get<double>());
       } catch (const cli::InputError& e) {
@@ -1316,7 +1329,7 @@ int runSweep(const SweepOptions& o0, const std::set<std::string>& given, const s
     return 130;
   }
   if (!o.noReport) {
-    writeReport(F, command);
+    writeReport(F, command, o.discard);
     std::printf("wrote %s (sweep took %s)\n", (F.dir / "report.md").string().c_str(),
                 cli::formatDuration(elapsed()).c_str());
   }
@@ -1352,6 +1365,8 @@ void addSweep(CLI::App& app, cli::CommandBody& body) {
       ->check(cli::positive())->capture_default_str();
   sub->add_option("--rate", o->rate, "assumed particle-steps/s per thread for the first time estimate")
       ->check(cli::positive())->capture_default_str();
+  sub->add_option("--discard", o->discard, "strain left out of every average, at least (the start-up transient)")
+      ->check(cli::nonNegative())->capture_default_str();
   sub->add_flag("--static", o->statics, "also run procedure S on each packing (Table VII, Fig. 10)");
   sub->add_flag("--dry-run", o->dryRun, "check the input, print the plan and the time estimate, run nothing");
   sub->add_flag("--no-report", o->noReport, "do not write the report at the end");
@@ -1367,13 +1382,16 @@ void addSweep(CLI::App& app, cli::CommandBody& body) {
 
 void addReport(CLI::App& app, cli::CommandBody& body) {
   auto dir = std::make_shared<std::string>();
+  auto discard = std::make_shared<double>(1.0);
   auto* sub = app.add_subcommand("report", "Rebuild DIR/report.md and its figures from a sweep's finished runs");
   sub->add_option("dir", *dir, "sweep folder (from beadpack sweep)")->required();
-  sub->callback([dir, &body] {
-    body = [dir] {
+  sub->add_option("--discard", *discard, "strain left out of every average, at least (the start-up transient)")
+      ->check(cli::nonNegative())->capture_default_str();
+  sub->callback([dir, discard, &body] {
+    body = [dir, discard] {
       Folder F{fs::path(*dir)};
       if (!fs::is_directory(F.dir)) throw cli::InputError("'" + *dir + "' is not a folder");
-      writeReport(F, joinArgs());
+      writeReport(F, joinArgs(), *discard);
       std::printf("wrote %s\n", (F.dir / "report.md").string().c_str());
       return 0;
     };

@@ -31,7 +31,7 @@ done
 run "D500-I0.0032" "$bp" shear "$out/pack500-1.h5" --inertia 0.0032 --strain 2 --snapshot-every-strain 0.1 --threads "$threads" -o "$out/D500-I0.0032.h5"
 run "D500-I0.0032-analysis" "$bp" analyze "$out/D500-I0.0032.h5" --from-strain 0.5
 for seed in 1 2 3 4; do
-  run "S500-seed$seed" "$bp" static "$out/pack500-$seed.h5" --threads "$threads" -o "$out/S500-$seed.h5"
+  run "S500-seed$seed" "$bp" static "$out/pack500-$seed.h5" --threads "$threads" -o "$out/S500-$seed.h5"  # flow cap: --max-strain-per-increment 0.5 (default)
   run "KS-S500-seed$seed-vs-D" "$bp" compare "$out/S500-$seed.h5" "$out/D500-I0.0032.h5" --from-strain 0.5
 done
 echo "all done"

@@ -135,3 +135,30 @@ TEST(ProcedureD, StepEstimateFollowsInverseInertiaScaling) {
   EXPECT_EQ(estimateShearSteps(1e-3, 0.01, 1.0), 100000u);
   EXPECT_EQ(estimateShearSteps(1e-3, 0.001, 1.0), 1000000u);
 }
+
+// Procedure S on a small packing: τ raised by δτ, every increment equilibrated with all the
+// criteria, a τ_max reached, and Φ(τ) flat (no dilatancy).
+TEST(ProcedureS, RaisesTauEquilibratesEachIncrementAndStops) {
+  System sys = assembled(100, 3);
+  StaticDef d;
+  d.tauStep = 0.03;
+  d.maxStepsPerIncrement = 300000;
+  StaticResult r = runProcedureS(sys, d);
+  ASSERT_GE(r.increments.size(), 2u);
+  EXPECT_FALSE(r.interrupted);
+  EXPECT_DOUBLE_EQ(r.tauMax, r.increments.back().tau);
+  EXPECT_GT(r.tauMax, 0.0);
+  EXPECT_LT(r.tauMax, 1.0);
+  for (size_t k = 0; k < r.increments.size(); ++k) {
+    const auto& inc = r.increments[k];
+    EXPECT_NEAR(inc.tau, 0.03 * k, 1e-12);
+    EXPECT_LT(inc.state.maxNetForce, 1e-4);
+    EXPECT_NEAR(inc.state.stress.xx, 1.0, 1e-4);
+    EXPECT_NEAR(inc.state.stress.yy, 1.0, 1e-4);
+    EXPECT_NEAR(inc.state.stress.zz, 1.0, 1e-4);
+    EXPECT_NEAR(-inc.state.stress.xy, inc.tau, 1e-4);
+    EXPECT_LT(inc.state.kineticEnergy / 100, 1e-8);
+    EXPECT_NEAR(inc.state.phi, r.increments.front().state.phi, 0.01 * r.increments.front().state.phi);
+  }
+  EXPECT_FALSE(r.lastStatus.ok);  // the next τ did not equilibrate
+}

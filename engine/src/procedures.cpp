@@ -128,14 +128,27 @@ StaticResult runProcedureS(System& sys, const StaticDef& d, const DriverCallback
     // stress, P here as long as τ < P).
     sys.setControl(shearStressControl(tau, d.pressure));
     const uint64_t s0 = sys.stepCount();
+    const double strain0 = sys.shearStrain();
     EquilibriumStatus st;
     bool ok = false;
-    while (true) {
-      st = checkEquilibrium(sys, d.criteria);
-      if (st.ok) { ok = true; break; }
-      if (sys.stepCount() - s0 >= d.maxStepsPerIncrement) break;
-      if (cb.progress && !cb.progress(sys)) { r.interrupted = true; break; }
-      sys.step(std::min(every, d.maxStepsPerIncrement - (sys.stepCount() - s0)));
+    try {
+      while (true) {
+        st = checkEquilibrium(sys, d.criteria);
+        if (st.ok) { ok = true; break; }
+        if (std::abs(sys.shearStrain() - strain0) > d.maxStrainPerIncrement) {
+          r.flowReason = "strain grew by more than " + std::to_string(d.maxStrainPerIncrement) + " at this tau";
+          break;
+        }
+        if (sys.stepCount() - s0 >= d.maxStepsPerIncrement) break;
+        if (cb.progress && !cb.progress(sys)) { r.interrupted = true; break; }
+        sys.step(std::min(every, d.maxStepsPerIncrement - (sys.stepCount() - s0)));
+      }
+    } catch (const std::invalid_argument& e) {
+      // Above τ_max the sample flows; with all three edges stress-controlled the cell can
+      // then change shape until an edge is too short for the neighbour search. That is a
+      // failure to equilibrate at this τ, reported as such (the state is not kept).
+      ok = false;
+      r.flowReason = e.what();
     }
     r.lastStatus = st;
     if (!ok) break;

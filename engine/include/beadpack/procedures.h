@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "beadpack/measure.h"
@@ -109,6 +110,10 @@ struct StaticDef {
   uint64_t maxStepsPerIncrement = 4000000;
   uint64_t checkEvery = 200;  ///< equilibrium test interval [steps]
   double maxTau = 2.0;        ///< stop raising τ beyond this [P] (safety)
+  /// An increment whose strain grows by more than this has flowed, not found a static
+  /// equilibrium: it counts as a failure. (Not in the paper's criteria: with a large budget
+  /// a small sample above τ_max can flow, crystallise (Appendix C) and come to rest.)
+  double maxStrainPerIncrement = 0.5;
   EquilibriumCriteria criteria;
 };
 
@@ -125,6 +130,7 @@ struct StaticResult {
   uint64_t steps = 0;
   std::vector<StaticIncrement> increments;  ///< equilibrated ones, τ ascending (τ = 0 first)
   EquilibriumStatus lastStatus;             ///< of the increment that failed (or was stopped)
+  std::string flowReason;                   ///< set if the failed increment ended because the cell deformed too far
 };
 
 /// All three diagonal stresses at P, σ12 = -τ through Eq. A6.
