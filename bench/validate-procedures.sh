@@ -9,22 +9,7 @@
 set -euo pipefail
 bp="$1"; out="$2"; threads="${3:-1}"
 mkdir -p "$out"
-run() {  # name, command...
-  local name="$1"; shift
-  if [ -s "$out/$name.json" ]; then echo "skip $name (done)"; return; fi
-  echo "run  $name: $*"
-  local t0=$(date +%s.%N)
-  "$@" --json > "$out/$name.tmp" || { rc=$?; [ $rc -eq 3 ] || { echo "FAILED rc=$rc: $name"; return $rc; }; }
-  local t1=$(date +%s.%N)
-  python3 - "$out/$name.tmp" "$out/$name.json" "$t0" "$t1" "$*" <<'PY'
-import json, sys
-d = json.load(open(sys.argv[1]))
-d["_command"] = sys.argv[5].replace(sys.argv[5].split()[0], "beadpack", 1)
-d["_wall_seconds"] = float(sys.argv[4]) - float(sys.argv[3])
-json.dump(d, open(sys.argv[2], "w"), indent=1)
-PY
-  rm -f "$out/$name.tmp"
-}
+source "$(dirname "$0")/lib.sh"
 for seed in 1 2 3; do
   run "O-seed$seed" "$bp" prepare --n 1372 --kappa 39000 --zeta 0.98 --seed "$seed" --threads "$threads" -o "$out/pack-$seed.h5"
 done
