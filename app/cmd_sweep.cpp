@@ -1222,8 +1222,8 @@ int runSweep(const SweepOptions& o0, const std::set<std::string>& given, const s
     std::fprintf(stderr, "  %-22s strain %6.2f%s  %s\n", s.p.name().c_str(), s.p.strain,
                  s.done ? "  done" : s.exists ? "  (resume)" : "",
                  s.done ? "" : (std::to_string(s.stepsLeft) + " steps").c_str());
-  std::fprintf(stderr, "estimated %s at %.2g particle-steps/s (%d thread%s)\n", cli::formatDuration(work / rate).c_str(),
-               rate, o.threads, o.threads > 1 ? "s" : "");
+  std::fprintf(stderr, "estimated %s at %.2g particle-steps/s (%d thread%s)%s\n", cli::formatDuration(work / rate).c_str(),
+               rate, o.threads, o.threads > 1 ? "s" : "", o.statics ? ", procedure S (--static) not included" : "");
   if (o.dryRun) return 0;
 
   fs::create_directories(F.dir / "packings");
