@@ -131,7 +131,8 @@ TEST(RenderGl, RendersTheFrameSize) {
 }
 
 TEST(RenderGl, ShortMovieHasRequestedFramesAndSize) {
-  if (!ffmpegAvailable()) GTEST_SKIP() << "ffmpeg not installed";
+  // ffmpeg is a dependency (tools/install-deps installs it): its absence is a failure, not a skip.
+  ASSERT_TRUE(ffmpegAvailable()) << "ffmpeg not found in PATH";
   Fixture fx;
   ViewDef def;
   std::string dir = std::string(BEADPACK_BINARY_DIR) + "/tests";
