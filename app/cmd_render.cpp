@@ -260,12 +260,7 @@ int runRender(const RenderOptions& o) {
     throw cli::InputError("a .png output holds one frame but --frames selects " + std::to_string(frames.size()) +
                           " (write to a folder/ or an .mp4)");
 
-  MaterialDef mat;
-  mat.stiffnessNumber = run.params.kappa;
-  mat.viscousDamping = run.params.zeta;
-  mat.dampingForm = run.params.damping == "tangent" ? DampingForm::Tangent : DampingForm::Secant;
-  mat.clampTensile = run.params.clampTensile;
-  ContactLaw law(mat);
+  ContactLaw law(systemDefFrom(run.params).material);
   bool needContacts = view == View::Packing || view == View::Forces || view == View::Dashboard;
   bool needBands = view == View::Bands || view == View::Dashboard;
 
