@@ -11,6 +11,7 @@ find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)
 
 add_library(beadpack_render STATIC
+  src/analogy.cpp
   src/colormap.cpp
   src/frame_builder.cpp
   src/plot.cpp

@@ -6,6 +6,7 @@
 // (then look at the PNGs before committing them).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -16,6 +17,8 @@
 #include "beadpack/render/offscreen.h"
 #include "beadpack/render/views.h"
 #include "beadpack/scene.h"
+#include "beadpack/toymodel/profile.h"
+#include "beadpack/toymodel/slider_frame.h"
 
 using bp::Configuration, bp::ContactLaw, bp::MaterialDef, bp::Rng, bp::Sample, bp::Snapshot, bp::fccLattice;
 using namespace bp::render;
@@ -106,6 +109,45 @@ TEST(RenderGl, GoldenBands) {
   Fixture fx;
   ViewDef def;
   checkGolden("bands_small.png", renderer().render(buildFrame(View::Bands, fx.data, def, 320, 200)));
+}
+
+TEST(RenderGl, GoldenAnalogy) {
+  // The packing of the fixture beside its equivalent slider (μ_S = 0.21, μ_D = 0.14), a
+  // synthetic μ(γ) that rises and drops three times, the piston aligned to the drops.
+  Fixture fx;
+  std::vector<Sample> series;
+  double mu = 0.15;
+  for (int k = 0; k < 60; ++k) {
+    Sample s;
+    s.strain = 0.005 * k;
+    s.stress.yy = 1;
+    s.stress.xy = -mu;
+    s.phi = 0.62 + 0.002 * std::sin(0.3 * k);
+    series.push_back(s);
+    mu += (k == 14 || k == 32 || k == 50) ? -0.05 : 0.0025;
+  }
+  std::vector<double> mus, drops;
+  for (const Sample& s : series) mus.push_back(shearStressRatio(s));
+  for (const StressDrop& d : detectStressDrops(mus)) drops.push_back(series[d.peak].strain);
+  ASSERT_EQ(drops.size(), 3u);
+  auto profile = bp::toy::makeEquivalentProfile(0.21, 0.14, 1.0);
+  StrainToTravel map = chooseStrainToTravel(drops, 0, 0, 0.05, 1.0, profile->stats().lowestX, crestPosition(*profile));
+  AnalogySlider slider(profile, bp::toy::defaultSliderDef(), map);
+  slider.follow(series.back().strain);
+  bp::toy::SliderFrame sf = bp::toy::buildSliderFrame(slider.slider());
+  AnalogyData ad;
+  ad.history = &slider.history();
+  ad.mapping = map;
+  ad.muStatic = 0.21;
+  ad.muDynamic = 0.14;
+  ad.slider = "equivalent slider";
+  fx.data.series = series;
+  fx.data.strain = series.back().strain;
+  fx.data.slider = &sf;
+  fx.data.analogy = &ad;
+  ViewDef def;
+  def.forceThreshold = 0.8;
+  checkGolden("analogy_small.png", renderer().render(buildFrame(View::Analogy, fx.data, def, 640, 360)));
 }
 
 TEST(RenderGl, IdenticalInputGivesIdenticalPngBytes) {

@@ -333,3 +333,56 @@ std::vector<std::pair<double, std::string>> linearTicks(double lo, double hi, in
 }
 
 }  // namespace bp::render
+
+namespace bp::render {
+
+int addVerticalMarkers(Frame& f, const PlotArea& pa, const std::vector<double>& xs, const Rgba& color, float width,
+                       float dash) {
+  int drawn = 0;
+  const double lo = std::min(pa.x0, pa.x1), hi = std::max(pa.x0, pa.x1);
+  for (double x : xs) {
+    const double ax = pa.xLog ? (x > 0 ? std::log10(x) : -1e30) : x;
+    if (!std::isfinite(x) || ax < lo || ax > hi) continue;
+    const float px = pa.map(x, 0).x;
+    Polyline pl;
+    pl.points = {{px, pa.area.y}, {px, pa.area.y + pa.area.h}};
+    pl.color = color;
+    pl.width = width;
+    pl.dash = dash;
+    pl.clip = pa.area;
+    f.lines.push_back(std::move(pl));
+    ++drawn;
+  }
+  return drawn;
+}
+
+std::vector<PlotArea> addStackedPlots(Frame& f, const Rect& rect, const std::string& title, const std::string& xLabel,
+                                      double x0, double x1, const std::vector<StackRow>& rows, float fs) {
+  std::vector<PlotArea> areas;
+  if (rows.empty()) return areas;
+  const float titleH = title.empty() ? 0.3f * fs : 2.0f * fs;
+  if (!title.empty()) f.text({rect.x + rect.w / 2, rect.y + 1.4f * fs}, title, 1.15f * fs, kInk, 0.5f, 1);
+  const float extra = 2.7f * fs;  // x tick labels and axis label under the last row
+  const float h = (rect.h - titleH - extra) / float(rows.size());
+  if (!(x1 > x0)) x1 = x0 + 1;
+  for (size_t r = 0; r < rows.size(); ++r) {
+    PlotDef def;
+    const bool last = r + 1 == rows.size();
+    def.rect = {rect.x, rect.y + titleH + float(r) * h, rect.w, h + (last ? extra : 0)};
+    def.fontSize = fs;
+    def.xTickLabels = last;
+    def.x.label = xLabel;
+    def.x.autoRange = false;
+    def.x.min = x0, def.x.max = x1;
+    def.y.label = rows[r].yLabel;
+    def.legend = Legend::None;
+    def.curves = {rows[r].curve};
+    PlotArea pa = addPlot(f, def);
+    addVerticalMarkers(f, pa, rows[r].markers2, rows[r].marker2Color, 1.2f, rows[r].marker2Dash);
+    addVerticalMarkers(f, pa, rows[r].markers, rows[r].markerColor, 1.6f, rows[r].markerDash);
+    areas.push_back(pa);
+  }
+  return areas;
+}
+
+}  // namespace bp::render

@@ -23,7 +23,7 @@ struct Named {
 constexpr Named kViews[] = {{"packing", int(View::Packing)}, {"forces", int(View::Forces)},
                             {"profile", int(View::Profile)}, {"bands", int(View::Bands)},
                             {"series", int(View::Series)},   {"slider", int(View::Slider)},
-                            {"dashboard", int(View::Dashboard)}};
+                            {"dashboard", int(View::Dashboard)}, {"analogy", int(View::Analogy)}};
 constexpr Named kColorBy[] = {{"velocity", int(ColorBy::NonAffineVelocity)}, {"contacts", int(ColorBy::Contacts)},
                               {"force", int(ColorBy::MeanForce)}, {"uniform", int(ColorBy::Uniform)}};
 constexpr Named kCameras[] = {{"oblique", int(CameraPreset::Oblique)}, {"front", int(CameraPreset::Front)},
@@ -113,7 +113,8 @@ std::string viewNames() {
   return s;
 }
 bool viewNeedsSnapshot(View v) {
-  return v == View::Packing || v == View::Forces || v == View::Profile || v == View::Bands || v == View::Dashboard;
+  return v == View::Packing || v == View::Forces || v == View::Profile || v == View::Bands || v == View::Dashboard ||
+         v == View::Analogy;
 }
 const char* colorByName(ColorBy c) { return nameOf(kColorBy, int(c)); }
 bool parseColorBy(const std::string& name, ColorBy& c) {
@@ -128,6 +129,18 @@ bool parseCameraPreset(const std::string& name, CameraPreset& c) {
   if (!parse(kCameras, name, i)) return false;
   c = CameraPreset(i);
   return true;
+}
+
+double shearStressRatio(const Sample& s) { return s.stress.yy != 0 ? std::abs(s.stress.xy) / s.stress.yy : NAN; }
+
+std::string analogyTitleLine(const RunInfo& info, double muS, double muD, double strain) {
+  std::string s = "N = " + std::to_string(info.n);
+  s += "    I = " + fmt("%.3g", info.inertia);
+  s += "    μ_S = " + (muS > 0 ? fmt("%.3f", muS) : std::string("—"));
+  s += "    μ_D = " + (muD > 0 ? fmt("%.3f", muD) : std::string("—"));
+  s += "    f = μ_D/μ_S = " + (muS > 0 && muD > 0 ? fmt("%.2f", muD / muS) : std::string("—"));
+  s += "    γ = " + fmt("%.3f", strain);
+  return s;
 }
 
 std::string titleLine(const RunInfo& info, double strain) {
@@ -241,34 +254,22 @@ void addSeriesPanel(Frame& f, const Rect& rect, std::span<const Sample> series, 
     Rgba color;
   };
   const Row rows[] = {{"μ", &Sample::mu, kBlue}, {"Φ", &Sample::phi, kGreen}, {"z", &Sample::z, kRed}};
-  float titleH = 2.0f * fs;
-  f.text({rect.x + rect.w / 2, rect.y + 1.4f * fs}, "Time series against strain", 1.15f * fs, kInk, 0.5f, 1);
-  float extra = 2.7f * fs;  // x tick labels and axis label under the last row
-  float h = (rect.h - titleH - extra) / 3;
   double s0 = series.empty() ? 0 : series.front().strain, s1 = series.empty() ? 1 : series.back().strain;
   if (strainEnd > s1) s1 = strainEnd;
   if (!(s1 > s0)) s1 = s0 + 1;
-  for (int r = 0; r < 3; ++r) {
-    PlotDef def;
-    bool last = r == 2;
-    def.rect = {rect.x, rect.y + titleH + float(r) * h, rect.w, h + (last ? extra : 0)};
-    def.fontSize = fs;
-    def.xTickLabels = last;
-    def.x.label = "strain γ";
-    def.x.autoRange = false;
-    def.x.min = s0, def.x.max = s1;
-    def.y.label = rows[r].label;
-    def.legend = Legend::None;
-    Curve c;
-    c.color = rows[r].color;
-    c.width = 1.6f;
+  std::vector<StackRow> stack;
+  for (const Row& r : rows) {
+    StackRow row;
+    row.yLabel = r.label;
+    row.curve.color = r.color;
+    row.curve.width = 1.6f;
     for (const Sample& s : series) {
-      c.x.push_back(s.strain);
-      c.y.push_back(s.*rows[r].field);
+      row.curve.x.push_back(s.strain);
+      row.curve.y.push_back(s.*r.field);
     }
-    def.curves = {c};
-    addPlot(f, def);
+    stack.push_back(std::move(row));
   }
+  addStackedPlots(f, rect, "Time series against strain", "strain γ", s0, s1, stack, fs);
 }
 
 #ifdef BEADPACK_RENDER_HAVE_TOYMODEL
@@ -365,6 +366,75 @@ void addSliderPanel(Frame& f, const Rect& rect, const toy::SliderFrame& s, float
   f.text({rect.x + fs, rect.y + 1.6f * fs}, "Bumpy slider (paper §III E 3, Fig. 12)    " + l1, 1.1f * fs, kInk, 0, 1);
   f.text({rect.x + fs, rect.y + 3.1f * fs}, l2, 1.1f * fs, kGrey, 0, 1);
 }
+
+void addAnalogyPanels(Frame& f, const Rect& rect, const FrameData& d, const ViewDef& def, float fs) {
+  if (!d.snapshot) throw ViewError("the analogy view needs a snapshot (the run file has none)");
+  if (!d.slider || !d.analogy || !d.analogy->history)
+    throw ViewError("the analogy view needs its slider (no slider frame given)");
+  const AnalogyData& a = *d.analogy;
+  const StrainToTravel& m = a.mapping;
+  const float titleH = 3.9f * fs;
+  f.fillRect({rect.x, rect.y, rect.w, titleH}, {0.93f, 0.94f, 0.96f, 1});
+  f.text({rect.x + rect.w / 2, rect.y + 1.5f * fs}, analogyTitleLine(d.info, a.muStatic, a.muDynamic, d.strain),
+         1.3f * fs, kInk, 0.5f, 0.5f);
+  f.text({rect.x + rect.w / 2, rect.y + 3.1f * fs},
+         "stress ↔ push   σ₂₂ ↔ weight   strain ↔ travel   volume ↔ height   rearrangement ↔ fall   (" + a.slider + ")",
+         0.95f * fs, kGrey, 0.5f, 0.5f);
+  const float top = rect.y + titleH, H = rect.h - titleH, half = rect.w / 2, gap = 0.5f * fs;
+  const float sceneH = 0.52f * H;
+  const Rect left{rect.x, top, half - gap / 2, H}, right{rect.x + half + gap / 2, top, half - gap / 2, H};
+
+  // The packing: force chains, then |σ12|/σ22 and Φ against γ with the stress drops.
+  addForcePanel(f, {left.x, left.y, left.w, sceneH}, *d.snapshot, def, fs,
+                "Packing: force chains, f > " + fmt("%g", def.forceThreshold));
+  std::vector<double> mu, drops;
+  for (const Sample& s : d.series) mu.push_back(shearStressRatio(s));
+  for (const StressDrop& k : detectStressDrops(mu, a.drops)) drops.push_back(d.series[k.peak].strain);
+  double g0 = d.series.empty() ? 0 : d.series.front().strain, g1 = d.series.empty() ? 1 : d.series.back().strain;
+  g1 = std::max({g1, d.strainEnd, d.strain});
+  if (!(g1 > g0)) g1 = g0 + 1;
+  StackRow rmu, rphi;
+  rmu.yLabel = "|σ₁₂|/σ₂₂";
+  rphi.yLabel = "Φ";
+  rmu.curve.color = kBlue, rphi.curve.color = kGreen;
+  rmu.curve.width = rphi.curve.width = 1.6f;
+  for (const Sample& s : d.series) {
+    rmu.curve.x.push_back(s.strain), rmu.curve.y.push_back(shearStressRatio(s));
+    rphi.curve.x.push_back(s.strain), rphi.curve.y.push_back(s.phi);
+  }
+  rmu.markers = rphi.markers = drops;
+  rmu.markerColor = rphi.markerColor = kStressDropColor;
+  const Rect plotsL{left.x, left.y + sceneH, left.w, H - sceneH};
+  addStackedPlots(f, plotsL, "Packing against strain   (red: " + std::to_string(drops.size()) + " stress drops)",
+                  "strain γ", g0, g1, {rmu, rphi}, fs);
+
+  // The slider: its scene, then F/W and height against travel (in λ) with its falls; the
+  // packing's drops mapped to travel (dashed) beside them. Both x axes span the same strain
+  // range, so a drop and a fall at the same strain sit at the same horizontal fraction.
+  addSliderPanel(f, {right.x, right.y, right.w, sceneH}, *d.slider, fs);
+  const SliderHistory& h = *a.history;
+  const double L = m.wavelength;
+  auto lam = [&](double g) { return (g - m.strain0) / m.strainPeriod; };  // x/λ, unclamped
+  StackRow rf, rh;
+  rf.yLabel = "F / W";
+  rh.yLabel = "height x₂";
+  rf.curve.color = kGreen, rh.curve.color = kOrange;
+  rf.curve.width = rh.curve.width = 1.6f;
+  for (size_t i = 0; i < h.travel.size(); ++i) {
+    rf.curve.x.push_back(h.travel[i] / L), rf.curve.y.push_back(h.force[i]);
+    rh.curve.x.push_back(h.travel[i] / L), rh.curve.y.push_back(h.height[i]);
+  }
+  for (double x : h.falls) rf.markers.push_back(x / L);
+  rh.markers = rf.markers;
+  rf.markerColor = rh.markerColor = kSliderFallColor;
+  for (double g : drops) rf.markers2.push_back(lam(g));
+  rh.markers2 = rf.markers2;
+  rf.marker2Color = rh.marker2Color = kStressDropColor;
+  const Rect plotsR{right.x, right.y + sceneH, right.w, H - sceneH};
+  addStackedPlots(f, plotsR, "Slider against travel   (orange: " + std::to_string(h.falls.size()) + " falls)",
+                  "piston travel x/λ = (γ − " + fmt("%.3f", m.strain0) + ") / " + fmt("%.3g", m.strainPeriod), lam(g0),
+                  lam(g1), {rf, rh}, fs);
+}
 #endif
 
 // --- Whole frames ---
@@ -406,6 +476,13 @@ Frame buildFrame(View view, const FrameData& d, const ViewDef& def, int width, i
       break;
 #else
       throw ViewError("the slider view needs the toy model library (not built)");
+#endif
+    case View::Analogy:
+#ifdef BEADPACK_RENDER_HAVE_TOYMODEL
+      addAnalogyPanels(f, all, d, def, fontFor(height, 10.5f));
+      break;
+#else
+      throw ViewError("the analogy view needs the toy model library (not built)");
 #endif
     case View::Dashboard: {
       float sfs = fontFor(height, 10.5f);

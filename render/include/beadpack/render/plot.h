@@ -73,6 +73,27 @@ PlotArea layoutPlot(const PlotDef& def);
 /// Draws the plot into the frame and returns its area and ranges.
 PlotArea addPlot(Frame& frame, const PlotDef& def);
 
+/// Vertical marker lines at the data x values inside the plot area (values outside are
+/// skipped); returns how many were drawn.
+int addVerticalMarkers(Frame& frame, const PlotArea& pa, const std::vector<double>& xs, const Rgba& color,
+                       float width = 1.5f, float dash = 0);
+
+/// One row of a stack of plots sharing the x axis (addStackedPlots).
+struct StackRow {
+  std::string yLabel;     ///< y axis label
+  Curve curve;            ///< the data
+  std::vector<double> markers;  ///< x of vertical markers (empty: none)
+  Rgba markerColor{0.8f, 0.1f, 0.1f, 0.85f};
+  float markerDash = 0;   ///< [px], 0 = solid
+  std::vector<double> markers2;  ///< a second set of markers (e.g. events of another system)
+  Rgba marker2Color{0.5f, 0.5f, 0.5f, 0.8f};
+  float marker2Dash = 5;
+};
+/// Plots stacked vertically in rect under a title, sharing x in [x0, x1] (tick labels and
+/// xLabel under the last row only). Returns the plot areas, top first.
+std::vector<PlotArea> addStackedPlots(Frame& frame, const Rect& rect, const std::string& title, const std::string& xLabel,
+                                      double x0, double x1, const std::vector<StackRow>& rows, float fontSize);
+
 /// A vertical colour bar in `rect`: t from 0 (bottom) to 1 (top); ticks at t with labels.
 struct ColorBar {
   Rect rect;

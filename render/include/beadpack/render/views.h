@@ -13,6 +13,7 @@
 #include "beadpack/cell.h"
 #include "beadpack/contact.h"
 #include "beadpack/measure.h"
+#include "beadpack/render/analogy.h"
 #include "beadpack/render/colormap.h"
 #include "beadpack/render/frame.h"
 
@@ -31,6 +32,8 @@ enum class View {
   Series,     ///< μ, Φ, z against strain
   Slider,     ///< the toy model (profile, slider, piston, W, F, R, trace)
   Dashboard,  ///< packing + forces, profile, bands and series under a title line
+  Analogy,    ///< packing shearing (force chains, |σ12|/σ22 and Φ against γ, stress drops) beside
+              ///< its equivalent slider (piston following the strain, F/W and height against travel)
 };
 /// "packing", "forces", ... ; parseView returns false for an unknown name.
 const char* viewName(View v);
@@ -104,6 +107,10 @@ struct BandColumn {
 };
 BandColumn bandColumn(const SnapshotView& sv);
 
+#ifdef BEADPACK_RENDER_HAVE_TOYMODEL
+struct AnalogyData;
+#endif
+
 /// Everything a view may read for one frame. Pointers/spans may be empty when a view does
 /// not need them (buildFrame throws ViewError if a needed part is missing).
 struct FrameData {
@@ -114,9 +121,21 @@ struct FrameData {
   double strain = 0;                       ///< current strain γ (title line)
   double strainEnd = 0;                    ///< strain axis end for series/bands (0: fit the data)
 #ifdef BEADPACK_RENDER_HAVE_TOYMODEL
-  const toy::SliderFrame* slider = nullptr;  ///< the toy model (slider view)
+  const toy::SliderFrame* slider = nullptr;  ///< the toy model (slider, analogy views)
+  const AnalogyData* analogy = nullptr;          ///< the slider side of the analogy view
 #endif
 };
+
+#ifdef BEADPACK_RENDER_HAVE_TOYMODEL
+/// The slider side of the analogy view (FrameData::slider holds its current frame).
+struct AnalogyData {
+  const SliderHistory* history = nullptr;  ///< F/W, height against travel; the falls
+  StrainToTravel mapping;                  ///< x = (γ − γ0) λ / γ_period (drawn on the plots)
+  double muStatic = 0, muDynamic = 0;      ///< μ_S, μ_D of the packing (= of the equivalent profile) [-]
+  std::string slider;                      ///< what the slider is, e.g. "equivalent slider" or a fallback note
+  StressDropDef drops;                     ///< how the packing's stress drops are detected
+};
+#endif
 
 /// A view that cannot be drawn from the data given (e.g. no snapshot). One line.
 struct ViewError : std::runtime_error {
@@ -161,7 +180,22 @@ void addBandsPanel(Frame& f, const Rect& rect, std::span<const BandColumn> bands
 void addSeriesPanel(Frame& f, const Rect& rect, std::span<const Sample> series, double strainEnd, float fontSize);
 #ifdef BEADPACK_RENDER_HAVE_TOYMODEL
 void addSliderPanel(Frame& f, const Rect& rect, const toy::SliderFrame& s, float fontSize);
+/// The whole analogy layout inside rect (the analogy view, and the GUI lesson's area): title
+/// line, packing (force chains; |σ12|/σ22 and Φ against γ with the stress drops marked) on the
+/// left, the slider (scene; F/W and height against travel with its falls and the packing's
+/// drops mapped to travel) on the right. Needs data.snapshot, data.slider and data.analogy.
+void addAnalogyPanels(Frame& f, const Rect& rect, const FrameData& data, const ViewDef& def, float fontSize);
 #endif
+
+/// |σ12|/σ22 of a sample (the paper's μ, whatever the sign convention of σ12).
+double shearStressRatio(const Sample& s);
+
+/// Colours of the analogy markers: the packing's stress drops, the slider's falls.
+inline constexpr Rgba kStressDropColor{0.85f, 0.10f, 0.10f, 0.85f};
+inline constexpr Rgba kSliderFallColor{0.95f, 0.50f, 0.00f, 0.95f};
+
+/// The analogy's title line: "N = 400   I = 0.02   μ_S = 0.210   μ_D = 0.143   f = μ_D/μ_S = 0.68   γ = 0.520".
+std::string analogyTitleLine(const RunInfo& info, double muStatic, double muDynamic, double strain);
 
 /// The dashboard's title line: "N = 4000   I = 0.0032   κ = 39000   ζ = 0.98   γ = 1.25".
 std::string titleLine(const RunInfo& info, double strain);

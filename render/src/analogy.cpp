@@ -1,0 +1,121 @@
+// The packing ↔ slider analogy: stress-drop detection, the strain → travel mapping and the
+// slider that follows the packing. No GL.
+#include "beadpack/render/analogy.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace bp::render {
+
+std::vector<StressDrop> detectStressDrops(std::span<const double> mu, const StressDropDef& def) {
+  std::vector<StressDrop> out;
+  if (mu.size() < 3) return out;
+  // Statistics of the finite increments and of |μ|.
+  double sum = 0, sum2 = 0, absSum = 0;
+  size_t n = 0, nv = 0;
+  for (size_t i = 0; i < mu.size(); ++i) {
+    if (std::isfinite(mu[i])) absSum += std::abs(mu[i]), ++nv;
+    if (i + 1 < mu.size() && std::isfinite(mu[i]) && std::isfinite(mu[i + 1])) {
+      const double d = mu[i + 1] - mu[i];
+      sum += d, sum2 += d * d, ++n;
+    }
+  }
+  if (n < 2) return out;
+  const double mean = sum / double(n);
+  const double sd = std::sqrt(std::max(0.0, sum2 / double(n) - mean * mean));
+  const double threshold = std::max(def.sigmas * sd, def.minRelative * absSum / double(nv));
+  // Maximal runs of negative increments.
+  size_t i = 0;
+  while (i + 1 < mu.size()) {
+    if (!(std::isfinite(mu[i]) && std::isfinite(mu[i + 1]) && mu[i + 1] < mu[i])) {
+      ++i;
+      continue;
+    }
+    size_t j = i + 1;
+    while (j + 1 < mu.size() && std::isfinite(mu[j + 1]) && mu[j + 1] < mu[j]) ++j;
+    const double fall = mu[i] - mu[j];
+    if (fall > threshold && fall > 0) out.push_back({i, j, fall});
+    i = j;
+  }
+  return out;
+}
+
+double StrainToTravel::travel(double g) const {
+  return std::max(0.0, (g - strain0) * wavelength / strainPeriod);
+}
+
+double StrainToTravel::strain(double x) const { return strain0 + x * strainPeriod / wavelength; }
+
+StrainToTravel chooseStrainToTravel(std::span<const double> drops, double firstStrain, double period,
+                                    double fallbackPeriod, double wavelength, double startX, double crestX) {
+  if (!(fallbackPeriod > 0) || !(wavelength > 0)) throw std::invalid_argument("strain period and wavelength must be > 0");
+  StrainToTravel m;
+  m.wavelength = wavelength;
+  m.strainPeriod = fallbackPeriod;
+  m.strain0 = firstStrain;
+  if (period > 0)
+    m.strainPeriod = period;
+  else if (drops.size() >= 2 && drops.back() > drops.front())
+    m.strainPeriod = (drops.back() - drops.front()) / double(drops.size() - 1);
+  if (!drops.empty()) {
+    // Travel from the start to the first crest ahead: (crest − start) mod λ, in (0, λ].
+    double d = std::fmod(crestX - startX, wavelength);
+    if (d <= 0) d += wavelength;
+    m.strain0 = drops.front() - d * m.strainPeriod / wavelength;
+  }
+  return m;
+}
+
+double paperDynamicFriction(double inertia) { return 0.101 + 0.40 * std::pow(std::max(0.0, inertia), 0.38); }
+double paperStaticFriction(unsigned n) { return 0.091 + 2.87 / std::sqrt(double(std::max(1u, n))); }
+
+#ifdef BEADPACK_RENDER_HAVE_TOYMODEL
+double crestPosition(const toy::Profile& p) {
+  const int samples = 4096;
+  const double L = p.wavelength();
+  double best = -INFINITY, x = 0;
+  for (int k = 0; k < samples; ++k) {
+    const double s = (k + 0.5) * L / samples;
+    const double h = p.h(s);
+    if (h > best) best = h, x = s;
+  }
+  return x;
+}
+
+AnalogySlider::AnalogySlider(std::shared_ptr<const toy::Profile> profile, const toy::SliderDef& def,
+                             const StrainToTravel& map)
+    : slider_(profile, def), map_(map) {
+  if (!(map.strainPeriod > 0) || !(map.wavelength > 0)) throw std::invalid_argument("strain period must be > 0");
+  startX_ = slider_.state().position.x;
+  crestX_ = crestPosition(*profile);
+  crestsPassed_ = std::floor((startX_ - crestX_) / profile->wavelength());
+  slider_.startPiston();
+  record();
+}
+
+void AnalogySlider::follow(double strain) {
+  const double target = map_.travel(strain);
+  if (!(target > travel_)) return;
+  const double V = slider_.def().pistonVelocity, L = slider_.profile().wavelength();
+  const double t0 = slider_.state().time - travel_ / V;  // clock when the piston started
+  const double maxStep = L / 128;
+  while (travel_ < target) {
+    travel_ = std::min(target, travel_ + maxStep);
+    slider_.advanceTo(t0 + travel_ / V);
+    record();
+  }
+}
+
+void AnalogySlider::record() {
+  const toy::SliderState& s = slider_.state();
+  const double W = slider_.def().weight, L = slider_.profile().wavelength();
+  history_.travel.push_back(travel_);
+  history_.force.push_back(slider_.forces().piston / W);
+  history_.height.push_back(s.position.y);
+  const double k = std::floor((s.position.x - crestX_) / L);
+  for (; crestsPassed_ < k; crestsPassed_ += 1) history_.falls.push_back(travel_);
+}
+#endif
+
+}  // namespace bp::render
