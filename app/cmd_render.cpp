@@ -1,12 +1,14 @@
 // beadpack render: frames of a run file as a PNG, a folder of PNGs or an H.264 MP4.
 //   beadpack render run.h5 --view dashboard [--size 1280x720] [--frames all|last|a:b:step] -o out.mp4
 #include <chrono>
+#include <functional>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <optional>
 #include <regex>
 
+#include "analysis.h"
 #include "beadpack/io/run_file.h"
 #include "beadpack/render/movie.h"
 #include "beadpack/render/offscreen.h"
@@ -49,7 +51,96 @@ struct RenderOptions {
   std::string profile = "sine";
   double height = 0.1, wavelength = 1.0, velocity = 3e-3, damping = 0.1, friction = 0;
   int periods = 4;
+  bool profileGiven = false;
+  // --view analogy: the equivalent slider's μ_S (S run or value), μ_D (default: the D run's μ*)
+  // and the strain per slider wavelength (0: the mean spacing of the packing's stress drops).
+  std::string staticFile;
+  double muStatic = 0, muDynamic = 0, strainPeriod = 0;
 };
+
+// The slider beside the packing in the analogy view.
+//  - --profile P: that profile (any kind), H and λ from --height / --wavelength;
+//  - else, with μ_S (--static S.h5 or --mu-static) and μ_D (--mu-dynamic, or the run's μ* —
+//    the steady-part mean, as `beadpack analyze`): the equivalent slider, profile
+//    "equivalent:μ_S,μ_D" (Fig. 12b);
+//  - else (no μ_S): the default sawtooth (H/λ = --height), with a note on stderr and in the
+//    frame that this is not the packing's equivalent slider. μ_S is never guessed from μ*.
+// Default strain per wavelength when the stress drops cannot set it (fewer than two drops, or
+// --live where they are not known in advance) [-].
+constexpr double kDefaultStrainPeriod = 0.05;
+
+double staticFrictionOfRun(const std::string& path) {
+  io::RunData run = readRunOrFail(path);
+  if (run.params.procedure != "S") throw cli::InputError("'" + path + "' is not a procedure-S run (beadpack static)");
+  auto j = nlohmann::json::parse(run.resultsJson.empty() ? "{}" : run.resultsJson, nullptr, false);
+  if (j.is_discarded() || !j.value("complete", false) || !j.contains("mu_stat"))
+    throw cli::InputError("'" + path + "' did not reach tau_max (procedure S incomplete)");
+  return j["mu_stat"].get<double>();
+}
+
+struct AnalogyChoice {
+  std::shared_ptr<const toy::Profile> profile;
+  double muStatic = 0, muDynamic = 0;  // shown in the title (0: not known)
+  std::string note;
+};
+
+// runMuStar: the run's μ* (throws cli::InputError without a steady part); not called when
+// --mu-dynamic or --profile make it unnecessary.
+AnalogyChoice chooseAnalogySlider(const RenderOptions& o, const std::function<double()>& runMuStar) {
+  using namespace bp::toy;
+  if (!o.staticFile.empty() && o.muStatic > 0) throw cli::InputError("give --static or --mu-static, not both");
+  AnalogyChoice c;
+  c.muStatic = o.staticFile.empty() ? o.muStatic : staticFrictionOfRun(o.staticFile);
+  char buf[160];
+  try {
+    if (o.profileGiven) {
+      ProfileDef pd = parseProfileSpec(o.profile);
+      pd.height = o.height;
+      pd.wavelength = o.wavelength;
+      c.profile = makeProfile(pd);
+      c.muDynamic = o.muDynamic;
+      std::snprintf(buf, sizeof buf, "slider: %s, μ_S = %.3f, μ_D = %.3f", c.profile->describe().c_str(),
+                    expectedStaticFriction(*c.profile, 0), expectedDynamicFriction(*c.profile));
+      c.note = buf;
+      return c;
+    }
+    if (c.muStatic > 0) {
+      c.muDynamic = o.muDynamic > 0 ? o.muDynamic : runMuStar();
+      if (c.muDynamic > c.muStatic)
+        throw cli::InputError("μ_D = " + std::to_string(c.muDynamic) + " exceeds μ_S = " + std::to_string(c.muStatic) +
+                              ": no equivalent slider (a packing has μ_stat ≥ μ*)");
+      ProfileDef pd;
+      pd.kind = "equivalent";
+      pd.muStatic = c.muStatic;
+      pd.muDynamic = c.muDynamic;
+      pd.wavelength = o.wavelength;
+      c.profile = makeProfile(pd);
+      c.note = "the packing's equivalent slider (Fig. 12b)";
+      return c;
+    }
+    ProfileDef pd;
+    pd.kind = "sawtooth";
+    pd.height = o.height;
+    pd.wavelength = o.wavelength;
+    c.profile = makeProfile(pd);
+    c.muDynamic = o.muDynamic;
+    std::snprintf(buf, sizeof buf, "no μ_S given: default sawtooth H/λ = %.3g, not the packing's equivalent slider",
+                  o.height / o.wavelength);
+    c.note = buf;
+    std::fprintf(stderr, "beadpack render: %s (give --static S.h5 or --mu-static for it)\n", c.note.c_str());
+    return c;
+  } catch (const std::invalid_argument& e) {
+    throw cli::InputError(e.what());
+  }
+}
+
+std::unique_ptr<AnalogyRig> makeAnalogyRig(const AnalogyChoice& c, const render::StrainToTravel& map) {
+  try {
+    return std::make_unique<AnalogyRig>(c.profile, map, c.muStatic, c.muDynamic, c.note);
+  } catch (const std::invalid_argument& e) {
+    throw cli::InputError(e.what());
+  }
+}
 
 enum class OutputKind { Png, Folder, Movie };
 
@@ -129,6 +220,18 @@ int runLive(const RenderOptions& o, View view, const ViewDef& def, int width, in
   System sys(sd, *pack.checkpoint);
   RunInfo info{pack.params.n, o.inertia, pack.params.kappa, pack.params.zeta, "D"};
   LiveRecorder rec(view, def, width, height, o.output, info, o.strain, o.fps);
+  if (view == View::Analogy) {
+    // μ* is not known before the run ends: the equivalent slider needs --mu-dynamic here.
+    if ((o.muStatic > 0 || !o.staticFile.empty()) && !o.profileGiven && !(o.muDynamic > 0))
+      throw cli::InputError("--live --view analogy: the equivalent slider needs --mu-dynamic (the run's μ* is not known before it ends)");
+    AnalogyChoice c = chooseAnalogySlider(o, [] { return 0.0; });
+    // Stress drops are not known in advance: a fixed strain per wavelength, from γ = 0.
+    render::StrainToTravel map;
+    map.strain0 = sys.shearStrain();
+    map.strainPeriod = o.strainPeriod > 0 ? o.strainPeriod : kDefaultStrainPeriod;
+    map.wavelength = c.profile->wavelength();
+    rec.setAnalogy(makeAnalogyRig(c, map));
+  }
   ShearDef d;
   d.inertia = o.inertia;
   d.targetStrain = o.strain;
@@ -235,6 +338,8 @@ int runRender(const RenderOptions& o) {
   if (o.live) return runLive(o, view, def, width, height, kind);
   if (view == View::Slider)
     throw cli::InputError("the slider view draws the toy model, not a run file (use --slider)");
+  if (view != View::Analogy && (!o.staticFile.empty() || o.muStatic > 0 || o.muDynamic > 0 || o.strainPeriod > 0))
+    throw cli::InputError("--static, --mu-static, --mu-dynamic and --strain-period belong to --view analogy");
 
   io::RunData run;
   try {
@@ -245,8 +350,28 @@ int runRender(const RenderOptions& o) {
   const size_t nSnap = run.snapshots.size();
   if (viewNeedsSnapshot(view) && nSnap == 0)
     throw cli::InputError("the " + o.view + " view needs snapshots and " + o.input + " has none");
-  if (view == View::Series && run.series.empty())
-    throw cli::InputError("the series view needs a time series and " + o.input + " has none");
+  if ((view == View::Series || view == View::Analogy) && run.series.empty())
+    throw cli::InputError("the " + o.view + " view needs a time series and " + o.input + " has none");
+  std::unique_ptr<AnalogyRig> analogy;
+  if (view == View::Analogy) {
+    AnalogyChoice c = chooseAnalogySlider(o, [&] {
+      AnalysisOptions ao;
+      ao.microstructure = false;
+      nlohmann::json j = analyzeRun(run, o.input, ao);
+      if (!j.value("steady_detected", false))
+        throw cli::InputError("'" + o.input + "' has no steady part for μ* (shear it longer, or give --mu-dynamic)");
+      return j["mu"].get<double>();
+    });
+    // γ_period from the stress drops of the whole series, phase so the first fall meets the first drop.
+    std::vector<double> mu, drops;
+    for (const Sample& s : run.series) mu.push_back(shearStressRatio(s));
+    for (const StressDrop& k : detectStressDrops(mu)) drops.push_back(run.series[k.peak].strain);
+    const double L = c.profile->wavelength();
+    render::StrainToTravel map = chooseStrainToTravel(drops, run.series.front().strain, o.strainPeriod,
+                                                      kDefaultStrainPeriod, L, c.profile->stats().lowestX,
+                                                      crestPosition(*c.profile));
+    analogy = makeAnalogyRig(c, map);
+  }
 
   // Frames: one per selected snapshot (the series view without snapshots: one frame).
   std::vector<size_t> frames;
@@ -261,7 +386,7 @@ int runRender(const RenderOptions& o) {
                           " (write to a folder/ or an .mp4)");
 
   ContactLaw law(systemDefFrom(run.params).material);
-  bool needContacts = view == View::Packing || view == View::Forces || view == View::Dashboard;
+  bool needContacts = view == View::Packing || view == View::Forces || view == View::Dashboard || view == View::Analogy;
   bool needBands = view == View::Bands || view == View::Dashboard;
 
   // The band map reads every snapshot's profile (cheap: no contacts).
@@ -322,6 +447,10 @@ int runRender(const RenderOptions& o) {
       data.strain = run.series.empty() ? 0 : run.series.back().strain;
     }
     def.orbit = float(o.orbit * double(f));
+    if (analogy) {
+      analogy->follow(data.strain);
+      analogy->attach(data);
+    }
     Frame frame;
     try {
       frame = buildFrame(view, data, def, width, height);
@@ -373,14 +502,26 @@ void addRender(CLI::App& app, cli::CommandBody& body) {
   sub->add_option("--live-frames", o->liveFrames, "--live / --slider: frames to render")->check(CLI::Range(1, 100000))->capture_default_str();
   sub->add_option("--threads", o->threads, "--live: OpenMP threads")->check(CLI::Range(1, 256))->capture_default_str();
   sub->add_flag("--slider", o->slider, "render the bumpy slider pushed by a piston (toy model) instead of a run");
-  sub->add_option("--profile", o->profile, "--slider: sine, sawtooth, fourier:a1,b1,..., table:FILE.csv")->capture_default_str();
+  auto* profile = sub->add_option("--profile", o->profile,
+                                  "--slider / --view analogy: sine, sawtooth, fourier:a1,b1,..., equivalent:muS,muD, table:FILE.csv")
+                      ->capture_default_str();
+  sub->add_option("--static", o->staticFile, "--view analogy: a completed procedure-S run; its mu_stat is the slider's μ_S");
+  sub->add_option("--mu-static", o->muStatic, "--view analogy: μ_S of the equivalent slider")->check(cli::positive());
+  sub->add_option("--mu-dynamic", o->muDynamic, "--view analogy: μ_D of the equivalent slider (default: the run's μ*)")
+      ->check(cli::positive());
+  sub->add_option("--strain-period", o->strainPeriod,
+                  "--view analogy: strain per slider wavelength (default: mean spacing of the stress drops; --live: 0.05)")
+      ->check(cli::positive());
   sub->add_option("--height", o->height, "--slider: peak-to-trough height H")->check(cli::positive())->capture_default_str();
   sub->add_option("--wavelength", o->wavelength, "--slider: wavelength λ")->check(cli::positive())->capture_default_str();
   sub->add_option("--velocity", o->velocity, "--slider: piston velocity V")->check(cli::positive())->capture_default_str();
   sub->add_option("--damping", o->damping, "--slider: dimensionless damping c")->check(cli::positive())->capture_default_str();
   sub->add_option("--friction", o->friction, "--slider: Coulomb friction μ0 at the surface")->check(cli::nonNegative())->capture_default_str();
   sub->add_option("--periods", o->periods, "--slider: wavelengths of piston travel")->check(CLI::Range(1, 10000))->capture_default_str();
-  sub->callback([o, &body] { body = [o] { return runRender(*o); }; });
+  sub->callback([o, profile, &body] {
+    o->profileGiven = profile->count() > 0;
+    body = [o] { return runRender(*o); };
+  });
 }
 
 }  // namespace bp::app

@@ -21,6 +21,28 @@ using render::analyseSnapshot;
 using render::bandColumn;
 using render::buildFrame;
 
+AnalogyRig::AnalogyRig(std::shared_ptr<const toy::Profile> profile, const render::StrainToTravel& map,
+                       double muStatic, double muDynamic, std::string note) {
+  toy::SliderDef sd = toy::defaultSliderDef();
+  slider_ = std::make_unique<render::AnalogySlider>(std::move(profile), sd, map);
+  data_.history = &slider_->history();
+  data_.mapping = map;
+  data_.muStatic = muStatic;
+  data_.muDynamic = muDynamic;
+  data_.slider = std::move(note);
+  frame_ = toy::buildSliderFrame(slider_->slider());
+}
+
+void AnalogyRig::follow(double strain) {
+  slider_->follow(strain);
+  frame_ = toy::buildSliderFrame(slider_->slider());
+}
+
+void AnalogyRig::attach(FrameData& data) const {
+  data.slider = &frame_;
+  data.analogy = &data_;
+}
+
 LiveRecorder::LiveRecorder(View view, const ViewDef& def, int width, int height, const std::string& output,
                            const RunInfo& info, double strainEnd, int fps)
     : view_(view), def_(def), width_(width), height_(height), info_(info), strainEnd_(strainEnd) {
@@ -47,6 +69,11 @@ Frame LiveRecorder::frameOf(const System& sys, View view, int width, int height)
   data.bands = bands_;
   data.strain = sys.shearStrain();
   data.strainEnd = strainEnd_;
+  if (view == View::Analogy) {
+    if (!analogy_) throw render::ViewError("the analogy view needs its slider (LiveRecorder::setAnalogy)");
+    analogy_->follow(data.strain);
+    analogy_->attach(data);
+  }
   return buildFrame(view, data, def_, width, height);
 }
 

@@ -10,8 +10,31 @@
 #include "beadpack/render/offscreen.h"
 #include "beadpack/render/views.h"
 #include "beadpack/system.h"
+#include "beadpack/toymodel/slider_frame.h"
 
 namespace bp::app {
+
+/// The slider side of the analogy view (`beadpack render --view analogy`, file or --live): the
+/// profile, the slider whose piston follows the packing's strain, its frame and the
+/// AnalogyData the view reads (which points into this object: do not copy it).
+class AnalogyRig {
+ public:
+  /// profile: the equivalent slider or any profile; note: what the title says about it.
+  AnalogyRig(std::shared_ptr<const toy::Profile> profile, const render::StrainToTravel& map, double muStatic,
+             double muDynamic, std::string note);
+  AnalogyRig(const AnalogyRig&) = delete;
+  AnalogyRig& operator=(const AnalogyRig&) = delete;
+  /// Moves the piston to the travel of this strain and rebuilds the slider frame.
+  void follow(double strain);
+  /// Points data.slider / data.analogy here.
+  void attach(render::FrameData& data) const;
+  const render::AnalogySlider& slider() const { return *slider_; }
+
+ private:
+  std::unique_ptr<render::AnalogySlider> slider_;
+  toy::SliderFrame frame_;
+  render::AnalogyData data_;
+};
 
 class LiveRecorder {
  public:
@@ -27,6 +50,8 @@ class LiveRecorder {
   /// Renders the current state into an image without adding it to the movie.
   render::Image still(const System& sys, render::View view, int width, int height);
   void finish() { sink_->finish(); }
+  /// The analogy view's slider (required before addFrame with View::Analogy).
+  void setAnalogy(std::unique_ptr<AnalogyRig> rig) { analogy_ = std::move(rig); }
   int frames() const { return sink_->frames(); }
   const std::vector<Sample>& series() const { return series_; }
 
@@ -42,6 +67,7 @@ class LiveRecorder {
   std::vector<Sample> series_;
   std::vector<render::BandColumn> bands_;
   render::Image last_;
+  std::unique_ptr<AnalogyRig> analogy_;
 };
 
 }  // namespace bp::app
