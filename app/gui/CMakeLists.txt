@@ -31,7 +31,9 @@ add_executable(beadpack-gui
   main.cpp
   lesson.cpp
   sim_thread.cpp
+  shear_sim.cpp
   lesson_shear.cpp
+  lesson_analogy.cpp
   lesson_slider.cpp
   lesson_collision.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../presets.cpp

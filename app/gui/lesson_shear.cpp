@@ -15,29 +15,11 @@
 #include "beadpack/statistics.h"
 #include "gui_util.h"
 #include "lesson.h"
+#include "shear_sim.h"
 
 namespace bp::gui {
 
 namespace {
-
-constexpr unsigned kMaxBeads = 4000;  // the GUI's limit (issue 7)
-constexpr unsigned kMinBeads = 50;
-
-/// What the user chooses (Box2D-style Def: one line and unit per field).
-struct ShearSettings {
-  unsigned n = 400;                 ///< beads [-]; 50..4000
-  double kappa = 8400;              ///< stiffness number κ [-]; 8400 (100 kPa glass) .. 39000
-  double zeta = 0.98;               ///< viscous damping ζ [-]; 0.05..0.98
-  double inertia = 0.02;            ///< inertial number I of procedure D [-]; 1e-3..0.3
-  unsigned long long seed = 1;      ///< RNG seed of the initial gas [-]
-  double phi0 = 0.3;                ///< packing fraction of the initial gas [-]
-  bool procedureS = false;          ///< false: D after O; true: S after O
-  double strain = 2.0;              ///< D/S: pause at this accumulated strain [-]
-  double dtau = 0.02;               ///< S: τ increment [P]; paper 0.005
-  int stepsPerTick = 100;           ///< speed: time steps per worker tick [-]
-  int threads = 1;                  ///< OpenMP threads of the engine [-] (1: best on a loaded machine)
-  bool skipO = false;               ///< start shearing the gas without waiting for equilibrium (demos)
-};
 
 /// What the UI receives from the worker at the sync point.
 struct ShearData {
@@ -58,42 +40,12 @@ struct ShearData {
   stats::BlockingResult mu, phi, z;  ///< averages over the steady part
 };
 
-/// The worker's simulation (only the worker touches it).
-struct ShearRun {
-  ShearSettings s;
-  std::unique_ptr<System> sys;
-  char phase = 'O';
-  std::vector<Sample> oSeries, series;
-  std::vector<render::BandColumn> bands;
-  uint64_t sampleEvery = 100;
-  double nextBand = 0;
-  double tau = 0, tauMax = 0;
-  uint64_t incrementStart = 0;
-  bool finished = false;
-  bool skipO = false;
-  std::chrono::steady_clock::time_point lastPublish{}, rateClock{};
-  uint64_t rateSteps = 0;
-  double stepsPerSecond = 0;
-};
-
 class ShearLesson : public Lesson {
  public:
   ~ShearLesson() override { stopWorker(); }
 
   void ApplyPreset(const app::Preset& p) override {
-    if (p.packing.n) {
-      if (*p.packing.n > kMaxBeads || *p.packing.n < kMinBeads)
-        throw SettingError("preset '" + p.name + "': n = " + std::to_string(*p.packing.n) +
-                           " is beyond the GUI's range 50..4000 (use the beadpack CLI for larger packings)");
-      pending_.n = *p.packing.n;
-    }
-    if (p.packing.kappa) pending_.kappa = *p.packing.kappa;
-    if (p.packing.zeta) pending_.zeta = *p.packing.zeta;
-    if (p.packing.seed) pending_.seed = *p.packing.seed;
-    if (p.packing.phi0) pending_.phi0 = *p.packing.phi0;
-    if (p.shear.inertia) pending_.inertia = *p.shear.inertia;
-    if (p.shear.strain) pending_.strain = *p.shear.strain;
-    if (p.statics.dtau) pending_.dtau = *p.statics.dtau;
+    applyShearPreset(pending_, p);
     if (p.view.colorBy && !render::parseColorBy(*p.view.colorBy, view_.colorBy))
       throw SettingError("preset '" + p.name + "': unknown color_by '" + *p.view.colorBy + "'");
     if (p.view.camera && !render::parseCameraPreset(*p.view.camera, view_.camera))
@@ -101,19 +53,8 @@ class ShearLesson : public Lesson {
   }
 
   void Set(const std::string& k, const std::string& v) override {
-    if (k == "n") pending_.n = unsigned(parseInteger(k, v, kMinBeads, kMaxBeads));
-    else if (k == "kappa") pending_.kappa = parseNumber(k, v, 100, 1e7);
-    else if (k == "zeta") pending_.zeta = parseNumber(k, v, 0, 10);
-    else if (k == "inertia") pending_.inertia = parseNumber(k, v, 1e-4, 1);
-    else if (k == "seed") pending_.seed = (unsigned long long)parseInteger(k, v, 0, (1LL << 62));
-    else if (k == "phi0") pending_.phi0 = parseNumber(k, v, 0.05, 0.5);
-    else if (k == "procedure") pending_.procedureS = parseChoice(k, v, {"D", "S"}) == "S";
-    else if (k == "strain") pending_.strain = parseNumber(k, v, 0.01, 100);
-    else if (k == "dtau") pending_.dtau = parseNumber(k, v, 1e-4, 0.5);
-    else if (k == "speed") pending_.stepsPerTick = int(parseInteger(k, v, 1, 20000));
-    else if (k == "threads") pending_.threads = int(parseInteger(k, v, 1, 64));
-    else if (k == "chains") chains_ = parseBool(k, v);
-    else if (k == "skip_o") pending_.skipO = parseBool(k, v);
+    if (setShearSetting(pending_, k, v)) return;
+    if (k == "chains") chains_ = parseBool(k, v);
     else if (k == "color") {
       if (!render::parseColorBy(v, view_.colorBy))
         throw SettingError("color: unknown value '" + v + "' (choose velocity, contacts, force, uniform)");
@@ -126,7 +67,7 @@ class ShearLesson : public Lesson {
   }
 
   static std::string keyList() {
-    return "n, kappa, zeta, inertia, seed, phi0, procedure, strain, dtau, speed, threads, chains, skip_o, color, camera, orbit, zoom";
+    return std::string(kShearKeys) + ", chains, color, camera, orbit, zoom";
   }
   std::string Keys() const override {
     return "n (50..4000 beads), kappa (κ), zeta (ζ), inertia (I), seed, phi0, procedure (D|S), strain (stop at γ),\n"
@@ -271,111 +212,22 @@ class ShearLesson : public Lesson {
 
   void post(const ShearSettings& s) {
     sim_.post([this, s] {
-      run_ = ShearRun{};
-      run_.s = s;
-      run_.skipO = s.skipO;
-      SystemDef def;
-      def.material.stiffnessNumber = s.kappa;
-      def.material.viscousDamping = s.zeta;
-      def.threads = s.threads;
-      AssembleDef a;
-      a.n = s.n;
-      a.seed = s.seed;
-      a.phi0 = s.phi0;
-      run_.sys = std::make_unique<System>(makeGasSystem(def, a));
-      run_.sys->setControl(isotropicControl(1.0));
-      run_.rateClock = std::chrono::steady_clock::now();
+      run_.reset(s);
       publish(true);
     });
   }
 
   // ---- worker side ----
   void tick() {
-    ShearRun& r = run_;
-    if (!r.sys) return;
-    System& sys = *r.sys;
-    const uint64_t chunk = uint64_t(std::max(1, r.s.stepsPerTick));
-    uint64_t done = 0;
-    while (done < chunk && !r.finished) {
-      if (r.phase == 'O') {
-        // Equilibrium is tested every 200 steps, as in runProcedureO.
-        uint64_t k = std::min<uint64_t>(chunk - done, 200 - sys.stepCount() % 200);
-        sys.step(k);
-        done += k;
-        if (sys.stepCount() % 200 == 0) {
-          r.oSeries.push_back(measure(sys));
-          EquilibriumStatus st = checkEquilibrium(sys, EquilibriumCriteria{});
-          if (st.ok || r.skipO) startShear();
-        }
-      } else if (r.phase == 'D') {
-        uint64_t k = std::min<uint64_t>(chunk - done, r.sampleEvery - sys.stepCount() % r.sampleEvery);
-        sys.step(k);
-        done += k;
-        if (sys.stepCount() % r.sampleEvery == 0) sampleShear();
-      } else {  // S
-        uint64_t k = std::min<uint64_t>(chunk - done, 200 - sys.stepCount() % 200);
-        sys.step(k);
-        done += k;
-        if (sys.stepCount() % 200 == 0) {
-          sampleShear();
-          EquilibriumStatus st = checkEquilibrium(sys, EquilibriumCriteria{});
-          if (st.ok) {  // equilibrated under τ: record it and raise τ by δτ
-            r.tauMax = r.tau;
-            r.tau += r.s.dtau;
-            sys.setControl(shearStressControl(r.tau, 1.0));
-            r.incrementStart = sys.stepCount();
-          }
-        }
-      }
-    }
-    r.rateSteps += done;
-    auto now = std::chrono::steady_clock::now();
-    double dt = std::chrono::duration<double>(now - r.rateClock).count();
-    if (dt > 0.5) {
-      r.stepsPerSecond = double(r.rateSteps) / dt;
-      r.rateSteps = 0;
-      r.rateClock = now;
-    }
-    if (r.finished) sim_.setPlaying(false);
-    publish(!sim_.playing() || r.finished);
-  }
-
-  void startShear() {
-    ShearRun& r = run_;
-    System& sys = *r.sys;
-    r.phase = r.s.procedureS ? 'S' : 'D';
-    if (r.phase == 'D') {
-      sys.setControl(shearRateControl(r.s.inertia, 1.0));
-      ShearDef sd;
-      sd.inertia = r.s.inertia;
-      r.sampleEvery = std::max<uint64_t>(1, sampleInterval(sys, sd));
-    } else {
-      r.tau = 0;
-      sys.setControl(shearStressControl(0.0, 1.0));
-    }
-    r.incrementStart = sys.stepCount();
-    r.nextBand = sys.shearStrain();
-    sampleShear();
-  }
-
-  void sampleShear() {
-    ShearRun& r = run_;
-    System& sys = *r.sys;
-    r.series.push_back(measure(sys));
-    const double g = sys.shearStrain();
-    if (g >= r.nextBand && r.phase == 'D') {
-      render::SnapshotView sv = render::analyseSnapshot(takeSnapshot(sys), sys.contactLaw(), 20, false);
-      r.bands.push_back(render::bandColumn(sv));
-      r.nextBand = g + 0.02;
-    }
-    if (std::abs(g) >= r.s.strain) r.finished = true;
+    if (!run_.sys) return;
+    run_.tick();
+    if (run_.finished) sim_.setPlaying(false);
+    publish(!sim_.playing() || run_.finished);
   }
 
   void publish(bool force) {
     ShearRun& r = run_;
-    auto now = std::chrono::steady_clock::now();
-    if (!force && now - r.lastPublish < std::chrono::milliseconds(33)) return;
-    r.lastPublish = now;
+    if (!r.publishDue(force)) return;
     System& sys = *r.sys;
     ShearData d;
     d.valid = true;
@@ -391,14 +243,7 @@ class ShearLesson : public Lesson {
     d.tau = r.tau;
     d.tauMax = r.tauMax;
     d.finished = r.finished;
-    const double phiNow = sys.packingFraction();
-    if (r.phase == 'O')
-      d.status = fmt("Procedure O: compressing the gas, Φ = %.3f, step %llu", phiNow, (unsigned long long)d.steps);
-    else if (r.phase == 'D')
-      d.status = fmt("Procedure D: shearing at I = %g, γ = %.3f of %.2f", r.s.inertia, d.strain, r.s.strain);
-    else
-      d.status = fmt("Procedure S: τ = %.3f P (largest equilibrated %.3f P), γ = %.3f", r.tau, r.tauMax, d.strain);
-    if (r.finished) d.status += "  — done (raise 'stop at strain' and reset to go further)";
+    d.status = r.status();
     if (r.series.size() >= 16) {
       std::vector<double> mu, phi, z;
       for (const Sample& s : r.series) mu.push_back(s.mu), phi.push_back(s.phi), z.push_back(s.z);

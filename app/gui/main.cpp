@@ -2,7 +2,7 @@
 // lesson drawn by beadpack's renderer on the right. Per frame: input → Step (the sync point
 // with the lesson's worker thread) → Draw (frame description → GlRenderer) → UI → swap.
 //
-//   beadpack-gui [--lesson shear|slider|collision] [--preset P] [--set key=value ...]
+//   beadpack-gui [--lesson shear|slider|collision|analogy] [--preset P] [--set key=value ...]
 //   beadpack-gui --lesson NAME --frames N --screenshot out.png     (automation: exits 0)
 #include <GL/gl.h>
 #include <GLFW/glfw3.h>
@@ -48,7 +48,8 @@ const char* kUsage =
     "                    [--frames N [--screenshot out.png]] [--record out.mp4] [--samples 0..16]\n"
     "                    [--wait-ready SECONDS] [--list] [--help]\n"
     "       beadpack-gui --image-info A.png | --image-diff A.png B.png   (test helpers, no display)\n"
-    "Lessons: shear (Shear a bead pack), slider (Bumpy slider), collision (Two beads colliding).\n"
+    "Lessons: shear (Shear a bead pack), slider (Bumpy slider), collision (Two beads colliding),\n"
+    "         analogy (Packing and slider side by side).\n"
     "Keys: space play/pause, → single step, R reset, Ctrl-P screenshot, F1 help.\n"
     "Without a display use `beadpack render` / `beadpack demo` (offscreen).\n";
 

@@ -31,6 +31,14 @@ differs slider_sine slider_saw
 run coll_low  --lesson collision --paused --wait-ready 60 --frames 3 --set zeta=0.05
 run coll_high --lesson collision --paused --wait-ready 60 --frames 3 --set zeta=0.98
 differs coll_low coll_high
+# analogy: the equivalent slider vs a sine of the same μ_D (paused: the first published state);
+# a change of N changes f and the profile; a short live run shears and moves the slider.
+run analogy_eq   --lesson analogy --set n=120 --paused --frames 6 --set profile=equivalent
+run analogy_sine --lesson analogy --set n=120 --paused --frames 6 --set profile=sine
+differs analogy_eq analogy_sine
+run analogy_n400 --lesson analogy --set n=400 --paused --frames 6 --set profile=equivalent
+differs analogy_eq analogy_n400
+run analogy_play --lesson analogy --set n=100 --set skip_o=on --frames 40
 
 check_bad() {  # args...: exit 2, exactly one line on stderr, no crash
   "$gui" "$@" >bad.out 2>bad.err; rc=$?
@@ -44,6 +52,9 @@ check_bad --lesson shear --set n=abc --frames 3
 check_bad --lesson shear --set bogus=1 --frames 3
 check_bad --lesson slider --set profile=zigzag --frames 3
 check_bad --lesson collision --set zeta=nan --frames 3
+check_bad --lesson analogy --set profile=zigzag --frames 3
+check_bad --lesson analogy --set mu_static=-1 --frames 3
+check_bad --lesson analogy --set n=10 --frames 3
 check_bad --frames 0
 check_bad --screenshot x.png
 # No display: one line pointing to `beadpack render`, exit 2.

@@ -1,0 +1,270 @@
+// Lesson "analogy" — the packing and its slider side by side (paper §III E 3, issue 10).
+// The packing shears live (the shear lesson's simulation, shear_sim.h: procedure O, then D);
+// beside it the equivalent slider of Fig. 12(b) — rise of slope μ_S over f = μ_D/μ_S of the
+// wavelength, then a drop of μ_D λ — is pushed by a piston whose travel follows the packing's
+// strain, x = γ λ / γ_period. The frame is the `analogy` view of the renderer
+// (render::addAnalogyPanels), so the lesson and `beadpack render --view analogy` draw the same.
+//
+// μ_S and μ_D of the equivalent profile: the values the user sets, or by default the paper's
+// fits at the lesson's N and I — μ_stat = 0.091 + 2.87/√N (Eqs. 20–21) and μ* = 0.101 + 0.40
+// I^0.38 (Eq. 12, Table V) — so that changing N and I changes f and the profile as the paper
+// found. They are not measured by this lesson's short run (the title says which is shown).
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include <imgui.h>
+
+#include "beadpack/render/analogy.h"
+#include "beadpack/render/views.h"
+#include "beadpack/toymodel/experiments.h"
+#include "beadpack/toymodel/profile.h"
+#include "beadpack/toymodel/slider_frame.h"
+#include "gui_util.h"
+#include "lesson.h"
+#include "shear_sim.h"
+
+namespace bp::gui {
+
+namespace {
+
+struct AnalogySettings {
+  ShearSettings shear;              ///< the packing (N, I, ...); see shear_sim.h
+  std::string profile = "equivalent";  ///< equivalent | sawtooth (H = μ_D λ) | sine (H = μ_D λ)
+  double muStatic = 0;              ///< μ_S of the equivalent profile [-]; 0: paper's μ_stat(N)
+  double muDynamic = 0;             ///< μ_D [-]; 0: paper's μ*(I)
+  double strainPeriod = 0.1;        ///< strain per slider wavelength γ_period [-] (stress drops come every ~0.05–0.2 at N ~ 300)
+};
+
+/// The slider chosen for the settings (equivalent, or a profile with the same μ_D).
+struct SliderChoice {
+  std::shared_ptr<const toy::Profile> profile;
+  double muStatic = 0, muDynamic = 0;
+  std::string note;
+};
+
+SliderChoice chooseSlider(const AnalogySettings& s) {
+  SliderChoice c;
+  c.muStatic = s.muStatic > 0 ? s.muStatic : render::paperStaticFriction(s.shear.n);
+  c.muDynamic = s.muDynamic > 0 ? s.muDynamic : render::paperDynamicFriction(s.shear.inertia);
+  std::string src = std::string("μ_S ") + (s.muStatic > 0 ? "set" : "from Eq. 20") + ", μ_D " +
+                    (s.muDynamic > 0 ? "set" : "from Eq. 12");
+  toy::ProfileDef pd;
+  pd.wavelength = 1;
+  if (s.profile == "equivalent") {
+    if (c.muDynamic > c.muStatic) {
+      // Fast flow: μ* above μ_stat; the equivalent profile would need f > 1. Show f = 1.
+      pd.kind = "sawtooth";
+      pd.height = c.muDynamic;
+      c.note = "f clipped to 1 (μ_D > μ_S); " + src;
+    } else {
+      pd.kind = "equivalent";
+      pd.muStatic = c.muStatic;
+      pd.muDynamic = c.muDynamic;
+      c.note = "equivalent slider; " + src;
+    }
+  } else {
+    pd.kind = s.profile;
+    pd.height = c.muDynamic;  // H/λ = μ_D for both one-hump profiles
+    c.note = s.profile + ", H/λ = μ_D (not the equivalent); " + src;
+  }
+  c.profile = toy::makeProfile(pd);
+  return c;
+}
+
+/// What the UI receives from the worker at the sync point.
+struct AnalogyFrameData {
+  bool valid = false;
+  std::shared_ptr<const render::SnapshotView> view;
+  std::vector<Sample> series;
+  render::SliderHistory history;
+  toy::SliderFrame slider;
+  render::AnalogyData analogy;  ///< history pointer set on the UI side
+  render::RunInfo info;
+  std::string phase, status;
+  double strain = 0, strainEnd = 0;
+};
+
+class AnalogyLesson : public Lesson {
+ public:
+  AnalogyLesson() {
+    pending_.shear.n = 300;
+    pending_.shear.stepsPerTick = 200;
+    pending_.shear.strain = 1.0;
+    view_.forceThreshold = 1;
+  }
+  ~AnalogyLesson() override { stopWorker(); }
+
+  void ApplyPreset(const app::Preset& p) override { applyShearPreset(pending_.shear, p); }
+
+  void Set(const std::string& k, const std::string& v) override {
+    if (setShearSetting(pending_.shear, k, v)) return;
+    if (k == "profile") pending_.profile = parseChoice(k, v, {"equivalent", "sawtooth", "sine"});
+    else if (k == "mu_static") pending_.muStatic = parseNumber(k, v, 0, 2);
+    else if (k == "mu_dynamic") pending_.muDynamic = parseNumber(k, v, 0, 2);
+    else if (k == "strain_period") pending_.strainPeriod = parseNumber(k, v, 1e-3, 10);
+    else if (k == "orbit") view_.orbit = float(parseNumber(k, v, -360, 360));
+    else if (k == "zoom") view_.zoom = float(parseNumber(k, v, 0.2, 5));
+    else if (k == "camera") {
+      if (!render::parseCameraPreset(v, view_.camera))
+        throw SettingError("camera: unknown value '" + v + "' (choose oblique, front, side, top)");
+    } else
+      throw SettingError("unknown key '" + k + "' for lesson analogy (keys: " + std::string(kShearKeys) +
+                         ", profile, mu_static, mu_dynamic, strain_period, camera, orbit, zoom)");
+  }
+
+  std::string Keys() const override {
+    return std::string(kShearKeys) +
+           " (as in lesson shear),\n"
+           "profile (equivalent|sawtooth|sine), mu_static (μ_S, 0 = paper's 0.091 + 2.87/√N),\n"
+           "mu_dynamic (μ_D, 0 = paper's 0.101 + 0.40 I^0.38), strain_period (strain per slider wavelength),\n"
+           "camera (oblique|front|side|top), orbit (deg), zoom";
+  }
+
+  void Start() override {
+    sim_.start([this] { tick(); });
+    Reset();
+  }
+
+  void Reset() override {
+    AnalogySettings s = pending_;
+    SliderChoice c;
+    try {
+      c = chooseSlider(s);
+    } catch (const std::invalid_argument& e) {
+      error_ = e.what();
+      return;
+    }
+    error_.clear();
+    settings_ = s;
+    sim_.post([this, s, c] {
+      run_.reset(s.shear);
+      render::StrainToTravel map;
+      map.strain0 = 0;  // the gas is not sheared during O: γ starts at 0 with D
+      map.strainPeriod = s.strainPeriod;
+      map.wavelength = c.profile->wavelength();
+      slider_ = std::make_unique<render::AnalogySlider>(c.profile, toy::defaultSliderDef(), map);
+      choice_ = c;
+      publish(true);
+    });
+  }
+
+  void Step() override { data_.take(shown_); }
+
+  bool Ready() const override { return shown_.valid && shown_.phase != "O"; }
+
+  std::string Status() const override { return shown_.valid ? shown_.status : "preparing the gas..."; }
+
+  void DrawControls() override {
+    ImGui::TextWrapped("Left: a frictionless bead pack sheared at constant I. Right: its equivalent slider, "
+                       "pushed by a piston that travels as the packing shears. Shear stress ↔ push, "
+                       "σ22 ↔ weight, strain ↔ travel, volume ↔ height, rearrangement ↔ fall.");
+    ImGui::Separator();
+    ImGui::Text("Packing and slider (applied on Reset)");
+    int n = int(pending_.shear.n);
+    if (ImGui::SliderInt("N beads", &n, int(kMinBeads), 1000)) pending_.shear.n = unsigned(n);
+    float inertia = float(pending_.shear.inertia);
+    if (ImGui::SliderFloat("I inertial no.", &inertia, 0.001f, 0.3f, "%.4f", ImGuiSliderFlags_Logarithmic))
+      pending_.shear.inertia = inertia;
+    const char* kinds[] = {"equivalent", "sawtooth", "sine"};
+    int kind = 0;
+    for (int i = 0; i < 3; ++i)
+      if (pending_.profile == kinds[i]) kind = i;
+    if (ImGui::Combo("profile", &kind, kinds, 3)) pending_.profile = kinds[kind];
+    float muS = float(pending_.muStatic), muD = float(pending_.muDynamic), per = float(pending_.strainPeriod);
+    if (ImGui::SliderFloat("μ_S (0: paper)", &muS, 0.0f, 0.5f, "%.3f")) pending_.muStatic = muS;
+    if (ImGui::SliderFloat("μ_D (0: paper)", &muD, 0.0f, 0.5f, "%.3f")) pending_.muDynamic = muD;
+    if (ImGui::SliderFloat("strain per λ", &per, 0.005f, 0.5f, "%.3f", ImGuiSliderFlags_Logarithmic))
+      pending_.strainPeriod = per;
+    // What the pending settings give, before Reset: f and the profile change with N and I.
+    try {
+      SliderChoice c = chooseSlider(pending_);
+      ImGui::Text("μ_S = %.3f   μ_D = %.3f   f = μ_D/μ_S = %.2f", c.muStatic, c.muDynamic,
+                  std::min(1.0, c.muDynamic / c.muStatic));
+      ImGui::TextWrapped("%s", c.profile->describe().c_str());
+    } catch (const std::exception& e) {
+      ImGui::TextColored({0.9f, 0.2f, 0.2f, 1}, "%s", e.what());
+    }
+    if (ImGui::Button("Apply & reset (R)")) Reset();
+    ImGui::SameLine();
+    if (ImGui::Button("Skip to shear")) sim_.post([this] { run_.skipO = true; });
+    int spt = pending_.shear.stepsPerTick;
+    if (ImGui::SliderInt("speed (steps/tick)", &spt, 1, 5000, "%d", ImGuiSliderFlags_Logarithmic)) {
+      pending_.shear.stepsPerTick = spt;
+      sim_.post([this, spt] { run_.s.stepsPerTick = spt; });
+    }
+    if (!error_.empty()) ImGui::TextColored({0.9f, 0.2f, 0.2f, 1}, "%s", error_.c_str());
+    ImGui::Separator();
+    ImGui::TextWrapped("As N grows, μ_S → μ_D: f → 1 and the profile tends to the sawtooth (paper Table VII).");
+  }
+
+  void Draw(render::Frame& f, const DrawContext& ctx) override {
+    const float fs = ctx.fontSize;
+    const render::Rect A = ctx.area;
+    AnalogyFrameData& d = shown_;
+    if (!d.valid || !d.view) {
+      placeholder(f, A, "Packing and slider", "building the gas...", fs);
+      return;
+    }
+    d.analogy.history = &d.history;
+    render::FrameData data;
+    data.info = d.info;
+    data.snapshot = d.view.get();
+    data.series = d.series;
+    data.strain = d.strain;
+    data.strainEnd = d.strainEnd;
+    data.slider = &d.slider;
+    data.analogy = &d.analogy;
+    render::addAnalogyPanels(f, A, data, view_, fs);
+    if (d.phase == "O")
+      f.text({A.x + A.w / 4, A.y + 0.5f * A.h}, "procedure O: compressing the gas (shearing starts when it is packed)",
+             1.1f * fs, kGrey, 0.5f, 0.5f);
+  }
+
+ private:
+  // ---- worker side ----
+  void tick() {
+    if (!run_.sys) return;
+    run_.tick();
+    if (run_.phase != 'O' && slider_) slider_->follow(run_.sys->shearStrain());
+    if (run_.finished) sim_.setPlaying(false);
+    publish(!sim_.playing() || run_.finished);
+  }
+
+  void publish(bool force) {
+    if (!run_.publishDue(force) || !slider_) return;
+    System& sys = *run_.sys;
+    AnalogyFrameData d;
+    d.valid = true;
+    d.view = std::make_shared<render::SnapshotView>(render::analyseSnapshot(takeSnapshot(sys), sys.contactLaw(), 20, true));
+    d.series = run_.series;
+    d.history = slider_->history();
+    d.slider = toy::buildSliderFrame(slider_->slider());
+    d.analogy.mapping = slider_->mapping();
+    d.analogy.muStatic = choice_.muStatic;
+    d.analogy.muDynamic = choice_.muDynamic;
+    d.analogy.slider = choice_.note;
+    d.phase = std::string(1, run_.phase);
+    d.info = {sys.size(), run_.s.inertia, run_.s.kappa, run_.s.zeta, d.phase};
+    d.strain = sys.shearStrain();
+    d.strainEnd = std::max(d.strain, std::min(run_.s.strain, d.strain + 0.25));
+    d.status = run_.status() + fmt("   |   %.0f steps/s", run_.stepsPerSecond);
+    data_.publish(std::move(d));
+  }
+
+  AnalogySettings pending_, settings_;  // UI: chosen / last applied
+  render::ViewDef view_;
+  std::string error_;
+  AnalogyFrameData shown_;  // UI copy
+  Latest<AnalogyFrameData> data_;
+  ShearRun run_;            // worker only
+  std::unique_ptr<render::AnalogySlider> slider_;  // worker only
+  SliderChoice choice_;     // worker only
+};
+
+int reg = registerLesson("analogy", "Packing and slider side by side",
+                         [] { return std::unique_ptr<Lesson>(new AnalogyLesson); });
+
+}  // namespace
+
+}  // namespace bp::gui

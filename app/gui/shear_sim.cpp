@@ -1,0 +1,159 @@
+#include "shear_sim.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "beadpack/procedures.h"
+#include "gui_util.h"
+#include "lesson.h"
+
+namespace bp::gui {
+
+void applyShearPreset(ShearSettings& s, const app::Preset& p) {
+  if (p.packing.n) {
+    if (*p.packing.n > kMaxBeads || *p.packing.n < kMinBeads)
+      throw SettingError("preset '" + p.name + "': n = " + std::to_string(*p.packing.n) +
+                         " is beyond the GUI's range 50..4000 (use the beadpack CLI for larger packings)");
+    s.n = *p.packing.n;
+  }
+  if (p.packing.kappa) s.kappa = *p.packing.kappa;
+  if (p.packing.zeta) s.zeta = *p.packing.zeta;
+  if (p.packing.seed) s.seed = *p.packing.seed;
+  if (p.packing.phi0) s.phi0 = *p.packing.phi0;
+  if (p.shear.inertia) s.inertia = *p.shear.inertia;
+  if (p.shear.strain) s.strain = *p.shear.strain;
+  if (p.statics.dtau) s.dtau = *p.statics.dtau;
+}
+
+bool setShearSetting(ShearSettings& s, const std::string& k, const std::string& v) {
+  if (k == "n") s.n = unsigned(parseInteger(k, v, kMinBeads, kMaxBeads));
+  else if (k == "kappa") s.kappa = parseNumber(k, v, 100, 1e7);
+  else if (k == "zeta") s.zeta = parseNumber(k, v, 0, 10);
+  else if (k == "inertia") s.inertia = parseNumber(k, v, 1e-4, 1);
+  else if (k == "seed") s.seed = (unsigned long long)parseInteger(k, v, 0, (1LL << 62));
+  else if (k == "phi0") s.phi0 = parseNumber(k, v, 0.05, 0.5);
+  else if (k == "procedure") s.procedureS = parseChoice(k, v, {"D", "S"}) == "S";
+  else if (k == "strain") s.strain = parseNumber(k, v, 0.01, 100);
+  else if (k == "dtau") s.dtau = parseNumber(k, v, 1e-4, 0.5);
+  else if (k == "speed") s.stepsPerTick = int(parseInteger(k, v, 1, 20000));
+  else if (k == "threads") s.threads = int(parseInteger(k, v, 1, 64));
+  else if (k == "skip_o") s.skipO = parseBool(k, v);
+  else return false;
+  return true;
+}
+
+void ShearRun::reset(const ShearSettings& settings) {
+  *this = ShearRun{};
+  s = settings;
+  skipO = settings.skipO;
+  SystemDef def;
+  def.material.stiffnessNumber = s.kappa;
+  def.material.viscousDamping = s.zeta;
+  def.threads = s.threads;
+  AssembleDef a;
+  a.n = s.n;
+  a.seed = s.seed;
+  a.phi0 = s.phi0;
+  sys = std::make_unique<System>(makeGasSystem(def, a));
+  sys->setControl(isotropicControl(1.0));
+  rateClock = std::chrono::steady_clock::now();
+}
+
+void ShearRun::tick() {
+  if (!sys) return;
+  System& sy = *sys;
+  const uint64_t chunk = uint64_t(std::max(1, s.stepsPerTick));
+  uint64_t done = 0;
+  while (done < chunk && !finished) {
+    if (phase == 'O') {
+      // Equilibrium is tested every 200 steps, as in runProcedureO.
+      uint64_t k = std::min<uint64_t>(chunk - done, 200 - sy.stepCount() % 200);
+      sy.step(k);
+      done += k;
+      if (sy.stepCount() % 200 == 0) {
+        oSeries.push_back(measure(sy));
+        EquilibriumStatus st = checkEquilibrium(sy, EquilibriumCriteria{});
+        if (st.ok || skipO) startShear();
+      }
+    } else if (phase == 'D') {
+      uint64_t k = std::min<uint64_t>(chunk - done, sampleEvery - sy.stepCount() % sampleEvery);
+      sy.step(k);
+      done += k;
+      if (sy.stepCount() % sampleEvery == 0) sampleShear();
+    } else {  // S
+      uint64_t k = std::min<uint64_t>(chunk - done, 200 - sy.stepCount() % 200);
+      sy.step(k);
+      done += k;
+      if (sy.stepCount() % 200 == 0) {
+        sampleShear();
+        EquilibriumStatus st = checkEquilibrium(sy, EquilibriumCriteria{});
+        if (st.ok) {  // equilibrated under τ: record it and raise τ by δτ
+          tauMax = tau;
+          tau += s.dtau;
+          sy.setControl(shearStressControl(tau, 1.0));
+          incrementStart = sy.stepCount();
+        }
+      }
+    }
+  }
+  rateSteps += done;
+  auto now = std::chrono::steady_clock::now();
+  double dt = std::chrono::duration<double>(now - rateClock).count();
+  if (dt > 0.5) {
+    stepsPerSecond = double(rateSteps) / dt;
+    rateSteps = 0;
+    rateClock = now;
+  }
+}
+
+void ShearRun::startShear() {
+  System& sy = *sys;
+  phase = s.procedureS ? 'S' : 'D';
+  if (phase == 'D') {
+    sy.setControl(shearRateControl(s.inertia, 1.0));
+    ShearDef sd;
+    sd.inertia = s.inertia;
+    sampleEvery = std::max<uint64_t>(1, sampleInterval(sy, sd));
+  } else {
+    tau = 0;
+    sy.setControl(shearStressControl(0.0, 1.0));
+  }
+  incrementStart = sy.stepCount();
+  nextBand = sy.shearStrain();
+  sampleShear();
+}
+
+void ShearRun::sampleShear() {
+  System& sy = *sys;
+  series.push_back(measure(sy));
+  const double g = sy.shearStrain();
+  if (g >= nextBand && phase == 'D') {
+    render::SnapshotView sv = render::analyseSnapshot(takeSnapshot(sy), sy.contactLaw(), 20, false);
+    bands.push_back(render::bandColumn(sv));
+    nextBand = g + 0.02;
+  }
+  if (std::abs(g) >= s.strain) finished = true;
+}
+
+bool ShearRun::publishDue(bool force) {
+  auto now = std::chrono::steady_clock::now();
+  if (!force && now - lastPublish < std::chrono::milliseconds(33)) return false;
+  lastPublish = now;
+  return true;
+}
+
+std::string ShearRun::status() const {
+  const System& sy = *sys;
+  std::string st;
+  if (phase == 'O')
+    st = fmt("Procedure O: compressing the gas, Φ = %.3f, step %llu", sy.packingFraction(),
+             (unsigned long long)sy.stepCount());
+  else if (phase == 'D')
+    st = fmt("Procedure D: shearing at I = %g, γ = %.3f of %.2f", s.inertia, sy.shearStrain(), s.strain);
+  else
+    st = fmt("Procedure S: τ = %.3f P (largest equilibrated %.3f P), γ = %.3f", tau, tauMax, sy.shearStrain());
+  if (finished) st += "  — done (raise 'stop at strain' and reset to go further)";
+  return st;
+}
+
+}  // namespace bp::gui

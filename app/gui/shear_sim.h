@@ -1,0 +1,77 @@
+// The shear lesson's simulation, shared by the lessons that shear a packing ("shear",
+// "analogy"): procedure O (a gas compressed isotropically to a random close packing), then
+// procedure D (constant inertial number I) or S (stepwise imposed shear stress). Only the
+// lesson's worker thread touches a ShearRun.
+#pragma once
+
+#include <chrono>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "beadpack/measure.h"
+#include "beadpack/render/views.h"
+#include "beadpack/system.h"
+#include "presets.h"
+
+namespace bp::gui {
+
+inline constexpr unsigned kMaxBeads = 4000;  // the GUI's limit (issue 7)
+inline constexpr unsigned kMinBeads = 50;
+
+/// What the user chooses (Box2D-style Def: one line and unit per field).
+struct ShearSettings {
+  unsigned n = 400;                 ///< beads [-]; 50..4000
+  double kappa = 8400;              ///< stiffness number κ [-]; 8400 (100 kPa glass) .. 39000
+  double zeta = 0.98;               ///< viscous damping ζ [-]; 0.05..0.98
+  double inertia = 0.02;            ///< inertial number I of procedure D [-]; 1e-3..0.3
+  unsigned long long seed = 1;      ///< RNG seed of the initial gas [-]
+  double phi0 = 0.3;                ///< packing fraction of the initial gas [-]
+  bool procedureS = false;          ///< false: D after O; true: S after O
+  double strain = 2.0;              ///< D/S: pause at this accumulated strain [-]
+  double dtau = 0.02;               ///< S: τ increment [P]; paper 0.005
+  int stepsPerTick = 100;           ///< speed: time steps per worker tick [-]
+  int threads = 1;                  ///< OpenMP threads of the engine [-] (1: best on a loaded machine)
+  bool skipO = false;               ///< start shearing the gas without waiting for equilibrium (demos)
+};
+
+/// The packing and shear parts of a preset (throws SettingError, naming the preset).
+void applyShearPreset(ShearSettings& s, const app::Preset& p);
+/// One `key=value` of the packing/shear keys below; false if the key is not one of them
+/// (throws SettingError for a bad value).
+bool setShearSetting(ShearSettings& s, const std::string& key, const std::string& value);
+/// The keys setShearSetting knows, comma separated.
+inline constexpr const char* kShearKeys = "n, kappa, zeta, inertia, seed, phi0, procedure, strain, dtau, speed, threads, skip_o";
+
+/// The worker's simulation.
+struct ShearRun {
+  ShearSettings s;
+  std::unique_ptr<System> sys;
+  char phase = 'O';                      ///< 'O', 'D' or 'S'
+  std::vector<Sample> oSeries, series;   ///< O every 200 steps; D/S samples
+  std::vector<render::BandColumn> bands; ///< band map columns (D), every 0.02 of strain
+  uint64_t sampleEvery = 100;
+  double nextBand = 0;
+  double tau = 0, tauMax = 0;            ///< S: current and largest equilibrated τ [P]
+  uint64_t incrementStart = 0;
+  bool finished = false;                 ///< the target strain was reached
+  bool skipO = false;                    ///< shear now, without waiting for O's equilibrium
+  std::chrono::steady_clock::time_point lastPublish{}, rateClock{};
+  uint64_t rateSteps = 0;
+  double stepsPerSecond = 0;
+
+  /// A fresh gas under isotropic pressure with these settings.
+  void reset(const ShearSettings& settings);
+  /// Up to s.stepsPerTick time steps (O → D/S as equilibrium is reached).
+  void tick();
+  /// True at most every 33 ms (or always with force): time to publish to the UI.
+  bool publishDue(bool force);
+  /// A one-line status ("Procedure D: shearing at I = ..., γ = ...").
+  std::string status() const;
+
+ private:
+  void startShear();
+  void sampleShear();
+};
+
+}  // namespace bp::gui
