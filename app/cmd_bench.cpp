@@ -16,6 +16,7 @@ namespace {
 struct BenchOptions {
   uint32_t n = 4000;
   uint64_t steps = 3000;
+  int repeat = 1;
   int threads = 1;
   double kappa = 8400;
   double dt = 0;
@@ -88,12 +89,23 @@ int runBench(const BenchOptions& o) {
   System sys(def, *pack.checkpoint);
   sys.setControl(shearRateControl(o.inertia, 1.0));
   sys.step(200);  // warm-up: first list build and sort, caches
-  sys.resetPhaseTimes();
-  const uint64_t r0 = sys.rebuilds();
-  const auto t0 = std::chrono::steady_clock::now();
-  sys.step(o.steps);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const auto& ph = sys.phaseTimes();
+  // Best of --repeat timings (this is shared hardware: the fastest is the least disturbed);
+  // every repeat continues the same run from where the previous one stopped.
+  double wall = 0;
+  uint64_t rebuilds = 0;
+  System::PhaseTimes ph;
+  for (int rep = 0; rep < o.repeat; ++rep) {
+    sys.resetPhaseTimes();
+    const uint64_t r0 = sys.rebuilds();
+    const auto t0 = std::chrono::steady_clock::now();
+    sys.step(o.steps);
+    const double w = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (rep == 0 || w < wall) {
+      wall = w;
+      ph = sys.phaseTimes();
+      rebuilds = sys.rebuilds() - r0;
+    }
+  }
   const double sps = o.steps / wall;
   const double z = 2.0 * double(sys.observables().contacts) / sys.size();
   nlohmann::json j{{"particle_steps_per_s", sps * sys.size()},
@@ -103,10 +115,12 @@ int runBench(const BenchOptions& o) {
                    {"dt", sys.timeStep()},
                    {"steps", o.steps},
                    {"wall_seconds", wall},
-                   {"rebuilds", sys.rebuilds() - r0},
+                   {"repeat", o.repeat},
+                   {"rebuilds", rebuilds},
                    {"z", z},
                    {"skin", def.skin},
-                   {"pairs_per_bead", 0},
+                   {"pairs_per_bead", double(sys.listPairs()) / sys.size()},
+                   {"bytes_per_bead", double(sys.memoryBytes()) / sys.size()},
                    {"phi", sys.packingFraction()},
                    {"packing", source},
                    {"phase_seconds", {{"forces", ph.forces}, {"integrate", ph.integrate}, {"neighbor", ph.neighbor}}}};
@@ -118,7 +132,9 @@ int runBench(const BenchOptions& o) {
               o.threads, sys.timeStep(), (unsigned long long)o.steps, z, sys.packingFraction());
   std::printf("  %.3g particle-steps/s  (%.0f steps/s)\n", sps * sys.size(), sps);
   std::printf("  forces %.3f s, integration %.3f s, neighbour list %.3f s (%llu rebuilds)\n", ph.forces, ph.integrate,
-              ph.neighbor, (unsigned long long)(sys.rebuilds() - r0));
+              ph.neighbor, (unsigned long long)rebuilds);
+  std::printf("  %.1f list pairs per bead (half list), %.0f bytes of engine memory per bead\n",
+              double(sys.listPairs()) / sys.size(), double(sys.memoryBytes()) / sys.size());
   return 0;
 }
 }  // namespace
@@ -128,6 +144,7 @@ void addBench(CLI::App& app, cli::CommandBody& body) {
   auto* sub = app.add_subcommand("bench", "Engine throughput on a standard dense packing (particle-steps/s)");
   sub->add_option("--n", o->n, "beads in the standard packing")->check(CLI::Range(2u, 10000000u))->capture_default_str();
   sub->add_option("--steps", o->steps, "time steps to time")->check(CLI::Range(uint64_t(1), uint64_t(1) << 40))->capture_default_str();
+  sub->add_option("--repeat", o->repeat, "time this many times, report the fastest")->check(CLI::Range(1, 1000))->capture_default_str();
   sub->add_option("--threads", o->threads, "OpenMP threads")->check(CLI::Range(1, 256))->capture_default_str();
   sub->add_option("--kappa", o->kappa, "stiffness number of the standard packing")->check(cli::positive())->capture_default_str();
   sub->add_option("--dt", o->dt, "time step (default: δ rule of Eq. 4)")->check(cli::positive());

@@ -22,13 +22,16 @@ foreach(src ${BEADPACK_TESTS})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endforeach()
-# Command-line tests (bad input, JSON keys) live in tests/cli/*.sh, one ctest each.
-file(GLOB BEADPACK_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
-foreach(script ${BEADPACK_CLI_TESTS})
-  get_filename_component(name ${script} NAME_WE)
-  add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:beadpack> ${CMAKE_BINARY_DIR}/cli-tests/${name})
-  set_tests_properties(cli.${name} PROPERTIES TIMEOUT 300)
-endforeach()
+# Command-line tests (bad input, JSON keys) live in tests/cli/*.sh, one ctest each; only
+# when the app layer (the beadpack executable) is part of this build.
+if(TARGET beadpack)
+  file(GLOB BEADPACK_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+  foreach(script ${BEADPACK_CLI_TESTS})
+    get_filename_component(name ${script} NAME_WE)
+    add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:beadpack> ${CMAKE_BINARY_DIR}/cli-tests/${name})
+    set_tests_properties(cli.${name} PROPERTIES TIMEOUT 300)
+  endforeach()
+endif()
 
 # ---- LAMMPS cross-check (issue 8) -------------------------------------------------------
 # tests/lammps_crosscheck.cpp compares beadpack's forces and stress with LAMMPS's on exported

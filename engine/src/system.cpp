@@ -100,10 +100,13 @@ void System::init(const PeriodicCell& cell) {
     throw std::invalid_argument("time-step factor, skin and cell-mass factor must be > 0");
   threads_ = std::max(1, def_.threads);
   cellMass_ = def_.cellMassFactor * n_ * kMass;
-  x_ = v_ = f_ = sb_ = s_;
-  fbuf_.assign(threads_ - 1, {});
-  for (auto& b : fbuf_)
-    for (auto& c : b) c.assign(n_, 0.0);
+  sb_ = xs_ = s_;
+  point_.assign(n_, BeadPoint{});
+  force_.assign(n_, Force4{});
+  fbuf_.assign(threads_, std::vector<Force4>(n_, Force4{}));
+  kinSums_.assign(threads_, {});
+  conSums_.assign(threads_, {});
+  corMax_.assign(threads_, {});
   if (dt_ == 0) {
     // First Δt (no derivatives to rescale yet); setControl() re-evaluates it.
     const double fref = def_.referenceForce > 0 ? def_.referenceForce : 1.0;
@@ -183,174 +186,232 @@ double System::packingFraction() const {
 }
 
 // Real positions and velocities from the scaled variables (Eq. A3): r = L s,
-// v = L ṡ + L̇ s. The fluctuating velocity ṽ used in the kinetic stress and energy removes
-// the affine flow: ṽ = L ṡ - γ̇ (x2 - L2/2) e1, then the mean.
-void System::kinematics(const PeriodicCell& c, SymTensor& kinetic, double& ke) {
+// v = L ṡ + L̇ s, written into the packed evaluation points. The fluctuating velocity ṽ used
+// in the kinetic stress and energy removes the affine flow: ṽ = L ṡ - γ̇ (x2 - L2/2) e1, then
+// the mean (the sums are completed in finishObservables). With Predict, the Gear predictor
+// runs first on the same bead: one pass over the state per step instead of two.
+template <bool Predict>
+void System::kinematicsRange(const PeriodicCell& c, uint32_t b, uint32_t e, KinematicSums& acc) {
   const double idt = 1.0 / dt_;
   const double gd = c.shearRate();
   const double L0 = c.L[0], L1 = c.L[1], L2 = c.L[2];
   const double D0 = c.Ldot[0], D1 = c.Ldot[1], D2 = c.Ldot[2];
-  struct Acc { double u[3] = {0, 0, 0}; double uu[6] = {0, 0, 0, 0, 0, 0}; char pad[64]; };
-  std::vector<Acc> acc(threads_);
-#pragma omp parallel num_threads(threads_) if (threads_ > 1)
-  {
-    const int t = omp_get_thread_num(), T = omp_get_num_threads();
-    const uint32_t b = uint32_t(uint64_t(n_) * t / T), e = uint32_t(uint64_t(n_) * (t + 1) / T);
-    Acc a;
-    const double* sx = s_[0].data(); const double* sy = s_[1].data(); const double* sz = s_[2].data();
-    const double* qx = s1_[0].data(); const double* qy = s1_[1].data(); const double* qz = s1_[2].data();
-    double* xx = x_[0].data(); double* xy = x_[1].data(); double* xz = x_[2].data();
-    double* vx = v_[0].data(); double* vy = v_[1].data(); double* vz = v_[2].data();
-    for (uint32_t i = b; i < e; ++i) {
-      const double X = L0 * sx[i], Y = L1 * sy[i], Z = L2 * sz[i];
-      const double ux = L0 * qx[i] * idt, uy = L1 * qy[i] * idt, uz = L2 * qz[i] * idt;
-      xx[i] = X; xy[i] = Y; xz[i] = Z;
-      vx[i] = ux + D0 * sx[i]; vy[i] = uy + D1 * sy[i]; vz[i] = uz + D2 * sz[i];
-      const double fx = ux - gd * (Y - 0.5 * L1);
-      a.u[0] += fx; a.u[1] += uy; a.u[2] += uz;
-      a.uu[0] += fx * fx; a.uu[1] += uy * uy; a.uu[2] += uz * uz;
-      a.uu[3] += fx * uy; a.uu[4] += fx * uz; a.uu[5] += uy * uz;
+  double* sx = s_[0].data(); double* sy = s_[1].data(); double* sz = s_[2].data();
+  double* qx = s1_[0].data(); double* qy = s1_[1].data(); double* qz = s1_[2].data();
+  double* ax = s2_[0].data(); double* ay = s2_[1].data(); double* az = s2_[2].data();
+  const double* jx = s3_[0].data(); const double* jy = s3_[1].data(); const double* jz = s3_[2].data();
+  BeadPoint* pt = point_.data();
+  KinematicSums a;
+  for (uint32_t i = b; i < e; ++i) {
+    if constexpr (Predict) {
+      gear::predict(sx[i], qx[i], ax[i], jx[i]);
+      gear::predict(sy[i], qy[i], ay[i], jy[i]);
+      gear::predict(sz[i], qz[i], az[i], jz[i]);
     }
-    acc[t] = a;
+    const double X = L0 * sx[i], Y = L1 * sy[i], Z = L2 * sz[i];
+    const double ux = L0 * qx[i] * idt, uy = L1 * qy[i] * idt, uz = L2 * qz[i] * idt;
+    BeadPoint& p = pt[i];
+    p.x = X; p.y = Y; p.z = Z;
+    p.vx = ux + D0 * sx[i]; p.vy = uy + D1 * sy[i]; p.vz = uz + D2 * sz[i];
+    const double fx = ux - gd * (Y - 0.5 * L1);
+    a.u[0] += fx; a.u[1] += uy; a.u[2] += uz;
+    a.uu[0] += fx * fx; a.uu[1] += uy * uy; a.uu[2] += uz * uz;
+    a.uu[3] += fx * uy; a.uu[4] += fx * uz; a.uu[5] += uy * uz;
   }
-  Acc tot;
-  for (auto& a : acc) {
-    for (int k = 0; k < 3; ++k) tot.u[k] += a.u[k];
-    for (int k = 0; k < 6; ++k) tot.uu[k] += a.uu[k];
-  }
-  const double in = 1.0 / n_;
-  const double m = kMass;
-  kinetic.xx = m * (tot.uu[0] - tot.u[0] * tot.u[0] * in);
-  kinetic.yy = m * (tot.uu[1] - tot.u[1] * tot.u[1] * in);
-  kinetic.zz = m * (tot.uu[2] - tot.u[2] * tot.u[2] * in);
-  kinetic.xy = m * (tot.uu[3] - tot.u[0] * tot.u[1] * in);
-  kinetic.xz = m * (tot.uu[4] - tot.u[0] * tot.u[2] * in);
-  kinetic.yz = m * (tot.uu[5] - tot.u[1] * tot.u[2] * in);
-  ke = 0.5 * kinetic.trace();
+  acc = a;
 }
 
-// Contact forces (Eqs. 1-3) over the half Verlet list, with the stress sum of Eq. 5.
-// For the pair (i, j) with j's image k: r_ij = x_j - x_i + S_k, relative velocity
-// v_j - v_i + V_k (V_k: image velocity from L̇ and the Lees-Edwards rate), n = r_ij/r,
-// h = a - r, ḣ = -(v_ij · n), F_N = (Ẽ/3) h^{3/2} + ζ√(2 m c Ẽ) h^{1/4} ḣ; j gets +F_N n.
-// Stress: F_ij ⊗ r_ij = F_N r n ⊗ n = (F_N / r) r_ij ⊗ r_ij. No pow(): h^{3/2} = h√h,
-// h^{1/4} = √√h. Each thread accumulates into its own force buffer (no atomics); buffers
-// are summed in thread order, so results are bit-identical for a given thread count.
-void System::computeForces(const PeriodicCell& c) {
-  std::array<Vec3, 27> S, V;
-  c.shiftTables(S, V);
+// Contact forces (Eqs. 1-3) over the thread's rows of the half Verlet list, with the
+// stress sum of Eq. 5. For the pair (i, j) with j's image k: r_ij = x_j - x_i + S_k,
+// relative velocity v_j - v_i + V_k (V_k: image velocity from L̇ and the Lees-Edwards rate),
+// n = r_ij/r, h = a - r, ḣ = -(v_ij · n), F_N = (Ẽ/3) h^{3/2} + ζ√(2 m c Ẽ) h^{1/4} ḣ; j gets
+// +F_N n. Stress: F_ij ⊗ r_ij = (F_N / r) r_ij ⊗ r_ij. No pow(): h^{3/2} = h√h,
+// h^{1/4} = √√h. Part q of the rows accumulates into its own buffer fbuf_[q] (no atomics);
+// the buffers are summed in part order by reduceRange: bit-identical for a given thread count.
+void System::forceRows(const std::array<Vec3, 27>& S, const std::array<Vec3, 27>& V, int q, ContactSums& acc) {
   const double el = law_.elastic, vi = law_.viscous;
   const bool clamp = law_.clampTensile;
-  struct Acc { double s[6] = {0, 0, 0, 0, 0, 0}; uint64_t contacts = 0; char pad[64]; };
-  std::vector<Acc> acc(threads_);
   const uint32_t* start = list_.start.data();
   const uint32_t* nbr = list_.neighbor.data();
   const uint8_t* img = list_.image.data();
-#pragma omp parallel num_threads(threads_) if (threads_ > 1)
-  {
-    const int t = omp_get_thread_num();
-    double* fx = t == 0 ? f_[0].data() : fbuf_[t - 1][0].data();
-    double* fy = t == 0 ? f_[1].data() : fbuf_[t - 1][1].data();
-    double* fz = t == 0 ? f_[2].data() : fbuf_[t - 1][2].data();
-    std::memset(fx, 0, sizeof(double) * n_);
-    std::memset(fy, 0, sizeof(double) * n_);
-    std::memset(fz, 0, sizeof(double) * n_);
-    const double* X = x_[0].data(); const double* Y = x_[1].data(); const double* Z = x_[2].data();
-    const double* VX = v_[0].data(); const double* VY = v_[1].data(); const double* VZ = v_[2].data();
-    Acc a;
-    const uint32_t rb = rowBegin_[t], re = rowBegin_[t + 1];
-    for (uint32_t i = rb; i < re; ++i) {
-      const double xi = X[i], yi = Y[i], zi = Z[i];
-      const double vxi = VX[i], vyi = VY[i], vzi = VZ[i];
-      double fxi = 0, fyi = 0, fzi = 0;
-      for (uint32_t p = start[i]; p < start[i + 1]; ++p) {
+  const BeadPoint* pt = point_.data();
+  Force4* f = fbuf_[q].data();
+  ContactSums a;
+  const uint32_t rb = rowBegin_[q], re = rowBegin_[q + 1];
+  // Each row in chunks: a branch-free first pass keeps the pairs in contact (r < a, about
+  // half of the list) in small local arrays, the second pass does the arithmetic on them
+  // only: no mispredicted branch per pair.
+  constexpr uint32_t kChunk = 64;
+  double cdx[kChunk], cdy[kChunk], cdz[kChunk], cr2[kChunk];
+  uint32_t cj[kChunk];
+  uint8_t ck[kChunk];
+  for (uint32_t i = rb; i < re; ++i) {
+    const BeadPoint pi = pt[i];
+    double fxi = 0, fyi = 0, fzi = 0;
+    for (uint32_t p0 = start[i]; p0 < start[i + 1]; p0 += kChunk) {
+      const uint32_t p1 = std::min(start[i + 1], p0 + kChunk);
+      uint32_t m = 0;
+      for (uint32_t p = p0; p < p1; ++p) {
         const uint32_t j = nbr[p];
-        const Vec3& sk = S[img[p]];
-        const double dx = X[j] - xi + sk[0], dy = Y[j] - yi + sk[1], dz = Z[j] - zi + sk[2];
+        const uint8_t k = img[p];
+        const Vec3& sk = S[k];
+        const double dx = pt[j].x - pi.x + sk[0], dy = pt[j].y - pi.y + sk[1], dz = pt[j].z - pi.z + sk[2];
         const double r2 = dx * dx + dy * dy + dz * dz;
-        if (r2 >= kDiameter * kDiameter) continue;
-        const Vec3& vk = V[img[p]];
-        const double r = std::sqrt(r2), ir = 1.0 / r;
+        cdx[m] = dx; cdy[m] = dy; cdz[m] = dz; cr2[m] = r2; cj[m] = j; ck[m] = k;
+        m += r2 < kDiameter * kDiameter ? 1u : 0u;
+      }
+      for (uint32_t c = 0; c < m; ++c) {
+        const uint32_t j = cj[c];
+        const BeadPoint& pj = pt[j];
+        const Vec3& vk = V[ck[c]];
+        const double dx = cdx[c], dy = cdy[c], dz = cdz[c];
+        const double r = std::sqrt(cr2[c]), ir = 1.0 / r;
         const double h = kDiameter - r;
-        const double hdot = -((VX[j] - vxi + vk[0]) * dx + (VY[j] - vyi + vk[1]) * dy +
-                              (VZ[j] - vzi + vk[2]) * dz) * ir;
+        const double hdot = -((pj.vx - pi.vx + vk[0]) * dx + (pj.vy - pi.vy + vk[1]) * dy +
+                              (pj.vz - pi.vz + vk[2]) * dz) * ir;
         const double sh = std::sqrt(h);
         double F = el * h * sh + vi * std::sqrt(sh) * hdot;
-        if (clamp && F < 0) F = 0;
+        if (clamp) F = std::max(F, 0.0);
         const double fr = F * ir;
         const double gx = fr * dx, gy = fr * dy, gz = fr * dz;
-        fx[j] += gx; fy[j] += gy; fz[j] += gz;
+        Force4& fj = f[j];
+        fj.x += gx; fj.y += gy; fj.z += gz;
         fxi -= gx; fyi -= gy; fzi -= gz;
         a.s[0] += gx * dx; a.s[1] += gy * dy; a.s[2] += gz * dz;
         a.s[3] += gx * dy; a.s[4] += gx * dz; a.s[5] += gy * dz;
-        ++a.contacts;
       }
-      fx[i] += fxi; fy[i] += fyi; fz[i] += fzi;
+      a.contacts += m;
     }
-    acc[t] = a;
-#pragma omp barrier
-    if (threads_ > 1) {
-      const int T = omp_get_num_threads();
-      const uint32_t b = uint32_t(uint64_t(n_) * t / T), e = uint32_t(uint64_t(n_) * (t + 1) / T);
-      for (int comp = 0; comp < 3; ++comp) {
-        double* dst = f_[comp].data();
-        for (int u = 1; u < T; ++u) {
-          const double* src = fbuf_[u - 1][comp].data();
-          for (uint32_t i = b; i < e; ++i) dst[i] += src[i];
-        }
+    f[i].x += fxi; f[i].y += fyi; f[i].z += fzi;
+  }
+  acc = a;
+}
+
+// Net force of beads [b, e): the thread buffers summed in thread order (and zeroed for the
+// next evaluation). With Correct, the Gear corrector m s̈ = L⁻¹ F (Eq. A4) follows on the same
+// bead, with the largest net force and the largest displacement since the list build.
+template <bool Correct>
+void System::reduceRange(const PeriodicCell& c, uint32_t b, uint32_t e, CorrectorMax& acc) {
+  const int T = int(fbuf_.size());
+  const double halfDt2 = 0.5 * dt_ * dt_;
+  const double iL[3] = {1.0 / (kMass * c.L[0]), 1.0 / (kMass * c.L[1]), 1.0 / (kMass * c.L[2])};
+  CorrectorMax a;
+  for (uint32_t i = b; i < e; ++i) {
+    Force4 F = fbuf_[0][i];
+    fbuf_[0][i] = Force4{0, 0, 0, 0};
+    for (int u = 1; u < T; ++u) {
+      Force4& src = fbuf_[u][i];
+      F.x += src.x; F.y += src.y; F.z += src.z;
+      src = Force4{0, 0, 0, 0};
+    }
+    force_[i] = F;
+    a.force2 = std::max(a.force2, F.x * F.x + F.y * F.y + F.z * F.z);
+    if constexpr (Correct) {
+      const double fk[3] = {F.x, F.y, F.z};
+      double d2 = 0;
+      for (int k = 0; k < 3; ++k) {
+        gear::correct(s_[k][i], s1_[k][i], s2_[k][i], s3_[k][i], fk[k] * iL[k], halfDt2);
+        const double d = (s_[k][i] - sb_[k][i]) * c.L[k];
+        d2 += d * d;
       }
+      a.disp2 = std::max(a.disp2, d2);
     }
   }
+  acc = a;
+}
+
+void System::finishObservables(const PeriodicCell& c, const std::vector<KinematicSums>& kin,
+                               const std::vector<ContactSums>& con) {
+  KinematicSums k;
+  for (auto& a : kin) {
+    for (int q = 0; q < 3; ++q) k.u[q] += a.u[q];
+    for (int q = 0; q < 6; ++q) k.uu[q] += a.uu[q];
+  }
+  const double in = 1.0 / n_;
+  SymTensor kinetic;
+  kinetic.xx = kMass * (k.uu[0] - k.u[0] * k.u[0] * in);
+  kinetic.yy = kMass * (k.uu[1] - k.u[1] * k.u[1] * in);
+  kinetic.zz = kMass * (k.uu[2] - k.u[2] * k.u[2] * in);
+  kinetic.xy = kMass * (k.uu[3] - k.u[0] * k.u[1] * in);
+  kinetic.xz = kMass * (k.uu[4] - k.u[0] * k.u[2] * in);
+  kinetic.yz = kMass * (k.uu[5] - k.u[1] * k.u[2] * in);
   SymTensor cs;
   uint64_t contacts = 0;
-  for (auto& a : acc) {
+  for (auto& a : con) {
     cs.xx += a.s[0]; cs.yy += a.s[1]; cs.zz += a.s[2];
     cs.xy += a.s[3]; cs.xz += a.s[4]; cs.yz += a.s[5];
     contacts += a.contacts;
   }
-  obs_.contactStress = cs;
-  obs_.contacts = contacts;
-}
-
-void System::finishObservables(const PeriodicCell& c, const SymTensor& kinetic, double ke) {
   const double iv = 1.0 / c.volume();
-  obs_.contactStress = obs_.contactStress * iv;
+  obs_.contacts = contacts;
+  obs_.contactStress = cs * iv;
   obs_.kineticStress = kinetic * iv;
   obs_.stress = obs_.contactStress;
   obs_.stress += obs_.kineticStress;
-  obs_.kineticEnergy = ke;
+  obs_.kineticEnergy = 0.5 * kinetic.trace();
   double cke = 0;
   for (int a = 0; a < 3; ++a) cke += c.Ldot[a] * c.Ldot[a];
   if (control_.shear == ShearControl::Stress) cke += c.offsetRate * c.offsetRate;
   obs_.cellKineticEnergy = 0.5 * cellMass_ * cke;
 }
 
+// The cell after the Gear predictor (the same arithmetic as gear::predict), without changing
+// the stored state.
 PeriodicCell System::predictedCell() const {
   PeriodicCell c;
   for (int a = 0; a < 3; ++a) {
-    const double* e = edge_[a].x;
-    c.L[a] = e[0] + e[1] + e[2] + e[3];
-    c.Ldot[a] = (e[1] + 2 * e[2] + 3 * e[3]) / dt_;
+    gear::Scalar e = edge_[a];
+    e.predict();
+    c.L[a] = e.x[0];
+    c.Ldot[a] = e.x[1] / dt_;
   }
-  const double* o = offset_.x;
-  c.offset = o[0] + o[1] + o[2] + o[3];
-  c.offsetRate = (o[1] + 2 * o[2] + 3 * o[3]) / dt_;
+  gear::Scalar o = offset_;
+  o.predict();
+  c.offset = o.x[0];
+  c.offsetRate = o.x[1] / dt_;
   return c;
 }
 
+namespace {
+// Bead range [b, e) of part q among P.
+inline void beadRange(uint32_t n, int q, int P, uint32_t& b, uint32_t& e) {
+  b = uint32_t(uint64_t(n) * q / P);
+  e = uint32_t(uint64_t(n) * (q + 1) / P);
+}
+}  // namespace
+
 void System::evaluate() {
-  PeriodicCell c = cell();
-  SymTensor kin;
-  double ke = 0;
-  kinematics(c, kin, ke);
-  computeForces(c);
-  finishObservables(c, kin, ke);
+  const PeriodicCell c = cell();
+  std::array<Vec3, 27> S, V;
+  c.shiftTables(S, V);
+#pragma omp parallel num_threads(threads_) if (threads_ > 1)
+  {
+    // Work is split into threads_ parts; a team smaller than asked for takes several parts
+    // each, so that the sums (in part order) do not depend on the team size.
+    const int t = omp_get_thread_num(), T = omp_get_num_threads();
+    for (int q = t; q < threads_; q += T) {
+      uint32_t b, e;
+      beadRange(n_, q, threads_, b, e);
+      kinematicsRange<false>(c, b, e, kinSums_[q]);
+    }
+#pragma omp barrier
+    for (int q = t; q < threads_; q += T) forceRows(S, V, q, conSums_[q]);
+#pragma omp barrier
+    for (int q = t; q < threads_; q += T) {
+      uint32_t b, e;
+      beadRange(n_, q, threads_, b, e);
+      reduceRange<false>(c, b, e, corMax_[q]);
+    }
+  }
+  finishObservables(c, kinSums_, conSums_);
   double m2 = 0;
-  for (uint32_t i = 0; i < n_; ++i)
-    m2 = std::max(m2, f_[0][i] * f_[0][i] + f_[1][i] * f_[1][i] + f_[2][i] * f_[2][i]);
+  for (auto& a : corMax_) m2 = std::max(m2, a.force2);
   obs_.maxNetForce = std::sqrt(m2);
 }
 
+// One time step in one parallel region: (predictor + kinematics) | barrier | forces |
+// barrier | (force reduction + corrector), each thread on its own beads / list rows; the cell
+// (a few scalars) is predicted before and corrected after, serially.
 void System::step(uint64_t nsteps) {
   const double halfDt2 = 0.5 * dt_ * dt_;
   for (uint64_t it = 0; it < nsteps; ++it) {
@@ -358,56 +419,38 @@ void System::step(uint64_t nsteps) {
     if (listNeedsRebuild()) rebuild();
     auto t1 = Clock::now();
 
-    // --- predictor (cell, then beads) ---
+    // --- predictor: cell ---
     const double L2prev = edge_[1].x[0], offsetPrev = offset_.x[0];
+    const PeriodicCell c = predictedCell();
     for (int a = 0; a < 3; ++a) edge_[a].predict();
     offset_.predict();
-    PeriodicCell c;
-    for (int a = 0; a < 3; ++a) {
-      c.L[a] = edge_[a].x[0];
-      c.Ldot[a] = edge_[a].x[1] / dt_;
-    }
-    c.offset = offset_.x[0];
-    c.offsetRate = offset_.x[1] / dt_;
-#pragma omp parallel for num_threads(threads_) if (threads_ > 1) schedule(static)
-    for (int64_t i = 0; i < int64_t(n_); ++i) {
-      for (int a = 0; a < 3; ++a) gear::predict(s_[a][i], s1_[a][i], s2_[a][i], s3_[a][i]);
-    }
-    SymTensor kin;
-    double ke = 0;
-    kinematics(c, kin, ke);
-    auto t2 = Clock::now();
+    std::array<Vec3, 27> S, V;
+    c.shiftTables(S, V);
 
-    // --- forces and stress at the predicted state ---
-    computeForces(c);
-    finishObservables(c, kin, ke);
-    auto t3 = Clock::now();
-
-    // --- corrector: beads, m s̈ = L⁻¹ F (Eq. A4) ---
-    const double iL[3] = {1.0 / (kMass * c.L[0]), 1.0 / (kMass * c.L[1]), 1.0 / (kMass * c.L[2])};
-    struct Acc { double maxF2 = 0, maxD2 = 0; char pad[64]; };
-    std::vector<Acc> acc(threads_);
+    // --- beads: predictor + kinematics, forces at the predicted state, corrector ---
+    Clock::time_point t2, t3;
 #pragma omp parallel num_threads(threads_) if (threads_ > 1)
     {
       const int t = omp_get_thread_num(), T = omp_get_num_threads();
-      const uint32_t b = uint32_t(uint64_t(n_) * t / T), e = uint32_t(uint64_t(n_) * (t + 1) / T);
-      Acc a;
-      for (uint32_t i = b; i < e; ++i) {
-        double f2 = 0, d2 = 0;
-        for (int k = 0; k < 3; ++k) {
-          const double fk = f_[k][i];
-          f2 += fk * fk;
-          gear::correct(s_[k][i], s1_[k][i], s2_[k][i], s3_[k][i], fk * iL[k], halfDt2);
-          const double d = (s_[k][i] - sb_[k][i]) * c.L[k];
-          d2 += d * d;
-        }
-        a.maxF2 = std::max(a.maxF2, f2);
-        a.maxD2 = std::max(a.maxD2, d2);
+      for (int q = t; q < threads_; q += T) {
+        uint32_t b, e;
+        beadRange(n_, q, threads_, b, e);
+        kinematicsRange<true>(c, b, e, kinSums_[q]);
       }
-      acc[t] = a;
+#pragma omp barrier
+      if (t == 0) t2 = Clock::now();
+      for (int q = t; q < threads_; q += T) forceRows(S, V, q, conSums_[q]);
+#pragma omp barrier
+      if (t == 0) t3 = Clock::now();
+      for (int q = t; q < threads_; q += T) {
+        uint32_t b, e;
+        beadRange(n_, q, threads_, b, e);
+        reduceRange<true>(c, b, e, corMax_[q]);
+      }
     }
+    finishObservables(c, kinSums_, conSums_);
     double maxF2 = 0, maxD2 = 0;
-    for (auto& a : acc) { maxF2 = std::max(maxF2, a.maxF2); maxD2 = std::max(maxD2, a.maxD2); }
+    for (auto& a : corMax_) { maxF2 = std::max(maxF2, a.force2); maxD2 = std::max(maxD2, a.disp2); }
     obs_.maxNetForce = std::sqrt(maxF2);
     maxDisp2_ = maxD2;
 
@@ -502,8 +545,8 @@ void System::buildList() {
   c.L = Lbuild_;
   c.offset = offsetBuild_;
   for (int a = 0; a < 3; ++a)
-    for (uint32_t i = 0; i < n_; ++i) x_[a][i] = sb_[a][i] * c.L[a];
-  list_.build(x_[0].data(), x_[1].data(), x_[2].data(), n_, c, kDiameter + def_.skin);
+    for (uint32_t i = 0; i < n_; ++i) xs_[a][i] = sb_[a][i] * c.L[a];
+  list_.build(xs_[0].data(), xs_[1].data(), xs_[2].data(), n_, c, kDiameter + def_.skin);
   partitionRows();
 }
 
@@ -577,7 +620,7 @@ std::vector<Vec3> System::velocities() const {
 
 std::vector<Vec3> System::forces() const {
   std::vector<Vec3> out(n_);
-  for (uint32_t i = 0; i < n_; ++i) out[id_[i]] = {f_[0][i], f_[1][i], f_[2][i]};
+  for (uint32_t i = 0; i < n_; ++i) out[id_[i]] = {force_[i].x, force_[i].y, force_[i].z};
   return out;
 }
 
@@ -616,6 +659,16 @@ std::vector<Contact> System::contacts() const {
     }
   }
   return out;
+}
+
+size_t System::memoryBytes() const {
+  size_t bytes = id_.capacity() * sizeof(uint32_t) + rowBegin_.capacity() * sizeof(uint32_t);
+  for (int a = 0; a < 3; ++a)
+    bytes += (s_[a].capacity() + s1_[a].capacity() + s2_[a].capacity() + s3_[a].capacity() + sb_[a].capacity() +
+              xs_[a].capacity()) * sizeof(double);
+  bytes += point_.capacity() * sizeof(BeadPoint) + force_.capacity() * sizeof(Force4);
+  for (auto& b : fbuf_) bytes += b.capacity() * sizeof(Force4);
+  return bytes + list_.memoryBytes();
 }
 
 SystemState System::state() const {

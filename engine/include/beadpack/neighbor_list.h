@@ -2,6 +2,7 @@
 // Lees-Edwards boundary. Half list in CSR form: each pair once, under its smaller row.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -23,6 +24,11 @@ class NeighborList {
   uint64_t pairCount() const { return neighbor.size(); }
   /// true if the last build used bins (false: brute force).
   bool usedBins() const { return usedBins_; }
+  /// Heap bytes held (list and bin scratch).
+  size_t memoryBytes() const {
+    return start.capacity() * 4 + neighbor.capacity() * 4 + image.capacity() +
+           (binStart_.capacity() + binBeads_.capacity()) * 4;
+  }
 
   std::vector<uint32_t> start;     ///< CSR row offsets, size N + 1
   std::vector<uint32_t> neighbor;  ///< j of each pair (row i)

@@ -43,7 +43,7 @@ struct SystemDef {
   double fixedTimeStep = 0;       ///< if > 0, Δt itself (overrides δ and F_ref; benchmarks)
   double cellMassFactor = 1.0;    ///< M = factor · N m (paper: 1; 1e-3 checked equivalent)
   double skin = 0.2;              ///< Verlet skin [a]; list cut-off a + skin
-  int threads = 1;                ///< OpenMP threads in the force loop; results bit-identical per count
+  int threads = 1;                ///< OpenMP threads; results bit-identical for a given count
   int sortEvery = 20;             ///< spatially sort beads every this many list rebuilds (0: never)
 };
 
@@ -124,6 +124,10 @@ class System {
   const Observables& observables() const { return obs_; }
   /// Number of list rebuilds so far.
   uint64_t rebuilds() const { return rebuilds_; }
+  /// Pairs in the half Verlet list (within a + skin at the last build).
+  uint64_t listPairs() const { return list_.pairCount(); }
+  /// Heap bytes held by the system's arrays (state, buffers, neighbour list and bins).
+  size_t memoryBytes() const;
 
   /// Real positions wrapped into the primary cell, indexed by bead id.
   std::vector<Vec3> positions() const;
@@ -145,13 +149,26 @@ class System {
   void resetPhaseTimes() { phase_ = {}; }
 
  private:
+  // Per-thread partial sums of one step (padded to a cache line: no false sharing).
+  struct alignas(64) KinematicSums { double u[3] = {0, 0, 0}; double uu[6] = {0, 0, 0, 0, 0, 0}; };
+  struct alignas(64) ContactSums { double s[6] = {0, 0, 0, 0, 0, 0}; uint64_t contacts = 0; };
+  struct alignas(64) CorrectorMax { double force2 = 0, disp2 = 0; };
+  // Evaluation point of one bead, one cache line: what the contact kernel reads for j.
+  struct alignas(64) BeadPoint { double x, y, z, pad0, vx, vy, vz, pad1; };
+  struct alignas(32) Force4 { double x, y, z, pad; };
+
   void init(const PeriodicCell& cell);
   void updateTimeStep();
   void setTimeStep(double dt);
   PeriodicCell predictedCell() const;
-  void kinematics(const PeriodicCell& c, SymTensor& kinetic, double& ke);  // x, v from s, s1
-  void computeForces(const PeriodicCell& c);
-  void finishObservables(const PeriodicCell& c, const SymTensor& kinetic, double ke);
+  // The per-thread pieces of a step; [b, e) is the thread's bead range.
+  template <bool Predict>
+  void kinematicsRange(const PeriodicCell& c, uint32_t b, uint32_t e, KinematicSums& acc);
+  void forceRows(const std::array<Vec3, 27>& S, const std::array<Vec3, 27>& V, int part, ContactSums& acc);
+  template <bool Correct>
+  void reduceRange(const PeriodicCell& c, uint32_t b, uint32_t e, CorrectorMax& acc);
+  void finishObservables(const PeriodicCell& c, const std::vector<KinematicSums>& kin,
+                         const std::vector<ContactSums>& con);
   void rebuild();
   void buildList();  // list from sb_, Lbuild_, offsetBuild_
   void sortBeads();
@@ -171,11 +188,14 @@ class System {
   // id_[row] is the bead id).
   std::vector<uint32_t> id_;
   std::array<std::vector<double>, 3> s_, s1_, s2_, s3_;  ///< Gear values of scaled positions
-  std::array<std::vector<double>, 3> x_;   ///< real positions at the evaluation point [a]
-  std::array<std::vector<double>, 3> v_;   ///< real velocities at the evaluation point
-  std::array<std::vector<double>, 3> f_;   ///< net contact forces [P a²]
-  std::array<std::vector<double>, 3> sb_;  ///< scaled positions at the last list build
-  std::vector<std::array<std::vector<double>, 3>> fbuf_;  ///< per-thread force buffers (t ≥ 1)
+  std::vector<BeadPoint> point_;            ///< real positions, velocities at the evaluation point
+  std::vector<std::vector<Force4>> fbuf_;   ///< per-thread force buffers (kept zero between steps)
+  std::vector<Force4> force_;               ///< net contact forces [P a²] (sum of the buffers)
+  std::array<std::vector<double>, 3> sb_;   ///< scaled positions at the last list build
+  std::array<std::vector<double>, 3> xs_;   ///< scratch: real positions for the list build
+  std::vector<KinematicSums> kinSums_;
+  std::vector<ContactSums> conSums_;
+  std::vector<CorrectorMax> corMax_;
   std::vector<uint32_t> rowBegin_;  ///< force-loop row partition per thread (size threads+1)
 
   std::array<gear::Scalar, 3> edge_;  ///< L_α

@@ -1,0 +1,6 @@
+# Google Benchmark microbenchmarks of the engine kernels (issue 8). Built with
+#   cmake --preset bench   (or -DBEADPACK_BENCHMARKS=ON), run build-bench/bin/beadpack-micro.
+find_package(benchmark REQUIRED)
+add_executable(beadpack-micro micro_engine.cpp)
+target_link_libraries(beadpack-micro PRIVATE beadpack_engine benchmark::benchmark)
+set_target_properties(beadpack-micro PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
