@@ -71,7 +71,7 @@ TEST(ProcedureD, ShortRunHoldsSigma22AndShearsMonotonically) {
   System sys = assembled(200, 5);
   ShearDef d;
   d.inertia = 0.05;
-  d.targetStrain = 1.0;
+  d.targetStrain = 2.0;  // long enough for a blocking error bar on σ22 below 0.05 at N = 200
   std::vector<double> s22, strain, mu, L2;
   DriverCallbacks cb;
   cb.sample = [&](const Sample& s) {
@@ -83,7 +83,7 @@ TEST(ProcedureD, ShortRunHoldsSigma22AndShearsMonotonically) {
   const Vec3 L0 = sys.cell().L;
   ShearResult r = runProcedureD(sys, d, cb);
   EXPECT_FALSE(r.interrupted);
-  EXPECT_GE(sys.shearStrain(), 1.0);
+  EXPECT_GE(sys.shearStrain(), 2.0);
   ASSERT_GT(s22.size(), 100u);
   for (size_t k = 1; k < strain.size(); ++k) EXPECT_GT(strain[k], strain[k - 1]);
   // σ22 = P on average after the transient (a 200-bead sample fluctuates strongly).

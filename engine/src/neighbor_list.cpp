@@ -12,7 +12,10 @@ namespace bp {
 // (b1, b2, b3) the candidates lie in rows b2-1..b2+1. A row reached across the x2 boundary
 // belongs to the image displaced by ±Δ along 1, so the three columns scanned there are
 // centred on the bin of x1_i ∓ Δ instead of b1: [x - w, x + w] is always covered.
-// Each pair is kept once (j > i) with the image code given by the nearest image.
+// Each pair is kept once, with the image code given by the nearest image: under its smaller
+// row, except a pair that crosses the x2 boundary (image k2 ≠ 0), kept under its larger row.
+// With rows sorted in x2 slabs (System::sortBeads) and split among threads by slab, each
+// thread then owns the pairs across one slab face, not the first thread both (balance).
 void NeighborList::build(const double* x, const double* y, const double* z, uint32_t n,
                          const PeriodicCell& cell, double cutoff) {
   const double minL = std::min({cell.L[0], cell.L[1], cell.L[2]});
@@ -44,7 +47,15 @@ void NeighborList::build(const double* x, const double* y, const double* z, uint
   if (!usedBins_) {
     for (uint32_t i = 0; i < n; ++i) {
       start[i] = uint32_t(neighbor.size());
-      for (uint32_t j = i + 1; j < n; ++j) tryPair(i, j);
+      for (uint32_t j = 0; j < n; ++j) {
+        if (j == i) continue;
+        Vec3 dr{x[j] - x[i], y[j] - y[i], z[j] - z[i]};
+        const Image im = cell.minimumImage(dr);
+        if ((im.k[1] != 0 ? j < i : j > i) && dot(dr, dr) < rc2) {
+          neighbor.push_back(j);
+          image.push_back(im.code());
+        }
+      }
     }
     start[n] = uint32_t(neighbor.size());
     return;
@@ -82,6 +93,7 @@ void NeighborList::build(const double* x, const double* y, const double* z, uint
     for (int d1 = -1; d1 <= 1; ++d1) {
       int r1 = b1 + d1;
       double x1 = x[i];
+      const bool across = r1 < 0 || r1 >= nb[1];  // the pair crosses the x2 boundary (k2 ≠ 0)
       if (r1 < 0) { r1 += nb[1]; x1 += cell.offset; }       // row below: image at -L2 shifted by -Δ
       else if (r1 >= nb[1]) { r1 -= nb[1]; x1 -= cell.offset; }  // row above: image shifted by +Δ
       const int c0 = binOf(x1, 0);
@@ -92,7 +104,7 @@ void NeighborList::build(const double* x, const double* y, const double* z, uint
           const uint32_t b = flat(r0, r1, r2);
           for (uint32_t p = binStart_[b]; p < binStart_[b + 1]; ++p) {
             const uint32_t j = binBeads_[p];
-            if (j > i) tryPair(i, j);
+            if (across ? j < i : j > i) tryPair(i, j);
           }
         }
       }

@@ -1,5 +1,6 @@
 // Verlet neighbour list with a skin, built from cell lists (binning), correct across the
-// Lees-Edwards boundary. Half list in CSR form: each pair once, under its smaller row.
+// Lees-Edwards boundary. Half list in CSR form: each pair once, under its smaller row — or
+// its larger row when the pair crosses the x2 boundary (balances threads' slabs).
 #pragma once
 
 #include <cstddef>
