@@ -114,7 +114,7 @@ struct SweepOptions {
   unsigned n = 1372;
   double kappa = 39000, zeta = 0.98;
   int threads = 1;
-  bool statics = false, dryRun = false, noReport = false;
+  bool statics = false, dryRun = false, noReport = false, json = false;
   double checkpointSeconds = 120;
   double discard = 1.0;  // strain always left out of the averages
   double rate = 6e6;  // assumed particle-steps/s per thread for the first estimate
@@ -623,7 +623,7 @@ std::string nowText() {
   return b;
 }
 
-void writeReport(const Folder& F, const std::string& command, double discard) {
+nlohmann::json writeReport(const Folder& F, const std::string& command, double discard) {
   Collected C = collect(F, discard);
   const int k = paperKappa(C.kappa);
   std::ostringstream md;
@@ -1100,6 +1100,32 @@ void writeReport(const Folder& F, const std::string& command, double discard) {
         "- Table III/VI values are for N = 4000; Table IV shows N = 1372 and 4000 agree within the error bars for "
         "I ≥ 3.2e-3.\n";
   writeTextAtomic(F.dir / "report.md", md.str());
+
+  // The same results for programs: DIR/report.json, and stdout with --json.
+  nlohmann::json out{{"folder", F.dir.string()}, {"kappa", C.kappa}, {"zeta", C.zeta}, {"pending", C.pending},
+                     {"points", nlohmann::json::array()}, {"fits", nlohmann::json::object()},
+                     {"steps", C.stepsTotal}, {"wall_seconds", C.wallTotal}};
+  for (const Row& r : C.rows)
+    out["points"].push_back({{"n", r.n}, {"inertia", r.inertia}, {"seeds", r.seeds}, {"mu", r.mu}, {"mu_err", r.muErr},
+                             {"phi", r.phi}, {"phi_err", r.phiErr}, {"z", r.z}, {"z_err", r.zErr}, {"F12", r.f12},
+                             {"F12_err", r.f12Err}, {"dmu_over_mu", r.dmu}, {"strain", r.strain},
+                             {"steady_from", r.steadyFrom}, {"steady", r.steady}, {"wall_seconds", r.wall}});
+  for (auto& [n, fo] : fits) {
+    nlohmann::json f{{"ok", fo.ok}, {"range", fo.why}};
+    if (fo.ok) {
+      const auto& m = fo.mu;
+      f["mu0"] = m.params[0]; f["mu0_err"] = m.scaledErrors[0];
+      f["c"] = m.params[1]; f["c_err"] = m.scaledErrors[1];
+      f["alpha"] = m.params[2]; f["alpha_err"] = m.scaledErrors[2];
+      f["mu_chi2"] = m.chi2; f["mu_dof"] = m.dof;
+      f["phi0"] = fo.phi.y0; f["phi0_err"] = fo.phi.y0ScaledErr;
+      f["nu"] = fo.phi.inverse.params[2]; f["nu_err"] = fo.phi.inverse.scaledErrors[2];
+      f["inertia_min"] = fo.lo; f["inertia_max"] = fo.hi;
+    }
+    out["fits"][std::to_string(n)] = f;
+  }
+  writeTextAtomic(F.dir / "report.json", out.dump(1) + "\n");
+  return out;
 }
 
 // ---------------------------------------------------------------------------------------
@@ -1329,9 +1355,10 @@ int runSweep(const SweepOptions& o0, const std::set<std::string>& given, const s
     return 130;
   }
   if (!o.noReport) {
-    writeReport(F, command, o.discard);
-    std::printf("wrote %s (sweep took %s)\n", (F.dir / "report.md").string().c_str(),
-                cli::formatDuration(elapsed()).c_str());
+    nlohmann::json j = writeReport(F, command, o.discard);
+    std::fprintf(o.json ? stderr : stdout, "wrote %s (sweep took %s)\n", (F.dir / "report.md").string().c_str(),
+                 cli::formatDuration(elapsed()).c_str());
+    if (o.json) cli::printJson(j);
   }
   return failed ? 3 : 0;
 }
@@ -1370,6 +1397,7 @@ void addSweep(CLI::App& app, cli::CommandBody& body) {
   sub->add_flag("--static", o->statics, "also run procedure S on each packing (Table VII, Fig. 10)");
   sub->add_flag("--dry-run", o->dryRun, "check the input, print the plan and the time estimate, run nothing");
   sub->add_flag("--no-report", o->noReport, "do not write the report at the end");
+  sub->add_flag("--json", o->json, "print the report's results (points, fits; also DIR/report.json) as JSON on stdout");
   sub->add_option("-o,--output", o->output, "sweep folder (created; reused to resume or extend)")->required();
   sub->callback([o, sub, &body] {
     std::set<std::string> given;
@@ -1383,16 +1411,19 @@ void addSweep(CLI::App& app, cli::CommandBody& body) {
 void addReport(CLI::App& app, cli::CommandBody& body) {
   auto dir = std::make_shared<std::string>();
   auto discard = std::make_shared<double>(1.0);
+  auto json = std::make_shared<bool>(false);
   auto* sub = app.add_subcommand("report", "Rebuild DIR/report.md and its figures from a sweep's finished runs");
+  sub->add_flag("--json", *json, "print the results (points, fits; also DIR/report.json) as JSON on stdout");
   sub->add_option("dir", *dir, "sweep folder (from beadpack sweep)")->required();
   sub->add_option("--discard", *discard, "strain left out of every average, at least (the start-up transient)")
       ->check(cli::nonNegative())->capture_default_str();
-  sub->callback([dir, discard, &body] {
-    body = [dir, discard] {
+  sub->callback([dir, discard, json, &body] {
+    body = [dir, discard, json] {
       Folder F{fs::path(*dir)};
       if (!fs::is_directory(F.dir)) throw cli::InputError("'" + *dir + "' is not a folder");
-      writeReport(F, joinArgs(), *discard);
-      std::printf("wrote %s\n", (F.dir / "report.md").string().c_str());
+      nlohmann::json j = writeReport(F, joinArgs(), *discard);
+      std::fprintf(*json ? stderr : stdout, "wrote %s\n", (F.dir / "report.md").string().c_str());
+      if (*json) cli::printJson(j);
       return 0;
     };
   });

@@ -69,4 +69,18 @@ rm -f "$D/report.md"
 "$bp" report "$D" >/dev/null 2>"$scratch/err5" || { echo "FAIL: report rc"; cat "$scratch/err5"; fail=1; }
 [ -s "$D/report.md" ] || { echo "FAIL: report did not rebuild report.md"; fail=1; }
 grep -q "3 lowest I" "$D/report.md" || { echo "FAIL: fit selection not explained"; fail=1; }
+# --json: the same results on stdout (and in DIR/report.json), consistent with the report.
+"$bp" report "$D" --json >"$scratch/rep.json" 2>"$scratch/err6" || { echo "FAIL: report --json rc"; cat "$scratch/err6"; fail=1; }
+python3 - "$scratch/rep.json" "$D/report.json" <<'PY' || fail=1
+import json, sys
+d = json.load(open(sys.argv[1])); f = json.load(open(sys.argv[2]))
+assert d == f, "stdout and report.json differ"
+pts = d["points"]
+assert {round(p["inertia"], 6) for p in pts} >= {0.1, 0.02}, pts
+import math
+for p in pts:  # tiny, short test runs: check the record, not the physics
+    assert p["n"] == 80 and p["mu_err"] > 0 and p["phi_err"] > 0, p
+    assert all(math.isfinite(p[k]) for k in ("mu", "phi", "z", "F12", "strain")), p
+assert "80" in d["fits"] and "range" in d["fits"]["80"], d["fits"]
+PY
 exit $fail
