@@ -83,6 +83,26 @@ nlohmann::json analyzeRun(const io::RunData& run, const std::string& file, const
   j["procedure"] = run.params.procedure;
   j["n"] = run.params.n;
 
+  // Procedure S: the state at every equilibrated τ (Φ(τ) of Fig. 11, connectivity of §IV A:
+  // p1 = p2 = p3 = 0 in equilibrium).
+  if (run.params.procedure == "S" && !run.increments.empty()) {
+    nlohmann::json inc = nlohmann::json::array();
+    bool p123 = true;
+    double phiMin = run.increments[0].phi, phiMax = phiMin;
+    for (size_t k = 0; k < run.increments.size(); ++k) {
+      const Sample& s = run.increments[k];
+      const double tau = k < run.incrementTau.size() ? run.incrementTau[k] : NAN;
+      inc.push_back({{"tau", tau}, {"phi", s.phi}, {"z", s.z}, {"z_backbone", s.zBackbone}, {"strain", s.strain},
+                     {"p_0", s.pn[0]}, {"p_1", s.pn[1]}, {"p_2", s.pn[2]}, {"p_3", s.pn[3]}});
+      p123 = p123 && s.pn[1] == 0 && s.pn[2] == 0 && s.pn[3] == 0;
+      phiMin = std::min(phiMin, s.phi);
+      phiMax = std::max(phiMax, s.phi);
+    }
+    j["increments"] = inc;
+    j["p123_zero_at_every_increment"] = p123;
+    j["phi_increment_range"] = {phiMin, phiMax};
+  }
+
   if (run.params.procedure == "D" || run.params.procedure == "imported") {
     const auto& S = run.series;
     if (S.size() < 16) throw cli::InputError("'" + file + "' has only " + std::to_string(S.size()) +
