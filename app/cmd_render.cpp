@@ -69,15 +69,6 @@ struct RenderOptions {
 // --live where they are not known in advance) [-].
 constexpr double kDefaultStrainPeriod = 0.05;
 
-double staticFrictionOfRun(const std::string& path) {
-  io::RunData run = readRunOrFail(path);
-  if (run.params.procedure != "S") throw cli::InputError("'" + path + "' is not a procedure-S run (beadpack static)");
-  auto j = nlohmann::json::parse(run.resultsJson.empty() ? "{}" : run.resultsJson, nullptr, false);
-  if (j.is_discarded() || !j.value("complete", false) || !j.contains("mu_stat"))
-    throw cli::InputError("'" + path + "' did not reach tau_max (procedure S incomplete)");
-  return j["mu_stat"].get<double>();
-}
-
 struct AnalogyChoice {
   std::shared_ptr<const toy::Profile> profile;
   double muStatic = 0, muDynamic = 0;  // shown in the title (0: not known)
@@ -90,7 +81,7 @@ AnalogyChoice chooseAnalogySlider(const RenderOptions& o, const std::function<do
   using namespace bp::toy;
   if (!o.staticFile.empty() && o.muStatic > 0) throw cli::InputError("give --static or --mu-static, not both");
   AnalogyChoice c;
-  c.muStatic = o.staticFile.empty() ? o.muStatic : staticFrictionOfRun(o.staticFile);
+  c.muStatic = o.staticFile.empty() ? o.muStatic : staticFrictionOf(o.staticFile);
   char buf[160];
   try {
     if (o.profileGiven) {

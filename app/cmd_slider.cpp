@@ -56,15 +56,6 @@ double dynamicFrictionOf(const std::string& path, double& err) {
 }
 
 // μ_stat of a procedure-S run that completed (reached τ_max).
-double staticFrictionOf(const std::string& path) {
-  io::RunData run = readRunOrFail(path);
-  if (run.params.procedure != "S") throw cli::InputError("'" + path + "' is not a procedure-S run (beadpack static)");
-  auto j = nlohmann::json::parse(run.resultsJson.empty() ? "{}" : run.resultsJson, nullptr, false);
-  if (j.is_discarded() || !j.value("complete", false) || !j.contains("mu_stat"))
-    throw cli::InputError("'" + path + "' did not reach tau_max (procedure S incomplete)");
-  return j["mu_stat"].get<double>();
-}
-
 // JSON number, or null for a value that was not measured or is infinite.
 nlohmann::json num(double v, bool measured = true) {
   return measured && std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);

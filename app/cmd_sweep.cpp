@@ -623,6 +623,19 @@ std::string nowText() {
   return b;
 }
 
+/// A log-x report figure (the common set-up of Figs. 6-16).
+Figure logFigure(const fs::path& file, const std::string& title, const std::string& xLabel,
+                 const std::string& yLabel, const std::string& legend) {
+  Figure f;
+  f.file = file.string();
+  f.title = title;
+  f.xLabel = xLabel;
+  f.yLabel = yLabel;
+  f.xLog = true;
+  f.legend = legend;
+  return f;
+}
+
 nlohmann::json writeReport(const Folder& F, const std::string& command, double discard) {
   Collected C = collect(F, discard);
   const int k = paperKappa(C.kappa);
@@ -905,12 +918,9 @@ nlohmann::json writeReport(const Folder& F, const std::string& command, double d
     };
     const unsigned nFit = *sizes.rbegin();
     // Fig. 6
-    Figure f6;
-    f6.file = (F.dir / "fig6-mu-vs-I.png").string();
-    f6.title = "Fig. 6: macroscopic friction μ* vs inertial number I";
-    f6.xLabel = "I";
-    f6.yLabel = "μ*";
-    f6.xLog = true;
+    Figure f6 =
+        logFigure(F.dir / "fig6-mu-vs-I.png",
+                  "Fig. 6: macroscopic friction μ* vs inertial number I", "I", "μ*", "top-left");
     perN([](const Row& r) { return r.mu; }, [](const Row& r) { return r.muErr; }, 1, f6.series);
     {
       FigureSeries p;
@@ -934,13 +944,8 @@ nlohmann::json writeReport(const Folder& F, const std::string& command, double d
     }
     figs.push_back(f6);
     // Fig. 8
-    Figure f8;
-    f8.file = (F.dir / "fig8-phi-vs-I.png").string();
-    f8.title = "Fig. 8: packing fraction Φ vs I";
-    f8.xLabel = "I";
-    f8.yLabel = "Φ";
-    f8.xLog = true;
-    f8.legend = "bottom-left";
+    Figure f8 = logFigure(F.dir / "fig8-phi-vs-I.png", "Fig. 8: packing fraction Φ vs I", "I", "Φ",
+                          "bottom-left");
     perN([](const Row& r) { return r.phi; }, [](const Row& r) { return r.phiErr; }, 1, f8.series);
     {
       auto t6 = kTable6[k];
@@ -965,13 +970,8 @@ nlohmann::json writeReport(const Folder& F, const std::string& command, double d
     }
     figs.push_back(f8);
     // Fig. 13
-    Figure f13;
-    f13.file = (F.dir / "fig13-z-vs-I.png").string();
-    f13.title = "Fig. 13: coordination number z vs I";
-    f13.xLabel = "I";
-    f13.yLabel = "z";
-    f13.xLog = true;
-    f13.legend = "bottom-left";
+    Figure f13 = logFigure(F.dir / "fig13-z-vs-I.png", "Fig. 13: coordination number z vs I", "I",
+                           "z", "bottom-left");
     perN([](const Row& r) { return r.z; }, [](const Row& r) { return r.zErr; }, 1, f13.series);
     {
       FigureSeries p;
@@ -989,13 +989,9 @@ nlohmann::json writeReport(const Folder& F, const std::string& command, double d
     }
     figs.push_back(f13);
     // Fig. 16
-    Figure f16;
-    f16.file = (F.dir / "fig16-fabric-vs-I.png").string();
-    f16.title = "Fig. 16: fabric anisotropy vs I (N = " + std::to_string(nFit) + ")";
-    f16.xLabel = "I";
-    f16.yLabel = "fabric";
-    f16.xLog = true;
-    f16.legend = "bottom-left";
+    Figure f16 = logFigure(F.dir / "fig16-fabric-vs-I.png",
+                           "Fig. 16: fabric anisotropy vs I (N = " + std::to_string(nFit) + ")",
+                           "I", "fabric", "bottom-left");
     f16.includeZeroY = true;
     {
       FigureSeries a, b, c;
@@ -1028,14 +1024,9 @@ nlohmann::json writeReport(const Folder& F, const std::string& command, double d
     figs.push_back(f16);
     // Fig. 7 (when several sizes)
     if (sizes.size() >= 2) {
-      Figure f7;
-      f7.file = (F.dir / "fig7-dmu-vs-N.png").string();
-      f7.title = "Fig. 7: Δμ/μ* vs N";
-      f7.xLabel = "N";
-      f7.yLabel = "Δμ/μ*";
-      f7.xLog = true;
+      Figure f7 =
+          logFigure(F.dir / "fig7-dmu-vs-N.png", "Fig. 7: Δμ/μ* vs N", "N", "Δμ/μ*", "top-right");
       f7.yLog = true;
-      f7.legend = "top-right";
       int c = 1;
       for (auto& [I, rs] : byI) {
         if (rs.size() < 2) continue;
@@ -1056,13 +1047,8 @@ nlohmann::json writeReport(const Folder& F, const std::string& command, double d
     }
     // Fig. 10 (when static runs are there)
     if (!C.statics.empty()) {
-      Figure f10;
-      f10.file = (F.dir / "fig10-mustat-vs-N.png").string();
-      f10.title = "Fig. 10: static friction μ_stat vs N";
-      f10.xLabel = "N";
-      f10.yLabel = "μ_stat";
-      f10.xLog = true;
-      f10.legend = "top-right";
+      Figure f10 = logFigure(F.dir / "fig10-mustat-vs-N.png",
+                             "Fig. 10: static friction μ_stat vs N", "N", "μ_stat", "top-right");
       FigureSeries s, p;
       for (auto& st : C.statics) s.x.push_back(st.n), s.y.push_back(st.mu);
       s.label = "beadpack procedure S";

@@ -65,6 +65,15 @@ bool isEquilibratedPacking(const io::RunData& d) {
   return !j.is_discarded() && j.value("equilibrated", false);
 }
 
+double staticFrictionOf(const std::string& path) {
+  io::RunData run = readRunOrFail(path);
+  if (run.params.procedure != "S") throw cli::InputError("'" + path + "' is not a procedure-S run (beadpack static)");
+  auto j = nlohmann::json::parse(run.resultsJson.empty() ? "{}" : run.resultsJson, nullptr, false);
+  if (j.is_discarded() || !j.value("complete", false) || !j.contains("mu_stat"))
+    throw cli::InputError("'" + path + "' did not reach tau_max (procedure S incomplete)");
+  return j["mu_stat"].get<double>();
+}
+
 nlohmann::json stateSummary(const Sample& s) {
   nlohmann::json j;
   j["phi"] = s.phi;

@@ -45,6 +45,10 @@ class Checkpointer {
 /// True for a procedure-O file with a checkpoint whose results say it equilibrated.
 bool isEquilibratedPacking(const io::RunData& d);
 
+/// μ_stat of a finished procedure-S run file; cli::InputError if the file is not an S run
+/// or did not reach τ_max.
+double staticFrictionOf(const std::string& path);
+
 /// The JSON summary of a packing or a state (phi, z, z*, rattlers, p_n, stress, fabric).
 nlohmann::json stateSummary(const Sample& s);
 

@@ -380,38 +380,47 @@ inline void beadRange(uint32_t n, int q, int P, uint32_t& b, uint32_t& e) {
 }
 }  // namespace
 
-void System::evaluate() {
-  const PeriodicCell c = cell();
+// The bead passes of one evaluation in one parallel region: kinematics (with Integrate, the
+// Gear predictor first) | barrier | forces | barrier | force reduction (with Integrate, the
+// corrector). Work is split into threads_ parts; a team smaller than asked for takes several
+// parts each, so that the sums (in part order) do not depend on the team size. marks, if
+// given, receive the times at the two barriers (thread 0's view).
+template <bool Integrate>
+void System::beadPasses(const PeriodicCell& c, std::chrono::steady_clock::time_point* marks) {
   std::array<Vec3, 27> S, V;
   c.shiftTables(S, V);
 #pragma omp parallel num_threads(threads_) if (threads_ > 1)
   {
-    // Work is split into threads_ parts; a team smaller than asked for takes several parts
-    // each, so that the sums (in part order) do not depend on the team size.
     const int t = omp_get_thread_num(), T = omp_get_num_threads();
     for (int q = t; q < threads_; q += T) {
       uint32_t b, e;
       beadRange(n_, q, threads_, b, e);
-      kinematicsRange<false>(c, b, e, kinSums_[q]);
+      kinematicsRange<Integrate>(c, b, e, kinSums_[q]);
     }
 #pragma omp barrier
+    if (marks && t == 0) marks[0] = Clock::now();
     for (int q = t; q < threads_; q += T) forceRows(S, V, q, conSums_[q]);
 #pragma omp barrier
+    if (marks && t == 0) marks[1] = Clock::now();
     for (int q = t; q < threads_; q += T) {
       uint32_t b, e;
       beadRange(n_, q, threads_, b, e);
-      reduceRange<false>(c, b, e, corMax_[q]);
+      reduceRange<Integrate>(c, b, e, corMax_[q]);
     }
   }
+}
+
+void System::evaluate() {
+  const PeriodicCell c = cell();
+  beadPasses<false>(c, nullptr);
   finishObservables(c, kinSums_, conSums_);
   double m2 = 0;
   for (auto& a : corMax_) m2 = std::max(m2, a.force2);
   obs_.maxNetForce = std::sqrt(m2);
 }
 
-// One time step in one parallel region: (predictor + kinematics) | barrier | forces |
-// barrier | (force reduction + corrector), each thread on its own beads / list rows; the cell
-// (a few scalars) is predicted before and corrected after, serially.
+// One time step: the cell (a few scalars) predicted serially, the beads in one parallel region
+// (beadPasses), then the cell corrected serially.
 void System::step(uint64_t nsteps) {
   const double halfDt2 = 0.5 * dt_ * dt_;
   for (uint64_t it = 0; it < nsteps; ++it) {
@@ -424,30 +433,11 @@ void System::step(uint64_t nsteps) {
     const PeriodicCell c = predictedCell();
     for (int a = 0; a < 3; ++a) edge_[a].predict();
     offset_.predict();
-    std::array<Vec3, 27> S, V;
-    c.shiftTables(S, V);
 
     // --- beads: predictor + kinematics, forces at the predicted state, corrector ---
-    Clock::time_point t2, t3;
-#pragma omp parallel num_threads(threads_) if (threads_ > 1)
-    {
-      const int t = omp_get_thread_num(), T = omp_get_num_threads();
-      for (int q = t; q < threads_; q += T) {
-        uint32_t b, e;
-        beadRange(n_, q, threads_, b, e);
-        kinematicsRange<true>(c, b, e, kinSums_[q]);
-      }
-#pragma omp barrier
-      if (t == 0) t2 = Clock::now();
-      for (int q = t; q < threads_; q += T) forceRows(S, V, q, conSums_[q]);
-#pragma omp barrier
-      if (t == 0) t3 = Clock::now();
-      for (int q = t; q < threads_; q += T) {
-        uint32_t b, e;
-        beadRange(n_, q, threads_, b, e);
-        reduceRange<true>(c, b, e, corMax_[q]);
-      }
-    }
+    Clock::time_point marks[2];
+    beadPasses<true>(c, marks);
+    const Clock::time_point t2 = marks[0], t3 = marks[1];
     finishObservables(c, kinSums_, conSums_);
     double maxF2 = 0, maxD2 = 0;
     for (auto& a : corMax_) { maxF2 = std::max(maxF2, a.force2); maxD2 = std::max(maxD2, a.disp2); }

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -167,6 +168,8 @@ class System {
   void forceRows(const std::array<Vec3, 27>& S, const std::array<Vec3, 27>& V, int part, ContactSums& acc);
   template <bool Correct>
   void reduceRange(const PeriodicCell& c, uint32_t b, uint32_t e, CorrectorMax& acc);
+  template <bool Integrate>
+  void beadPasses(const PeriodicCell& c, std::chrono::steady_clock::time_point* marks);
   void finishObservables(const PeriodicCell& c, const std::vector<KinematicSums>& kin,
                          const std::vector<ContactSums>& con);
   void rebuild();
