@@ -363,8 +363,35 @@ void addSliderPanel(Frame& f, const Rect& rect, const toy::SliderFrame& s, float
   std::string l2 = (s.hasPiston ? fmt("piston force / W = %.3f", s.muApplied) + fmt("    running μ_D = %.4f", s.muRunning)
                                 : fmt("F / W = %.3f", s.muApplied)) +
                    fmt("    expected μ_S = %.4f", s.muStaticExpected) + fmt("    μ_D = %.4f", s.muDynamicExpected);
-  f.text({rect.x + fs, rect.y + 1.6f * fs}, "Bumpy slider (paper §III E 3, Fig. 12)    " + l1, 1.1f * fs, kInk, 0, 1);
-  f.text({rect.x + fs, rect.y + 3.1f * fs}, l2, 1.1f * fs, kGrey, 0, 1);
+  const std::string t1 = "Bumpy slider (paper §III E 3, Fig. 12)    " + l1;
+  // A narrow panel (the analogy view's right half) wraps the info at its "    " separators
+  // (the frame description has no font: widths estimated at 0.55 em per character).
+  const float avail = rect.w - 2 * fs;
+  auto width = [](const std::string& u, float size) {
+    size_t n = 0;
+    for (unsigned char c : u) n += (c & 0xC0) != 0x80;
+    return 0.55f * size * float(n);
+  };
+  const float size = width(t1, 1.1f * fs) <= avail && width(l2, 1.1f * fs) <= avail ? 1.1f * fs : fs;
+  float y = rect.y + 1.6f * fs;
+  for (const auto& [text, col] : {std::pair<std::string, Rgba>{t1, kInk}, std::pair<std::string, Rgba>{l2, kGrey}}) {
+    std::string line;
+    size_t pos = 0;
+    while (pos <= text.size()) {
+      size_t next = text.find("    ", pos);
+      const std::string tok = text.substr(pos, next == std::string::npos ? std::string::npos : next - pos);
+      if (!line.empty() && width(line + "    " + tok, size) > avail) {
+        f.text({rect.x + fs, y}, line, size, col, 0, 1);
+        y += 1.4f * size;
+        line.clear();
+      }
+      line += (line.empty() ? "" : "    ") + tok;
+      if (next == std::string::npos) break;
+      pos = next + 4;
+    }
+    f.text({rect.x + fs, y}, line, size, col, 0, 1);
+    y += 1.4f * size;
+  }
 }
 
 void addAnalogyPanels(Frame& f, const Rect& rect, const FrameData& d, const ViewDef& def, float fs) {
