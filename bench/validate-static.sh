@@ -18,5 +18,12 @@ run "D500-I0.0032-analysis" "$bp" analyze "$out/D500-I0.0032.h5" --from-strain 0
 for seed in 1 2 3 4; do
   run "S500-seed$seed" "$bp" static "$out/pack500-$seed.h5" --threads "$threads" -o "$out/S500-$seed.h5"  # flow cap: --max-strain-per-increment 0.5 (default)
   run "KS-S500-seed$seed-vs-D" "$bp" compare "$out/S500-$seed.h5" "$out/D500-I0.0032.h5" --from-strain 0.5
+  run "S500-$seed-analysis" "$bp" analyze "$out/S500-$seed.h5"   # per-increment Φ, z, p_n
 done
+# Protocol sensitivity of mu_stat (docs/validation.md): strain cap and budget, then delta tau.
+for seed in 4 2; do
+  run "S500-seed$seed-cap2" "$bp" static "$out/pack500-$seed.h5" --threads "$threads" --max-strain-per-increment 2 \
+      --max-steps-per-increment 20000000 -o "$out/S500-$seed-cap2.h5"
+done
+run "S500-seed4-dtau0.0025" "$bp" static "$out/pack500-4.h5" --threads "$threads" --dtau 0.0025 -o "$out/S500-4-dtau0.0025.h5"
 echo "all done"
