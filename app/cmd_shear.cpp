@@ -107,11 +107,7 @@ int runShear(const ShearOptions& o) {
     std::snprintf(extra, sizeof extra, " strain %.4f  mu %.3f  phi %.4f", s.shearStrain(),
                   st.yy != 0 ? -st.xy / st.yy : 0.0, s.packingFraction());
     bar.update(s.shearStrain() - start, extra);
-    if (ckpt.due()) {
-      run.checkpoint = s.state();
-      ckpt.write(run);
-    }
-    return !stopRequested();
+    return ckpt.checkpointAndContinue(run, s);
   };
   const auto t0 = std::chrono::steady_clock::now();
   ShearResult r = runProcedureD(sys, d, cb);

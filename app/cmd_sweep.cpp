@@ -379,11 +379,7 @@ bool shearPoint(const Folder& F, const Point& p, int threads, double checkpointS
   cb.progress = [&](const System& s) {
     const auto& st = s.observables().stress;
     onProgress(s.shearStrain() - start, st.yy != 0 ? -st.xy / st.yy : 0.0);
-    if (ckpt.due()) {
-      run.checkpoint = s.state();
-      ckpt.write(run);
-    }
-    return !stopRequested();
+    return ckpt.checkpointAndContinue(run, s);
   };
   const auto t0 = std::chrono::steady_clock::now();
   ShearResult r = runProcedureD(sys, d, cb);

@@ -59,6 +59,14 @@ void Checkpointer::write(const io::RunData& run) {
   last_ = std::chrono::steady_clock::now();
 }
 
+bool Checkpointer::checkpointAndContinue(io::RunData& run, const System& s) {
+  if (due()) {
+    run.checkpoint = s.state();
+    write(run);
+  }
+  return !stopRequested();
+}
+
 bool isEquilibratedPacking(const io::RunData& d) {
   if (d.params.procedure != "O" || !d.checkpoint || d.resultsJson.empty()) return false;
   auto j = nlohmann::json::parse(d.resultsJson, nullptr, false);

@@ -34,6 +34,9 @@ class Checkpointer {
       : path_(std::move(path)), interval_(intervalSeconds), last_(std::chrono::steady_clock::now()) {}
   bool due() const;
   void write(const io::RunData& run);
+  /// The progress callback's tail: when due, store the system's state in run and write it;
+  /// then false if a stop was requested (SIGINT/SIGTERM), true to go on.
+  bool checkpointAndContinue(io::RunData& run, const System& s);
   const std::string& path() const { return path_; }
 
  private:
