@@ -21,6 +21,7 @@ struct BenchOptions {
   double kappa = 8400;
   double dt = 0;
   double inertia = 0.01;
+  std::string experiment = "shear";  // shear: procedure D (σ22 held, γ̇ = I); nve: fixed cell, no shear
   double skin = 0;
   std::string packing;
   bool json = false;
@@ -87,7 +88,9 @@ int runBench(const BenchOptions& o) {
   def.fixedTimeStep = o.dt;
   if (o.skin > 0) def.skin = o.skin;
   System sys(def, *pack.checkpoint);
-  sys.setControl(shearRateControl(o.inertia, 1.0));
+  // nve: the cell fixed and no shear (what LAMMPS's plain fix nve/sphere integrates); the
+  // beads still follow the Gear scheme of the paper.
+  sys.setControl(o.experiment == "nve" ? ControlDef{} : shearRateControl(o.inertia, 1.0));
   sys.step(200);  // warm-up: first list build and sort, caches
   // Best of --repeat timings (this is shared hardware: the fastest is the least disturbed);
   // every repeat continues the same run from where the previous one stopped.
@@ -123,6 +126,7 @@ int runBench(const BenchOptions& o) {
                    {"bytes_per_bead", double(sys.memoryBytes()) / sys.size()},
                    {"phi", sys.packingFraction()},
                    {"packing", source},
+                   {"experiment", o.experiment},
                    {"phase_seconds", {{"forces", ph.forces}, {"integrate", ph.integrate}, {"neighbor", ph.neighbor}}}};
   if (o.json) {
     cli::printJson(j);
@@ -149,6 +153,8 @@ void addBench(CLI::App& app, cli::CommandBody& body) {
   sub->add_option("--kappa", o->kappa, "stiffness number of the standard packing")->check(cli::positive())->capture_default_str();
   sub->add_option("--dt", o->dt, "time step (default: δ rule of Eq. 4)")->check(cli::positive());
   sub->add_option("--skin", o->skin, "Verlet skin [a] (default: the packing's)")->check(cli::inRange(0.01, 1.0));
+  sub->add_option("--experiment", o->experiment, "shear (procedure D, sigma22 held) or nve (fixed cell, no shear)")
+      ->check(CLI::IsMember({"shear", "nve"}))->capture_default_str();
   sub->add_option("--inertia", o->inertia, "shear rate during the timing")->check(cli::positive())->capture_default_str();
   sub->add_option("--packing", o->packing, "use this packing (run file) instead of the cached standard one");
   sub->add_flag("--json", o->json, "print results as JSON on stdout");

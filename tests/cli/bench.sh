@@ -29,4 +29,7 @@ bad bench --repeat 0 --packing "$s/pack.h5"
 bad bench --dt nan --packing "$s/pack.h5"
 bad bench --packing "$s/missing.h5"
 bad bench --bogus
+bad bench --experiment npt --packing "$s/pack.h5"
+"$bp" bench --packing "$s/pack.h5" --steps 100 --experiment nve --json >"$s/nve.json" 2>/dev/null || { echo "FAIL: bench --experiment nve"; fail=1; }
+python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d['experiment']=='nve' and d['steps']==100, d" "$s/nve.json" || fail=1
 exit $fail
