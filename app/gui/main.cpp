@@ -230,6 +230,8 @@ void drawPanel(App& app, float width, float height) {
   ImGui::SetNextWindowSize({width, height});
   ImGui::Begin("beadpack", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar);
+  // Widgets leave 9.5 em for their labels ("speed (steps/tick)", "I inertial no.") at every width.
+  ImGui::PushItemWidth(-9.5f * ImGui::GetFontSize());
   ImGui::Text("beadpack — frictionless bead packs");
   int current = 0;
   const auto& ls = gui::lessons();
@@ -268,6 +270,7 @@ void drawPanel(App& app, float width, float height) {
   if (!app.message.empty()) ImGui::TextWrapped("%s", app.message.c_str());
   ImGui::Separator();
   app.lesson->DrawControls();
+  ImGui::PopItemWidth();
   ImGui::End();
 }
 
