@@ -11,6 +11,7 @@
 #include "beadpack/scene.h"
 #include "beadpack/toymodel/profile.h"
 #include "beadpack/toymodel/slider_frame.h"
+#include "snapshot_fixture.h"
 
 using namespace bp;
 using namespace bp::render;
@@ -28,22 +29,7 @@ std::vector<double> sawSeries(size_t n, const std::vector<size_t>& dropAfter, do
   return mu;
 }
 
-Snapshot testSnapshot() {
-  Configuration conf = fccLattice(3, 0.99);
-  Rng rng(5);
-  Snapshot s;
-  s.cell = conf.cell;
-  s.cell.offset = 0.5;
-  s.cell.offsetRate = 0.01 * s.cell.L[1];
-  s.strain = 0.3;
-  for (auto p : conf.positions) {
-    for (int a = 0; a < 3; ++a) p[a] += 0.01 * (rng.uniform() - 0.5);
-    s.cell.wrap(p);
-    s.positions.push_back(p);
-    s.velocities.push_back({0.01 * (p[1] - s.cell.L[1] / 2), 0, 0});
-  }
-  return s;
-}
+Snapshot testSnapshot() { return bp::fixture::jitteredShearedFcc(3, 5, 0.5, 0.3); }
 
 std::vector<Sample> samplesOf(const std::vector<double>& mu, double dStrain) {
   std::vector<Sample> out(mu.size());

@@ -7,28 +7,14 @@
 #include "beadpack/render/plot.h"
 #include "beadpack/render/views.h"
 #include "beadpack/scene.h"
+#include "snapshot_fixture.h"
 
 using namespace bp;
 using namespace bp::render;
 
 namespace {
 // A jittered, slightly compressed fcc packing of 4 m³ beads, sheared at rate 0.01.
-Snapshot testSnapshot(int m = 3, double offset = 0.7) {
-  Configuration conf = fccLattice(m, 0.99);
-  Rng rng(3);
-  Snapshot s;
-  s.cell = conf.cell;
-  s.cell.offset = offset;
-  s.cell.offsetRate = 0.01 * s.cell.L[1];
-  s.strain = 0.25;
-  for (auto p : conf.positions) {
-    for (int a = 0; a < 3; ++a) p[a] += 0.01 * (rng.uniform() - 0.5);
-    s.cell.wrap(p);
-    s.positions.push_back(p);
-    s.velocities.push_back({0.01 * (p[1] - s.cell.L[1] / 2), 0, 0});
-  }
-  return s;
-}
+Snapshot testSnapshot(int m = 3, double offset = 0.7) { return bp::fixture::jitteredShearedFcc(m, 3, offset, 0.25); }
 ContactLaw testLaw() {
   MaterialDef m;
   m.stiffnessNumber = 8400;

@@ -19,6 +19,7 @@
 #include "beadpack/scene.h"
 #include "beadpack/toymodel/profile.h"
 #include "beadpack/toymodel/slider_frame.h"
+#include "snapshot_fixture.h"
 
 using bp::Configuration, bp::ContactLaw, bp::MaterialDef, bp::Rng, bp::Sample, bp::Snapshot, bp::fccLattice;
 using namespace bp::render;
@@ -30,22 +31,7 @@ OffscreenRenderer& renderer() {
   return r;
 }
 
-Snapshot smallSnapshot() {
-  Configuration conf = fccLattice(3, 0.99);
-  Rng rng(11);
-  Snapshot s;
-  s.cell = conf.cell;
-  s.cell.offset = 0.8;
-  s.cell.offsetRate = 0.01 * s.cell.L[1];
-  s.strain = 0.4;
-  for (auto p : conf.positions) {
-    for (int a = 0; a < 3; ++a) p[a] += 0.01 * (rng.uniform() - 0.5);
-    s.cell.wrap(p);
-    s.positions.push_back(p);
-    s.velocities.push_back({0.01 * (p[1] - s.cell.L[1] / 2) + 0.002 * (rng.uniform() - 0.5), 0, 0});
-  }
-  return s;
-}
+Snapshot smallSnapshot() { return bp::fixture::jitteredShearedFcc(3, 11, 0.8, 0.4, 0.002); }
 
 struct Fixture {
   SnapshotView sv;
