@@ -13,13 +13,13 @@
 
 namespace bp::io {
 
-namespace {
-
-std::string fmt17(double v) {
+std::string exactNumber(double v) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;
 }
+
+namespace {
 
 // Reads a whole file; LammpsError if it cannot be opened.
 std::string slurp(const std::string& path) {
@@ -138,21 +138,21 @@ std::string lammpsDataText(const Snapshot& snap, const std::string& title) {
   s.reserve(n * 120 + 512);
   s += "LAMMPS data file: " + title + " (beadpack; a = m = P = 1, atom_style sphere)\n\n";
   s += std::to_string(n) + " atoms\n1 atom types\n\n";
-  s += "0 " + fmt17(c.L[0]) + " xlo xhi\n";
-  s += "0 " + fmt17(c.L[1]) + " ylo yhi\n";
-  s += "0 " + fmt17(c.L[2]) + " zlo zhi\n";
-  s += fmt17(c.offset) + " 0 0 xy xz yz\n\n";
+  s += "0 " + exactNumber(c.L[0]) + " xlo xhi\n";
+  s += "0 " + exactNumber(c.L[1]) + " ylo yhi\n";
+  s += "0 " + exactNumber(c.L[2]) + " zlo zhi\n";
+  s += exactNumber(c.offset) + " 0 0 xy xz yz\n\n";
   s += "Atoms # sphere\n\n";
-  const std::string dens = fmt17(6.0 / M_PI);
+  const std::string dens = exactNumber(6.0 / M_PI);
   for (size_t i = 0; i < n; ++i) {
     const Vec3& r = snap.positions[i];
-    s += std::to_string(i + 1) + " 1 1 " + dens + " " + fmt17(r[0]) + " " + fmt17(r[1]) + " " + fmt17(r[2]) + "\n";
+    s += std::to_string(i + 1) + " 1 1 " + dens + " " + exactNumber(r[0]) + " " + exactNumber(r[1]) + " " + exactNumber(r[2]) + "\n";
   }
   if (snap.velocities.size() == n) {
     s += "\nVelocities\n\n";
     for (size_t i = 0; i < n; ++i) {
       const Vec3& v = snap.velocities[i];
-      s += std::to_string(i + 1) + " " + fmt17(v[0]) + " " + fmt17(v[1]) + " " + fmt17(v[2]) + " 0 0 0\n";
+      s += std::to_string(i + 1) + " " + exactNumber(v[0]) + " " + exactNumber(v[1]) + " " + exactNumber(v[2]) + " 0 0 0\n";
     }
   }
   return s;

@@ -39,6 +39,9 @@ struct LammpsError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A real with 17 significant digits ("%.17g"): what LAMMPS reads back exactly.
+std::string exactNumber(double v);
+
 /// Tsuji's α(e) polynomial as LAMMPS evaluates it (pair_granular.cpp).
 double tsujiAlpha(double e);
 /// The e with tsujiAlpha(e) = alpha on the decreasing branch e <= 1 (bisection, then Newton;
