@@ -26,8 +26,8 @@ for seed in 4 2; do
       --max-steps-per-increment 20000000 -o "$out/S500-$seed-cap2.h5"
 done
 run "S500-seed4-dtau0.0025" "$bp" static "$out/pack500-4.h5" --threads "$threads" --dtau 0.0025 -o "$out/S500-4-dtau0.0025.h5"
-# Stiffness: kappa1 = 39000 packings, seeds 1-2 (Table VII mixes kappa1 and kappa2 samples).
-for seed in 1 2; do
+# Stiffness: kappa1 = 39000 packings, seeds 1-4 (Table VII mixes kappa1 and kappa2 samples).
+for seed in 1 2 3 4; do
   run "O500-kappa39000-seed$seed" "$bp" prepare --n 500 --kappa 39000 --zeta 0.98 --seed "$seed" --threads "$threads" -o "$out/pack500-k1-$seed.h5"
   run "S500-kappa39000-seed$seed" "$bp" static "$out/pack500-k1-$seed.h5" --threads "$threads" -o "$out/S500-k1-$seed.h5"
 done
