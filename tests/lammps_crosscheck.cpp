@@ -18,6 +18,7 @@
 #include "beadpack/measure.h"
 #include "beadpack/scene.h"
 #include "beadpack/system.h"
+#include "snapshot_fixture.h"
 
 using namespace bp;
 
@@ -35,18 +36,7 @@ std::string scratchDir(const std::string& name) {
 // A dense disordered configuration in a sheared (tilted) cell: an fcc lattice squeezed into
 // overlap (h up to ~3e-2) and shaken; velocities optional.
 Snapshot shakenPacking(uint64_t seed, double offsetFraction, bool velocities) {
-  Configuration c = fccLattice(5, 0.985);
-  Rng rng(seed);
-  Snapshot s;
-  s.cell = c.cell;
-  s.cell.offset = offsetFraction * c.cell.L[0];
-  for (Vec3 r : c.positions) {
-    for (int a = 0; a < 3; ++a) r[a] += 0.01 * rng.normal();
-    s.cell.wrap(r);
-    s.positions.push_back(r);
-    if (velocities) s.velocities.push_back({0.05 * rng.normal(), 0.05 * rng.normal(), 0.05 * rng.normal()});
-  }
-  return s;
+  return bp::fixture::shakenFcc(5, 0.985, seed, offsetFraction, velocities ? 0.05 : 0.0);
 }
 
 int sh(const std::string& cmd) {

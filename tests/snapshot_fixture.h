@@ -1,5 +1,5 @@
-// Shared test fixture: a jittered, slightly compressed fcc lattice sheared at γ̇ = 0.01, as a
-// measurement Snapshot (the render tests' standard input).
+// Shared test fixtures: small lattice-based Snapshots (the render tests' sheared fcc, the
+// LAMMPS tests' shaken, overlapping fcc).
 #pragma once
 
 #include <cstdint>
@@ -27,6 +27,26 @@ inline Snapshot jitteredShearedFcc(int m, uint64_t seed, double offset, double s
     double v1 = 0.01 * (p[1] - s.cell.L[1] / 2);
     if (velocityNoise > 0) v1 += velocityNoise * (rng.uniform() - 0.5);
     s.velocities.push_back({v1, 0, 0});
+  }
+  return s;
+}
+
+/// A dense disordered configuration: an fcc lattice of 4 m³ beads at nearest-neighbour
+/// distance `spacing` (< 1: squeezed into overlap), shaken by a Gaussian of σ = 0.01 per axis,
+/// in a cell with Lees-Edwards offset offsetFraction · L1; if velocitySigma > 0, Gaussian
+/// velocities of that σ (drawn after each bead's shake).
+inline Snapshot shakenFcc(int m, double spacing, uint64_t seed, double offsetFraction, double velocitySigma) {
+  Configuration c = fccLattice(m, spacing);
+  Rng rng(seed);
+  Snapshot s;
+  s.cell = c.cell;
+  s.cell.offset = offsetFraction * c.cell.L[0];
+  for (Vec3 r : c.positions) {
+    for (int a = 0; a < 3; ++a) r[a] += 0.01 * rng.normal();
+    s.cell.wrap(r);
+    s.positions.push_back(r);
+    if (velocitySigma > 0)
+      s.velocities.push_back({velocitySigma * rng.normal(), velocitySigma * rng.normal(), velocitySigma * rng.normal()});
   }
   return s;
 }

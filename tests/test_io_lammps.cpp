@@ -13,6 +13,7 @@
 #include "beadpack/measure.h"
 #include "beadpack/scene.h"
 #include "beadpack/system.h"
+#include "snapshot_fixture.h"
 
 using namespace bp;
 
@@ -31,18 +32,7 @@ void writeFile(const std::string& path, const std::string& text) {
 // A dense disordered configuration: an fcc lattice squeezed into overlap and shaken, in a cell
 // with a Lees-Edwards offset, with random velocities.
 Snapshot shakenPacking(uint64_t seed, double offsetFraction, bool velocities) {
-  Configuration c = fccLattice(4, 0.99);
-  Rng rng(seed);
-  Snapshot s;
-  s.cell = c.cell;
-  s.cell.offset = offsetFraction * c.cell.L[0];
-  for (Vec3 r : c.positions) {
-    for (int a = 0; a < 3; ++a) r[a] += 0.01 * rng.normal();
-    s.cell.wrap(r);
-    s.positions.push_back(r);
-    if (velocities) s.velocities.push_back({0.01 * rng.normal(), 0.01 * rng.normal(), 0.01 * rng.normal()});
-  }
-  return s;
+  return bp::fixture::shakenFcc(4, 0.99, seed, offsetFraction, velocities ? 0.01 : 0.0);
 }
 
 std::string boxLine3(double lo, double hi, double t) {
