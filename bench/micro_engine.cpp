@@ -15,6 +15,8 @@
 // items_per_second = particle-steps (or beads) per second.
 #include <benchmark/benchmark.h>
 
+#include <omp.h>
+
 #include <cmath>
 
 #include "beadpack/neighbor_list.h"
@@ -98,6 +100,28 @@ void BM_Step(benchmark::State& state) {
   state.SetItemsProcessed(int64_t(state.iterations()) * 10 * sys.size());
 }
 BENCHMARK(BM_Step)->ArgsProduct({{6, 10}, {1, 2}})->UseRealTime()->Unit(benchmark::kMicrosecond);
+
+// OpenMP costs on this machine: an empty two-thread parallel region (fork + join), and one
+// barrier inside a running region — what System::step pays once and twice per step.
+void BM_OmpRegion(benchmark::State& state) {
+  for (auto _ : state) {
+#pragma omp parallel num_threads(2)
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_OmpRegion)->UseRealTime();
+
+void BM_OmpBarrier(benchmark::State& state) {
+  const int64_t n = 20000;
+  for (auto _ : state) {
+#pragma omp parallel num_threads(2)
+    for (int64_t k = 0; k < n; ++k) {
+#pragma omp barrier
+    }
+  }
+  state.SetItemsProcessed(int64_t(state.iterations()) * n);  // items = barriers
+}
+BENCHMARK(BM_OmpBarrier)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
