@@ -1,6 +1,9 @@
-// beadpack static: procedure S — τ raised stepwise by δτ, each value equilibrated with
-// procedure O's tolerances; μ_stat = τ_max / P. Φ(τ) shows the absence of dilatancy.
+// beadpack static: procedure S (paper §II B 3) — τ raised stepwise by δτ, each value held
+// until procedure O's tolerances are met or the step budget (the paper's 5×10⁷) is spent;
+// μ_stat = τ_max / P. A failing increment may flow a long way and re-jam: that counts as
+// equilibrium. The run checkpoints inside increments and resumes bit-identically.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
@@ -11,20 +14,74 @@ namespace bp::app {
 
 namespace {
 struct StaticOptions {
-  std::string input, output;
+  std::string input, output, resume;
   double dtau = 0.005;
-  uint64_t budget = 4000000;
-  double maxStrain = 0.5;
+  uint64_t budget = 50000000;
+  double maxStrain = 0;
+  double flowStrain = 0.5;
+  double crystalThreshold = 0.3;
   int threads = 1;
+  double checkpointSeconds = 120;
   bool json = false;
 };
 
-int runStatic(const StaticOptions& o) {
+nlohmann::json incrementLogJson(const std::vector<StaticIncrementRecord>& log) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& r : log)
+    a.push_back({{"tau", r.tau}, {"steps", r.steps}, {"strain", r.strainEnd - r.strainStart},
+                 {"equilibrated", r.equilibrated}, {"flowed", r.flowed},
+                 {"rejammed", r.equilibrated && r.flowed}, {"fcc_fraction", r.fccFraction},
+                 {"hcp_fraction", r.hcpFraction}, {"crystallised", r.crystallised},
+                 {"failure", r.failure}});
+  return a;
+}
+
+/// The results JSON of a run so far (complete = finished and not interrupted).
+nlohmann::json staticResults(const io::RunData& run, const StaticDriver& drv, bool complete, double wall,
+                             uint64_t steps) {
+  const StaticSummary s = drv.summary();
+  nlohmann::json curve = nlohmann::json::array();
+  for (size_t k = 0; k < run.increments.size(); ++k) curve.push_back({run.incrementTau[k], run.increments[k].phi});
+  nlohmann::json j{{"mu_stat", s.muStat},
+                   {"mu_first_flow", s.muFirstFlow},
+                   {"crystallised", s.crystallised},
+                   {"mu_stat_crystal", s.crystallised ? nlohmann::json(s.muStatCrystal) : nlohmann::json()},
+                   {"tau_max", s.tauMax},
+                   {"increments", s.equilibrated},
+                   {"phi_curve", curve},
+                   {"increment_log", incrementLogJson(drv.state().log)},
+                   {"steps", steps},
+                   {"budget_per_increment", drv.def().maxStepsPerIncrement},
+                   {"max_strain_per_increment", drv.def().maxStrainPerIncrement > 0
+                                                     ? nlohmann::json(drv.def().maxStrainPerIncrement)
+                                                     : nlohmann::json()},
+                   {"flow_strain", drv.def().flowStrain},
+                   {"crystal_threshold", drv.def().crystalThreshold},
+                   {"wall_seconds", wall},
+                   {"complete", complete}};
+  if (!run.increments.empty()) {
+    const Sample& fin = run.increments.back();
+    j["z_final"] = fin.z;
+    j["p_n_final"] = std::vector<double>(fin.pn.begin(), fin.pn.end());
+    j["F12_final"] = fin.fabric.xy;
+    j["strain_final"] = fin.strain;
+  }
+  const auto& log = drv.state().log;
+  if (drv.done() && !log.empty() && !log.back().equilibrated) {
+    j["failed_at_tau"] = log.back().tau;
+    j["failure"] = log.back().failure;
+  }
+  return j;
+}
+
+/// A fresh run: the packing, its parameters and the driver settings.
+io::RunData startRun(const StaticOptions& o, StaticDef& d) {
+  if (o.input.empty()) throw cli::InputError("give a packing file (from 'beadpack prepare') or --resume RUN");
+  if (o.output.empty()) throw cli::InputError("give an output file with -o");
   requireOutputFolder(o.output);
   io::RunData pack = readRunOrFail(o.input);
   if (!isEquilibratedPacking(pack))
     throw cli::InputError("'" + o.input + "' is not an equilibrated packing from procedure O");
-  installStopHandler();
   io::RunData run;
   run.params = pack.params;
   run.params.procedure = "S";
@@ -33,100 +90,154 @@ int runStatic(const StaticOptions& o) {
   run.params.threads = o.threads;
   run.params.source = o.input;
   run.params.version = kVersion;
-  SystemDef def = systemDefFrom(run.params);
-  System sys(def, *pack.checkpoint);
-  StaticDef d;
+  run.checkpoint = pack.checkpoint;
   d.pressure = run.params.pressure;
   d.tauStep = o.dtau;
   d.maxStepsPerIncrement = o.budget;
   d.maxStrainPerIncrement = o.maxStrain;
-  if (!o.json)
-    std::fprintf(stderr, "procedure S: N = %u, kappa = %g, dtau = %g, budget %llu steps per increment\n", sys.size(),
-                 run.params.kappa, o.dtau, (unsigned long long)o.budget);
+  d.flowStrain = o.flowStrain;
+  d.crystalThreshold = o.crystalThreshold;
+  run.staticProgress = io::RunData::StaticProgress{d, {}};
+  return run;
+}
+
+/// A run to continue in place: everything comes from the file (only the thread count may
+/// change, and the run is bit-identical only with the count it started with).
+io::RunData resumeRun(const StaticOptions& o, StaticDef& d, const CLI::App& sub) {
+  for (const char* opt : {"--dtau", "--max-steps-per-increment", "--max-strain-per-increment", "--flow-strain",
+                          "--crystal-threshold", "--output"})
+    if (sub.count(opt)) throw cli::InputError(std::string("--resume continues a run as it was started: ") + opt +
+                                              " cannot be given with it");
+  if (!o.input.empty()) throw cli::InputError("--resume continues a run in place: give no packing file");
+  io::RunData run = readRunOrFail(o.resume);
+  if (run.params.procedure != "S" || !run.checkpoint || !run.staticProgress)
+    throw cli::InputError("'" + o.resume + "' is not a resumable procedure-S run (beadpack static)");
+  if (run.staticProgress->state.finished) throw cli::InputError("'" + o.resume + "' is finished: nothing to resume");
+  if (sub.count("--threads")) run.params.threads = o.threads;
+  d = run.staticProgress->def;
+  return run;
+}
+
+void printIncrement(const StaticIncrementRecord& r, const Sample& s) {
+  std::fprintf(stderr, "  tau = %.3f equilibrated in %llu steps (strain %+.4f%s): Phi %.5f, z %.3f, hcp %.1f %%%s\n",
+               r.tau, (unsigned long long)r.steps, r.strainEnd - r.strainStart, r.flowed ? ", flowed and re-jammed" : "",
+               s.phi, s.z, 100 * r.hcpFraction, r.crystallised ? "  CRYSTALLISED" : "");
+}
+
+int runStatic(const StaticOptions& o, const CLI::App& sub) {
+  if (!(o.dtau < 1)) throw cli::InputError("--dtau must be < 1 (in units of P)");
+  if (!(o.crystalThreshold < 1)) throw cli::InputError("--crystal-threshold must be < 1 (a bead fraction)");
+  StaticDef d;
+  io::RunData run = o.resume.empty() ? startRun(o, d) : resumeRun(o, d, sub);
+  const std::string outPath = o.resume.empty() ? o.output : o.resume;
+  installStopHandler();
+  SystemDef def = systemDefFrom(run.params);
+  System sys(def, *run.checkpoint);
+  StaticDriver drv(sys, d, run.staticProgress->state);
+  if (!o.json || cli::stderrIsTty())
+    std::fprintf(stderr,
+                 "procedure S: N = %u, kappa = %g, dtau = %g, budget %.3g steps per increment%s%s\n", sys.size(),
+                 run.params.kappa, d.tauStep, double(d.maxStepsPerIncrement),
+                 d.maxStrainPerIncrement > 0 ? ", opt-in strain cap" : "",
+                 o.resume.empty() ? "" : (", resuming at tau = " + std::to_string(drv.tau())).c_str());
   const auto t0 = std::chrono::steady_clock::now();
-  Checkpointer ckpt(o.output, 0.0);
-  cli::Progress bar("procedure S", 1.0);
-  double currentTau = 0;
-  uint64_t incStart = sys.stepCount();
-  DriverCallbacks cb;
-  cb.progress = [&](const System& s) {
-    if (s.control().shearStress != currentTau) { currentTau = s.control().shearStress; incStart = s.stepCount(); }
-    char extra[128];
-    std::snprintf(extra, sizeof extra, " tau %.3f: step %llu of %llu, max force %.1e", currentTau,
-                  (unsigned long long)(s.stepCount() - incStart), (unsigned long long)o.budget,
-                  s.observables().maxNetForce);
-    bar.update(double(s.stepCount() - incStart) / double(o.budget), extra);
-    return !stopRequested();
+  const uint64_t steps0 = sys.stepCount();
+  Checkpointer ckpt(outPath, o.checkpointSeconds);
+  auto store = [&] {
+    run.checkpoint = sys.state();
+    run.staticProgress->state = drv.state();
   };
-  auto onInc = [&](const StaticIncrement& inc, const System& s) {
-    run.increments.push_back(inc.state);
-    run.incrementTau.push_back(inc.tau);
-    run.snapshots.push_back(takeSnapshot(s));  // one equilibrated configuration per τ
-    run.checkpoint = s.state();
-    run.resultsJson = nlohmann::json{{"mu_stat", inc.tau / d.pressure}, {"complete", false}}.dump();
-    ckpt.write(run);  // every equilibrated increment is kept
-    if (!o.json) {
-      bar.finish();
-      std::fprintf(stderr, "  tau = %.3f equilibrated in %llu steps: Phi %.5f, z %.3f, strain %.5f\n", inc.tau,
-                   (unsigned long long)inc.steps, inc.state.phi, inc.state.z, inc.state.strain);
+  if (o.resume.empty()) {
+    store();
+    ckpt.write(run);  // the output exists (and is checked writable) before the long work
+  }
+  auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  bool interrupted = false;
+  {
+    cli::Progress bar("procedure S", double(d.maxStepsPerIncrement));
+    const uint64_t chunk = std::max<uint64_t>(d.checkEvery, 2000);
+    while (true) {
+      const StaticDriver::Event ev = drv.advance(chunk);
+      const auto& log = drv.state().log;
+      if (ev != StaticDriver::Event::Running && !log.empty() && log.back().equilibrated &&
+          (run.incrementTau.empty() || run.incrementTau.back() < log.back().tau)) {
+        const StaticIncrement& inc = drv.lastIncrement();
+        run.increments.push_back(inc.state);
+        run.incrementTau.push_back(inc.tau);
+        run.snapshots.push_back(takeSnapshot(sys));  // one equilibrated configuration per τ
+        bar.finish();
+        if (!o.json || cli::stderrIsTty()) printIncrement(log.back(), inc.state);
+      }
+      store();
+      if (ev == StaticDriver::Event::Finished) break;
+      if (ev == StaticDriver::Event::IncrementDone) {
+        run.resultsJson = staticResults(run, drv, false, wall(), sys.stepCount() - steps0).dump();
+        ckpt.write(run);  // every equilibrated increment is kept
+      }
+      char extra[128];
+      std::snprintf(extra, sizeof extra, " tau %.3f: step %.3g, strain %+.3f, max force %.1e", drv.tau(),
+                    double(drv.stepsInIncrement()), drv.strainInIncrement(), drv.lastStatus().maxForce);
+      bar.update(double(drv.stepsInIncrement()), extra);
+      if (ckpt.due() || stopRequested()) {
+        run.resultsJson = staticResults(run, drv, false, wall(), sys.stepCount() - steps0).dump();
+        ckpt.write(run);
+      }
+      if (stopRequested()) { interrupted = true; break; }
     }
-  };
-  StaticResult r = runProcedureS(sys, d, cb, onInc);
-  bar.finish();
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (r.increments.empty()) throw cli::InputError("the packing did not equilibrate even at tau = 0");
-  // The final configuration is the last equilibrated one (the failed increment's drift is
-  // discarded): it is the last snapshot and the checkpoint written then.
-  const Sample& fin = r.increments.back().state;
-  nlohmann::json curve = nlohmann::json::array();
-  for (const auto& inc : r.increments) curve.push_back({inc.tau, inc.state.phi});
-  nlohmann::json j{{"mu_stat", r.tauMax / d.pressure},
-                   {"tau_max", r.tauMax},
-                   {"increments", r.increments.size()},
-                   {"phi_curve", curve},
-                   {"z_final", fin.z},
-                   {"p_n_final", std::vector<double>(fin.pn.begin(), fin.pn.end())},
-                   {"F12_final", fin.fabric.xy},
-                   {"strain_final", fin.strain},
-                   {"steps", r.steps},
-                   {"interrupted", r.interrupted},
-                   {"failed_at_tau", r.interrupted ? nlohmann::json() : nlohmann::json(r.tauMax + d.tauStep)},
-                   {"budget_per_increment", o.budget},
-                   {"failure", r.flowReason.empty() ? "not equilibrated within the budget" : "the sample flowed: " + r.flowReason},
-                   {"wall_seconds", wall},
-                   {"complete", !r.interrupted},
-                   {"output", o.output}};
+  }
+  const bool noneHeld = run.increments.empty() && drv.done();
+  nlohmann::json j = staticResults(run, drv, drv.done() && !interrupted, wall(), sys.stepCount() - steps0);
+  j["output"] = outPath;
+  j["interrupted"] = interrupted;
   run.resultsJson = j.dump();
   ckpt.write(run);
   if (o.json) {
     cli::printJson(j);
   } else {
-    std::printf("%s: mu_stat = tau_max/P = %.3f (%zu equilibrated increments, %llu steps, %.1f s)\n",
-                r.interrupted ? "Interrupted" : "Done", r.tauMax / d.pressure, r.increments.size(),
-                (unsigned long long)r.steps, wall);
-    std::printf("  Phi from %.5f (tau = 0) to %.5f (tau_max): no dilatancy\n", r.increments.front().state.phi, fin.phi);
-    std::printf("  final z %.3f, F12 %.4f, strain %.4f\n", fin.z, fin.fabric.xy, fin.strain);
-    std::printf("wrote %s\n", o.output.c_str());
+    const StaticSummary s = drv.summary();
+    std::printf("%s: mu_stat = %.3f (tau_max %.3f, first flow above %.3f%s), %zu equilibrated increments, %.1f s\n",
+                interrupted ? "Interrupted (checkpoint written; continue with --resume)" : "Done", s.muStat, s.tauMax,
+                s.muFirstFlow, s.crystallised ? ", crystallised: mu_stat is taken before the crystal" : "",
+                s.equilibrated, wall());
+    if (!run.increments.empty())
+      std::printf("  Phi from %.5f (tau = 0) to %.5f (tau_max): no dilatancy\n", run.increments.front().phi,
+                  run.increments.back().phi);
+    std::printf("wrote %s\n", outPath.c_str());
   }
-  return r.interrupted ? 130 : 0;
+  if (noneHeld) {
+    std::fprintf(stderr, "beadpack static: not even tau = 0 equilibrated within the budget of %llu steps (exit 3)\n",
+                 (unsigned long long)d.maxStepsPerIncrement);
+    return 3;
+  }
+  return interrupted ? 130 : 0;
 }
 }  // namespace
 
 void addStatic(CLI::App& app, cli::CommandBody& body) {
   auto o = std::make_shared<StaticOptions>();
   auto* sub = app.add_subcommand("static", "Procedure S: stepwise shear stress, static friction mu_stat");
-  sub->add_option("packing", o->input, "packing file from 'beadpack prepare'")->required();
-  sub->add_option("--dtau", o->dtau, "shear stress increment δτ [P]")->check(cli::positive())->capture_default_str();
+  sub->add_option("packing", o->input, "packing file from 'beadpack prepare'");
+  sub->add_option("--resume", o->resume, "continue this procedure-S run file in place (from its last checkpoint)");
+  sub->add_option("--dtau", o->dtau, "shear stress increment δτ [P], in (0, 1)")
+      ->check(cli::positive())->capture_default_str();
   sub->add_option("--max-steps-per-increment", o->budget,
-                  "step budget per increment (paper: 5e7; default keeps N = 500 within minutes)")
-      ->check(CLI::Range(uint64_t(1), uint64_t(1) << 60))->capture_default_str();
+                  "step budget per increment (the paper's 5e7); a failing increment may flow and re-jam within it")
+      ->check(CLI::Range(uint64_t(1), uint64_t(1) << 50))->capture_default_str();
   sub->add_option("--max-strain-per-increment", o->maxStrain,
-                  "an increment straining more than this has flowed (failure), not equilibrated")
+                  "opt-in, not in the paper: an increment straining more than this fails at once (default: no cap)")
+      ->check(cli::positive());
+  sub->add_option("--flow-strain", o->flowStrain,
+                  "an increment straining more than this has flowed (recorded; defines mu_first_flow)")
+      ->check(cli::positive())->capture_default_str();
+  sub->add_option("--crystal-threshold", o->crystalThreshold,
+                  "fcc- or hcp-like bead fraction above which the sample counts as crystallised (Appendix C), in (0, 1)")
       ->check(cli::positive())->capture_default_str();
   sub->add_option("--threads", o->threads, "OpenMP threads")->check(CLI::Range(1, 256))->capture_default_str();
-  sub->add_option("-o,--output", o->output, "output file (HDF5)")->required();
+  sub->add_option("--checkpoint-every", o->checkpointSeconds, "seconds between checkpoints inside an increment")
+      ->check(cli::positive())->capture_default_str();
+  sub->add_option("-o,--output", o->output, "output file (HDF5)");
   sub->add_flag("--json", o->json, "print results as JSON on stdout");
-  sub->callback([o, &body] { body = [o] { return runStatic(*o); }; });
+  sub->callback([o, sub, &body] { body = [o, sub] { return runStatic(*o, *sub); }; });
 }
 
 }  // namespace bp::app

@@ -137,18 +137,22 @@ TEST(ProcedureD, StepEstimateFollowsInverseInertiaScaling) {
 }
 
 // Procedure S on a small packing: τ raised by δτ, every increment equilibrated with all the
-// criteria, a τ_max reached, and Φ(τ) flat (no dilatancy).
+// criteria, a τ_max reached; Φ(τ) flat (no dilatancy) up to the first flow, and a sample that
+// flowed into a denser, ordered state (Appendix C) flagged as crystallised.
 TEST(ProcedureS, RaisesTauEquilibratesEachIncrementAndStops) {
   System sys = assembled(100, 3);
   StaticDef d;
   d.tauStep = 0.03;
   d.maxStepsPerIncrement = 300000;
-  StaticResult r = runProcedureS(sys, d);
+  StaticRunResult r = runProcedureS(sys, d);
   ASSERT_GE(r.increments.size(), 2u);
+  ASSERT_EQ(r.log.size(), r.increments.size() + 1);  // the equilibrated ones and the failure
   EXPECT_FALSE(r.interrupted);
   EXPECT_DOUBLE_EQ(r.tauMax, r.increments.back().tau);
   EXPECT_GT(r.tauMax, 0.0);
   EXPECT_LT(r.tauMax, 1.0);
+  EXPECT_LE(r.summary.muFirstFlow, r.tauMax);
+  EXPECT_LE(r.summary.muStat, r.tauMax);
   for (size_t k = 0; k < r.increments.size(); ++k) {
     const auto& inc = r.increments[k];
     EXPECT_NEAR(inc.tau, 0.03 * k, 1e-12);
@@ -158,7 +162,99 @@ TEST(ProcedureS, RaisesTauEquilibratesEachIncrementAndStops) {
     EXPECT_NEAR(inc.state.stress.zz, 1.0, 1e-4);
     EXPECT_NEAR(-inc.state.stress.xy, inc.tau, 1e-4);
     EXPECT_LT(inc.state.kineticEnergy / 100, 1e-8);
-    EXPECT_NEAR(inc.state.phi, r.increments.front().state.phi, 0.01 * r.increments.front().state.phi);
+    EXPECT_TRUE(r.log[k].equilibrated);
+    EXPECT_EQ(r.log[k].steps, inc.steps);
+    if (inc.tau <= r.summary.muFirstFlow + 1e-12)
+      EXPECT_NEAR(inc.state.phi, r.increments.front().state.phi, 0.01 * r.increments.front().state.phi);
+    // A random packing of frictionless beads has Φ ≤ Φ_RCP ≈ 0.64; well above it the sample
+    // has ordered, and the bond-order detector must say so.
+    if (inc.state.phi > 0.665) EXPECT_TRUE(r.log[k].crystallised) << "tau " << inc.tau << " phi " << inc.state.phi;
   }
   EXPECT_FALSE(r.lastStatus.ok);  // the next τ did not equilibrate
+  EXPECT_FALSE(r.log.back().equilibrated);
+}
+
+// The driver gives the same trajectory whatever the length of its advance() calls, and a
+// run rebuilt from System::state() + StaticDriver::state() mid-increment continues
+// bit-identically (what `beadpack static --resume` relies on).
+TEST(ProcedureS, DriverIsChunkIndependentAndResumesBitIdentically) {
+  System base = assembled(80, 5);
+  const SystemState packed = base.state();
+  StaticDef d;
+  d.tauStep = 0.1;
+  d.maxStepsPerIncrement = 200000;
+  auto finish = [&](System& sys, StaticDriver& drv, uint64_t chunk) {
+    while (drv.advance(chunk) != StaticDriver::Event::Finished) {}
+    return sys.stateHash();
+  };
+  System a(base.def(), packed);
+  StaticDriver da(a, d);
+  const uint64_t hashA = finish(a, da, 1000000000ull);
+  ASSERT_GE(da.state().log.size(), 2u);
+
+  System b(base.def(), packed);
+  StaticDriver db(b, d);
+  // Stop mid-way through the second increment, save, rebuild, continue.
+  while (db.state().log.size() < 1) db.advance(700);
+  db.advance(700);
+  ASSERT_TRUE(db.state().incrementOpen);
+  const SystemState saved = b.state();
+  const StaticDriverState savedDrv = db.state();
+  System c(base.def(), saved);
+  StaticDriver dc(c, d, savedDrv);
+  const uint64_t hashC = finish(c, dc, 333);
+  EXPECT_EQ(hashA, hashC);
+  ASSERT_EQ(da.state().log.size(), dc.state().log.size());
+  for (size_t k = 0; k < da.state().log.size(); ++k) {
+    EXPECT_EQ(da.state().log[k].steps, dc.state().log[k].steps) << k;
+    EXPECT_EQ(da.state().log[k].equilibrated, dc.state().log[k].equilibrated) << k;
+  }
+  EXPECT_FALSE(da.state().log.back().equilibrated);  // the run ends at a failing increment
+  EXPECT_EQ(da.state().log.back().steps, d.maxStepsPerIncrement);
+  EXPECT_DOUBLE_EQ(da.summary().tauMax, da.state().log[da.state().log.size() - 2].tau);
+}
+
+// The opt-in strain cap ends a flowing increment at once; without it the increment runs on.
+TEST(ProcedureS, OptInStrainCapEndsAFlowingIncrement) {
+  System sys = assembled(80, 6);
+  StaticDef d;
+  d.tauStep = 0.6;  // far above μ_stat: the second increment flows
+  d.maxStepsPerIncrement = 400000;
+  d.maxStrainPerIncrement = 0.2;
+  StaticDriver drv(sys, d);
+  while (drv.advance(5000) != StaticDriver::Event::Finished) {}
+  const auto& log = drv.state().log;
+  ASSERT_EQ(log.size(), 2u);
+  EXPECT_TRUE(log[0].equilibrated);
+  EXPECT_FALSE(log[1].equilibrated);
+  EXPECT_LT(log[1].steps, d.maxStepsPerIncrement);
+  EXPECT_NE(log[1].failure.find("cap"), std::string::npos) << log[1].failure;
+  EXPECT_GT(std::abs(log[1].strainEnd - log[1].strainStart), 0.2);
+}
+
+// μ_stat, μ_first_flow and the crystallised case from an increment log.
+TEST(ProcedureS, SummaryDistinguishesFirstFlowReJammingAndCrystal) {
+  auto rec = [](double tau, bool eq, bool flowed, bool crystal) {
+    StaticIncrementRecord r;
+    r.tau = tau; r.equilibrated = eq; r.flowed = flowed; r.crystallised = crystal;
+    return r;
+  };
+  // Flowed and re-jammed at 0.15, held to 0.2, failed at 0.25.
+  StaticSummary s = summarizeStatic({rec(0, 1, 0, 0), rec(0.1, 1, 0, 0), rec(0.15, 1, 1, 0), rec(0.2, 1, 0, 0),
+                                     rec(0.25, 0, 1, 0)});
+  EXPECT_DOUBLE_EQ(s.tauMax, 0.2);
+  EXPECT_DOUBLE_EQ(s.muStat, 0.2);
+  EXPECT_DOUBLE_EQ(s.muFirstFlow, 0.1);
+  EXPECT_FALSE(s.crystallised);
+  EXPECT_EQ(s.equilibrated, 4u);
+  // Crystallised during the flow at 0.15: μ_stat of the random packing is 0.1, the crystal's 0.3.
+  s = summarizeStatic({rec(0, 1, 0, 0), rec(0.1, 1, 0, 0), rec(0.15, 1, 1, 1), rec(0.3, 1, 0, 1), rec(0.35, 0, 0, 1)});
+  EXPECT_TRUE(s.crystallised);
+  EXPECT_DOUBLE_EQ(s.muStat, 0.1);
+  EXPECT_DOUBLE_EQ(s.muStatCrystal, 0.3);
+  EXPECT_DOUBLE_EQ(s.muFirstFlow, 0.1);
+  // No flow at all: all three agree.
+  s = summarizeStatic({rec(0, 1, 0, 0), rec(0.05, 1, 0, 0), rec(0.1, 0, 0, 0)});
+  EXPECT_DOUBLE_EQ(s.muStat, 0.05);
+  EXPECT_DOUBLE_EQ(s.muFirstFlow, 0.05);
 }

@@ -35,6 +35,7 @@ bool setShearSetting(ShearSettings& s, const std::string& k, const std::string& 
   else if (k == "procedure") s.procedureS = parseChoice(k, v, {"D", "S"}) == "S";
   else if (k == "strain") s.strain = parseNumber(k, v, 0.01, 100);
   else if (k == "dtau") s.dtau = parseNumber(k, v, 1e-4, 0.5);
+  else if (k == "s_budget") s.sBudget = (unsigned long long)parseInteger(k, v, 1000, 50000000);
   else if (k == "speed") s.stepsPerTick = int(parseInteger(k, v, 1, 20000));
   else if (k == "threads") s.threads = int(parseInteger(k, v, 1, 64));
   else if (k == "skip_o") s.skipO = parseBool(k, v);
@@ -80,20 +81,16 @@ void ShearRun::tick() {
       sy.step(k);
       done += k;
       if (sy.stepCount() % sampleEvery == 0) sampleShear();
-    } else {  // S
-      uint64_t k = std::min<uint64_t>(chunk - done, 200 - sy.stepCount() % 200);
-      sy.step(k);
-      done += k;
-      if (sy.stepCount() % 200 == 0) {
-        sampleShear();
-        EquilibriumStatus st = checkEquilibrium(sy, EquilibriumCriteria{});
-        if (st.ok) {  // equilibrated under τ: record it and raise τ by δτ
-          tauMax = tau;
-          tau += s.dtau;
-          sy.setControl(shearStressControl(tau, 1.0));
-          incrementStart = sy.stepCount();
-        }
-      }
+    } else {  // S: the driver of `beadpack static`, sampled every 200 steps
+      const uint64_t before = sy.stepCount();
+      const uint64_t k = std::min<uint64_t>(chunk - done, 200 - sy.stepCount() % 200);
+      const StaticDriver::Event ev = statics->advance(k);
+      done += std::max<uint64_t>(1, sy.stepCount() - before);
+      if (sy.stepCount() % 200 == 0 || ev != StaticDriver::Event::Running) sampleShear();
+      tau = statics->tau();
+      tauMax = statics->summary().tauMax;
+      incrementStart = statics->state().incrementStartStep;
+      if (ev == StaticDriver::Event::Finished) finished = true;
     }
   }
   rateSteps += done;
@@ -115,8 +112,11 @@ void ShearRun::startShear() {
     sd.inertia = s.inertia;
     sampleEvery = std::max<uint64_t>(1, sampleInterval(sy, sd));
   } else {
+    StaticDef d;
+    d.tauStep = s.dtau;
+    d.maxStepsPerIncrement = s.sBudget;
+    statics = std::make_unique<StaticDriver>(sy, d);
     tau = 0;
-    sy.setControl(shearStressControl(0.0, 1.0));
   }
   incrementStart = sy.stepCount();
   nextBand = sy.shearStrain();
@@ -132,7 +132,7 @@ void ShearRun::sampleShear() {
     bands.push_back(render::bandColumn(sv));
     nextBand = g + 0.02;
   }
-  if (std::abs(g) >= s.strain) finished = true;
+  if (phase == 'D' && std::abs(g) >= s.strain) finished = true;  // S ends by its own rules
 }
 
 bool ShearRun::publishDue(bool force) {
@@ -151,8 +151,13 @@ std::string ShearRun::status() const {
   else if (phase == 'D')
     st = fmt("Procedure D: shearing at I = %g, γ = %.3f of %.2f", s.inertia, sy.shearStrain(), s.strain);
   else
-    st = fmt("Procedure S: τ = %.3f P (largest equilibrated %.3f P), γ = %.3f", tau, tauMax, sy.shearStrain());
-  if (finished) st += "  — done (raise 'stop at strain' and reset to go further)";
+    st = fmt("Procedure S: τ = %.3f P (largest equilibrated %.3f P), γ = %.3f; step %llu of this increment's "
+             "budget %.2g (paper: 5e7)",
+             tau, tauMax, sy.shearStrain(), (unsigned long long)statics->stepsInIncrement(), double(s.sBudget));
+  if (finished && phase == 'S')
+    st += fmt("  — done: mu_stat = %.3f (τ = %.3f did not equilibrate within the budget)", statics->summary().muStat,
+              tau);
+  else if (finished) st += "  — done (raise 'stop at strain' and reset to go further)";
   return st;
 }
 

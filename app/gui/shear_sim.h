@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "beadpack/measure.h"
+#include "beadpack/procedures.h"
 #include "beadpack/render/views.h"
 #include "beadpack/system.h"
 #include "presets.h"
@@ -30,6 +31,7 @@ struct ShearSettings {
   bool procedureS = false;          ///< false: D after O; true: S after O
   double strain = 2.0;              ///< D/S: pause at this accumulated strain [-]
   double dtau = 0.02;               ///< S: τ increment [P]; paper 0.005
+  unsigned long long sBudget = 400000;  ///< S: step budget per increment [-]; paper 5e7 (shown on screen)
   int stepsPerTick = 100;           ///< speed: time steps per worker tick [-]
   int threads = 1;                  ///< OpenMP threads of the engine [-] (1: best on a loaded machine)
   bool skipO = false;               ///< start shearing the gas without waiting for equilibrium (demos)
@@ -41,7 +43,7 @@ void applyShearPreset(ShearSettings& s, const app::Preset& p);
 /// (throws SettingError for a bad value).
 bool setShearSetting(ShearSettings& s, const std::string& key, const std::string& value);
 /// The keys setShearSetting knows, comma separated.
-inline constexpr const char* kShearKeys = "n, kappa, zeta, inertia, seed, phi0, procedure, strain, dtau, speed, threads, skip_o";
+inline constexpr const char* kShearKeys = "n, kappa, zeta, inertia, seed, phi0, procedure, strain, dtau, s_budget, speed, threads, skip_o";
 
 /// The worker's simulation.
 struct ShearRun {
@@ -53,6 +55,7 @@ struct ShearRun {
   uint64_t sampleEvery = 100;
   double nextBand = 0;
   double tau = 0, tauMax = 0;            ///< S: current and largest equilibrated τ [P]
+  std::unique_ptr<StaticDriver> statics; ///< S: the same driver as `beadpack static`
   uint64_t incrementStart = 0;
   bool finished = false;                 ///< the target strain was reached
   bool skipO = false;                    ///< shear now, without waiting for O's equilibrium

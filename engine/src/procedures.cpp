@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace bp {
@@ -114,52 +115,159 @@ ControlDef shearStressControl(double tau, double pressure) {
   return c;
 }
 
-StaticResult runProcedureS(System& sys, const StaticDef& d, const DriverCallbacks& cb,
-                           const std::function<void(const StaticIncrement&, const System&)>& onIncrement) {
-  if (!(d.tauStep > 0) || !std::isfinite(d.tauStep)) throw std::invalid_argument("--dtau must be > 0");
-  if (d.maxStepsPerIncrement == 0) throw std::invalid_argument("the step budget per increment must be > 0");
-  StaticResult r;
-  const uint64_t every = std::max<uint64_t>(1, d.checkEvery);
-  const uint64_t start = sys.stepCount();
-  for (int k = 0;; ++k) {
-    const double tau = k * d.tauStep;
-    if (tau > d.maxTau) break;
-    // τ changes the control only, not Δt (the reference force follows the largest imposed
-    // stress, P here as long as τ < P).
-    sys.setControl(shearStressControl(tau, d.pressure));
-    const uint64_t s0 = sys.stepCount();
-    const double strain0 = sys.shearStrain();
-    EquilibriumStatus st;
-    bool ok = false;
-    try {
-      while (true) {
-        st = checkEquilibrium(sys, d.criteria);
-        if (st.ok) { ok = true; break; }
-        if (std::abs(sys.shearStrain() - strain0) > d.maxStrainPerIncrement) {
-          r.flowReason = "strain grew by more than " + std::to_string(d.maxStrainPerIncrement) + " at this tau";
-          break;
-        }
-        if (sys.stepCount() - s0 >= d.maxStepsPerIncrement) break;
-        if (cb.progress && !cb.progress(sys)) { r.interrupted = true; break; }
-        sys.step(std::min(every, d.maxStepsPerIncrement - (sys.stepCount() - s0)));
-      }
-    } catch (const std::invalid_argument& e) {
-      // Above τ_max the sample flows; with all three edges stress-controlled the cell can
-      // then change shape until an edge is too short for the neighbour search. That is a
-      // failure to equilibrate at this τ, reported as such (the state is not kept).
-      ok = false;
-      r.flowReason = e.what();
-    }
-    r.lastStatus = st;
-    if (!ok) break;
-    StaticIncrement inc;
-    inc.tau = tau;
-    inc.steps = sys.stepCount() - s0;
-    inc.state = measure(sys);
-    r.increments.push_back(inc);
-    r.tauMax = tau;
-    if (onIncrement) onIncrement(inc, sys);
+StaticDriver::StaticDriver(System& sys, StaticDef d, StaticDriverState st)
+    : sys_(sys), d_(std::move(d)), st_(std::move(st)) {
+  if (!(d_.tauStep > 0) || !std::isfinite(d_.tauStep)) throw std::invalid_argument("the shear stress increment must be > 0");
+  if (d_.maxStepsPerIncrement == 0) throw std::invalid_argument("the step budget per increment must be > 0");
+  if (!(d_.crystalThreshold > 0 && d_.crystalThreshold < 1))
+    throw std::invalid_argument("the crystallisation threshold must lie in (0, 1)");
+  if (!(d_.flowStrain > 0) || !(d_.maxStrainPerIncrement >= 0))
+    throw std::invalid_argument("the flow strain must be > 0 and the strain cap >= 0");
+}
+
+uint64_t StaticDriver::stepsInIncrement() const {
+  return st_.incrementOpen ? sys_.stepCount() - st_.incrementStartStep : 0;
+}
+
+double StaticDriver::strainInIncrement() const {
+  return st_.incrementOpen ? sys_.shearStrain() - st_.incrementStartStrain : 0;
+}
+
+void StaticDriver::openIncrement() {
+  // τ changes the control only, not Δt (the reference force follows the largest imposed
+  // stress, P here as long as τ < P). A resumed open increment already has its control.
+  sys_.setControl(shearStressControl(tau(), d_.pressure));
+  st_.incrementOpen = true;
+  st_.incrementStartStep = sys_.stepCount();
+  st_.incrementStartStrain = sys_.shearStrain();
+}
+
+void StaticDriver::closeIncrement(bool ok, const std::string& failure) {
+  StaticIncrementRecord rec;
+  rec.tau = tau();
+  rec.steps = sys_.stepCount() - st_.incrementStartStep;
+  rec.strainStart = st_.incrementStartStrain;
+  rec.strainEnd = sys_.shearStrain();
+  rec.equilibrated = ok;
+  rec.flowed = std::abs(rec.strainEnd - rec.strainStart) > d_.flowStrain;
+  rec.failure = failure;
+  if (failure.find("neighbour") == std::string::npos && std::isfinite(rec.strainEnd)) {
+    const BondOrder bo = bondOrder(takeSnapshot(sys_), 1.4, 0.05, d_.crystalThreshold);
+    rec.fccFraction = bo.fccFraction;
+    rec.hcpFraction = bo.hcpFraction;
+    rec.crystallised = std::max(bo.fccFraction, bo.hcpFraction) > d_.crystalThreshold;
   }
+  st_.log.push_back(rec);
+  st_.incrementOpen = false;
+  if (ok) {
+    last_.tau = rec.tau;
+    last_.steps = rec.steps;
+    last_.state = measure(sys_);
+    ++st_.k;
+    if (tau() > d_.maxTau + 1e-12) st_.finished = true;
+  } else {
+    st_.finished = true;
+  }
+}
+
+StaticDriver::Event StaticDriver::advance(uint64_t maxSteps) {
+  if (st_.finished) return Event::Finished;
+  const uint64_t every = std::max<uint64_t>(1, d_.checkEvery);
+  const uint64_t end = sys_.stepCount() + maxSteps;
+  try {
+    // Equilibrium is tested on a fixed grid (every `checkEvery` steps from the start of the
+    // increment, and at the budget), never twice at one step: the trajectory is then the
+    // same whatever the lengths of the advance() calls, and after a resume.
+    if (!st_.incrementOpen) {
+      openIncrement();
+      if (const Event ev = test(); ev != Event::Running) return ev;
+    }
+    while (sys_.stepCount() < end) {
+      const uint64_t used = stepsInIncrement();
+      sys_.step(std::min({every - used % every, d_.maxStepsPerIncrement - used, end - sys_.stepCount()}));
+      const uint64_t now = stepsInIncrement();
+      if (now % every == 0 || now >= d_.maxStepsPerIncrement)
+        if (const Event ev = test(); ev != Event::Running) return ev;
+    }
+    return Event::Running;
+  } catch (const std::invalid_argument& e) {
+    // Above τ_max the sample flows; with all three edges stress-controlled the cell can
+    // then change shape until an edge is too short for the neighbour search. That is a
+    // failure to equilibrate at this τ, reported as such.
+    closeIncrement(false, std::string("the cell deformed too far for the neighbour search: ") + e.what());
+    return Event::Finished;
+  }
+}
+
+StaticDriver::Event StaticDriver::test() {
+  status_ = checkEquilibrium(sys_, d_.criteria);
+  if (status_.ok) {
+    closeIncrement(true, "");
+    return st_.finished ? Event::Finished : Event::IncrementDone;
+  }
+  if (stepsInIncrement() >= d_.maxStepsPerIncrement) {
+    closeIncrement(false, "not equilibrated within " + std::to_string(d_.maxStepsPerIncrement) + " steps");
+    return Event::Finished;
+  }
+  if (d_.maxStrainPerIncrement > 0 && std::abs(strainInIncrement()) > d_.maxStrainPerIncrement) {
+    char why[96];
+    std::snprintf(why, sizeof why, "strain grew by more than %g (the opt-in strain cap)", d_.maxStrainPerIncrement);
+    closeIncrement(false, why);
+    return Event::Finished;
+  }
+  if (!std::isfinite(sys_.shearStrain()) || !std::isfinite(status_.maxForce)) {
+    closeIncrement(false, "the state became non-finite");
+    return Event::Finished;
+  }
+  return Event::Running;
+}
+
+StaticSummary summarizeStatic(const std::vector<StaticIncrementRecord>& log) {
+  StaticSummary s;
+  bool flowSeen = false, crystalSeen = false;
+  for (const auto& r : log) {
+    if (!r.equilibrated || r.flowed) flowSeen = true;
+    if (r.crystallised) crystalSeen = true;
+    if (!r.equilibrated) break;
+    ++s.equilibrated;
+    s.tauMax = r.tau;
+    if (!flowSeen) s.muFirstFlow = r.tau;
+    if (!crystalSeen) s.muStat = r.tau;
+  }
+  s.crystallised = crystalSeen;
+  if (crystalSeen) s.muStatCrystal = s.tauMax;
+  return s;
+}
+
+StaticSummary StaticDriver::summary() const {
+  StaticSummary s = summarizeStatic(st_.log);
+  s.tauMax /= 1.0;  // τ in units of P (P = 1 in reduced units): μ = τ / P below
+  const double P = d_.pressure;
+  s.muStat /= P;
+  s.muFirstFlow /= P;
+  s.muStatCrystal /= P;
+  return s;
+}
+
+StaticRunResult runProcedureS(System& sys, const StaticDef& d, const DriverCallbacks& cb,
+                           const std::function<void(const StaticIncrement&, const System&)>& onIncrement) {
+  StaticDriver drv(sys, d);
+  StaticRunResult r;
+  const uint64_t start = sys.stepCount();
+  const uint64_t chunk = std::max<uint64_t>(1, std::max(cb.progressEvery, d.checkEvery));
+  while (true) {
+    const StaticDriver::Event ev = drv.advance(chunk);
+    if (ev != StaticDriver::Event::Running && !drv.state().log.empty() && drv.state().log.back().equilibrated) {
+      r.increments.push_back(drv.lastIncrement());
+      if (onIncrement) onIncrement(drv.lastIncrement(), sys);
+    }
+    if (ev == StaticDriver::Event::Finished) break;
+    if (cb.progress && !cb.progress(sys)) { r.interrupted = true; break; }
+  }
+  r.lastStatus = drv.lastStatus();
+  r.summary = drv.summary();
+  r.tauMax = r.summary.tauMax;
+  r.log = drv.state().log;
   r.steps = sys.stepCount() - start;
   return r;
 }

@@ -278,6 +278,91 @@ void writeCheckpoint(hid_t file, const SystemState& st) {
   h5::writeAttr<double>(c, "shear_stress", ctl.shearStress);
 }
 
+void writeStaticProgress(hid_t file, const RunData::StaticProgress& sp) {
+  Handle g = h5::createGroup(file, "procedure_s");
+  const StaticDef& d = sp.def;
+  h5::writeAttr<double>(g, "tau_step", d.tauStep);
+  h5::writeAttr<double>(g, "pressure", d.pressure);
+  h5::writeAttr<uint64_t>(g, "max_steps_per_increment", d.maxStepsPerIncrement);
+  h5::writeAttr<uint64_t>(g, "check_every", d.checkEvery);
+  h5::writeAttr<double>(g, "max_tau", d.maxTau);
+  h5::writeAttr<double>(g, "max_strain_per_increment", d.maxStrainPerIncrement);
+  h5::writeAttr<double>(g, "flow_strain", d.flowStrain);
+  h5::writeAttr<double>(g, "crystal_threshold", d.crystalThreshold);
+  const StaticDriverState& st = sp.state;
+  h5::writeAttr<int32_t>(g, "k", st.k);
+  h5::writeAttr<uint8_t>(g, "increment_open", st.incrementOpen);
+  h5::writeAttr<uint64_t>(g, "increment_start_step", st.incrementStartStep);
+  h5::writeAttr<double>(g, "increment_start_strain", st.incrementStartStrain);
+  h5::writeAttr<uint8_t>(g, "finished", st.finished);
+  const size_t K = st.log.size();
+  std::vector<double> tau, s0, s1, fcc, hcp;
+  std::vector<uint64_t> steps;
+  std::vector<uint8_t> eq, flowed, cryst;
+  std::vector<std::string> failure;
+  for (const auto& r : st.log) {
+    tau.push_back(r.tau); s0.push_back(r.strainStart); s1.push_back(r.strainEnd);
+    fcc.push_back(r.fccFraction); hcp.push_back(r.hcpFraction); steps.push_back(r.steps);
+    eq.push_back(r.equilibrated); flowed.push_back(r.flowed); cryst.push_back(r.crystallised);
+    failure.push_back(r.failure);
+  }
+  h5::writeDataset(g, "tau", tau.data(), {K});
+  h5::writeDataset(g, "steps", steps.data(), {K});
+  h5::writeDataset(g, "strain_start", s0.data(), {K});
+  h5::writeDataset(g, "strain_end", s1.data(), {K});
+  h5::writeDataset(g, "equilibrated", eq.data(), {K});
+  h5::writeDataset(g, "flowed", flowed.data(), {K});
+  h5::writeDataset(g, "crystallised", cryst.data(), {K});
+  h5::writeDataset(g, "fcc", fcc.data(), {K});
+  h5::writeDataset(g, "hcp", hcp.data(), {K});
+  h5::writeStringArrayAttr(g, "failure", failure);
+}
+
+RunData::StaticProgress readStaticProgress(hid_t file) {
+  Handle g = h5::openGroup(file, "/procedure_s");
+  RunData::StaticProgress sp;
+  StaticDef& d = sp.def;
+  d.tauStep = h5::readAttr<double>(g, "tau_step");
+  d.pressure = h5::readAttr<double>(g, "pressure");
+  d.maxStepsPerIncrement = h5::readAttr<uint64_t>(g, "max_steps_per_increment");
+  d.checkEvery = h5::readAttr<uint64_t>(g, "check_every");
+  d.maxTau = h5::readAttr<double>(g, "max_tau");
+  d.maxStrainPerIncrement = h5::readAttr<double>(g, "max_strain_per_increment");
+  d.flowStrain = h5::readAttr<double>(g, "flow_strain");
+  d.crystalThreshold = h5::readAttr<double>(g, "crystal_threshold");
+  for (double v : {d.tauStep, d.pressure, d.maxTau, d.flowStrain, d.crystalThreshold, d.maxStrainPerIncrement})
+    if (!std::isfinite(v) || v < 0) throw Error("/procedure_s: a driver setting is negative or not finite");
+  StaticDriverState& st = sp.state;
+  st.k = h5::readAttr<int32_t>(g, "k");
+  st.incrementOpen = h5::readAttr<uint8_t>(g, "increment_open") != 0;
+  st.incrementStartStep = h5::readAttr<uint64_t>(g, "increment_start_step");
+  st.incrementStartStrain = h5::readAttr<double>(g, "increment_start_strain");
+  st.finished = h5::readAttr<uint8_t>(g, "finished") != 0;
+  std::vector<hsize_t> shape;
+  std::vector<double> tau = h5::readDataset<double>(g, "tau", {-1}, &shape);
+  const long long K = (long long)shape[0];
+  std::vector<uint64_t> steps = h5::readDataset<uint64_t>(g, "steps", {K});
+  std::vector<double> s0 = h5::readDataset<double>(g, "strain_start", {K});
+  std::vector<double> s1 = h5::readDataset<double>(g, "strain_end", {K});
+  std::vector<uint8_t> eq = h5::readDataset<uint8_t>(g, "equilibrated", {K});
+  std::vector<uint8_t> flowed = h5::readDataset<uint8_t>(g, "flowed", {K});
+  std::vector<uint8_t> cryst = h5::readDataset<uint8_t>(g, "crystallised", {K});
+  std::vector<double> fcc = h5::readDataset<double>(g, "fcc", {K});
+  std::vector<double> hcp = h5::readDataset<double>(g, "hcp", {K});
+  std::vector<std::string> failure = h5::readStringArrayAttr(g, "failure");
+  if ((long long)failure.size() != K)
+    throw Error("/procedure_s: " + std::to_string(failure.size()) + " failure strings for " + std::to_string(K) + " rows");
+  if (st.k < 0 || st.k > 100000) throw Error("/procedure_s: increment index out of range");
+  for (long long i = 0; i < K; ++i) {
+    StaticIncrementRecord r;
+    r.tau = tau[i]; r.steps = steps[i]; r.strainStart = s0[i]; r.strainEnd = s1[i];
+    r.equilibrated = eq[i]; r.flowed = flowed[i]; r.crystallised = cryst[i];
+    r.fccFraction = fcc[i]; r.hcpFraction = hcp[i]; r.failure = failure[i];
+    st.log.push_back(r);
+  }
+  return sp;
+}
+
 std::string userName() {
   for (const char* v : {"USER", "LOGNAME"})
     if (const char* s = std::getenv(v); s && *s) return s;
@@ -305,6 +390,7 @@ void writeContents(hid_t file, const RunData& run) {
   writeObservables(file, run);
   writeParameters(file, run.params);
   if (run.checkpoint) writeCheckpoint(file, *run.checkpoint);
+  if (run.staticProgress) writeStaticProgress(file, *run.staticProgress);
   Handle results = h5::createGroup(file, "results");
   h5::writeStringAttr(results, "json", run.resultsJson);
 }
@@ -613,6 +699,7 @@ RunData readContents(hid_t file, bool frames) {
     }
   }
   if (h5::exists(file, "/checkpoint")) run.checkpoint = readCheckpoint(file);
+  if (h5::exists(file, "/procedure_s")) run.staticProgress = readStaticProgress(file);
   if (h5::exists(file, "/results")) {
     Handle r = h5::openGroup(file, "/results");
     run.resultsJson = h5::hasAttr(r, "json") ? h5::readStringAttr(r, "json") : "";

@@ -11,10 +11,21 @@ fail=0
 python3 - "$s/S.json" "$s/A.json" <<'PY' || fail=1
 import json, sys
 S = json.load(open(sys.argv[1])); A = json.load(open(sys.argv[2]))
-for k in ["mu_stat", "increments", "phi_curve", "z_final", "p_n_final", "F12_final", "tau_max", "complete"]:
+for k in ["mu_stat", "mu_first_flow", "crystallised", "mu_stat_crystal", "increment_log", "increments", "phi_curve",
+          "z_final", "p_n_final", "F12_final", "tau_max", "complete"]:
     assert k in S, "static --json lacks " + k
 assert S["complete"] and S["increments"] >= 2, S
-assert abs(S["mu_stat"] - S["tau_max"]) < 1e-12                      # P = 1
+log = S["increment_log"]
+assert len(log) == S["increments"] + 1 and not log[-1]["equilibrated"] and all(r["equilibrated"] for r in log[:-1])
+assert log[-1]["steps"] == 400000 and S["max_strain_per_increment"] is None   # the paper's rule: budget only
+if S["crystallised"]:                                                # P = 1
+    first = next(r["tau"] for r in log if r["crystallised"])
+    assert abs(S["mu_stat"] - (first - 0.04)) < 1e-12 and abs(S["mu_stat_crystal"] - S["tau_max"]) < 1e-12, S
+else:
+    assert abs(S["mu_stat"] - S["tau_max"]) < 1e-12 and S["mu_stat_crystal"] is None
+assert S["mu_first_flow"] <= S["mu_stat"] + 1e-12 or S["crystallised"]
+for r in log:
+    assert r["flowed"] == (abs(r["strain"]) > 0.5) and r["rejammed"] == (r["flowed"] and r["equilibrated"])
 taus = [t for t, _ in S["phi_curve"]]
 assert taus[0] == 0 and all(abs(b - a - 0.04) < 1e-9 for a, b in zip(taus, taus[1:])), taus
 assert abs(taus[-1] - S["tau_max"]) < 1e-12
@@ -27,6 +38,20 @@ assert isinstance(A["p123_zero_at_every_increment"], bool)
 lo, hi = A["phi_increment_range"]
 assert lo <= min(p for _, p in S["phi_curve"]) + 1e-15 and hi >= max(p for _, p in S["phi_curve"]) - 1e-15
 PY
+# Interrupted (SIGINT) inside an increment, then --resume: the same run as without the stop.
+"$bp" static "$s/pack.h5" --dtau 0.1 --max-steps-per-increment 300000 -o "$s/U.h5" --json >"$s/U.json" 2>/dev/null || { echo "FAIL: static U"; fail=1; }
+"$bp" static "$s/pack.h5" --dtau 0.1 --max-steps-per-increment 300000 --checkpoint-every 0.2 -o "$s/R.h5" --json >"$s/R1.json" 2>/dev/null &
+pid=$!; sleep 1.5; kill -INT $pid; wait $pid; rc=$?
+if [ $rc -ne 130 ]; then echo "FAIL: interrupted static rc=$rc (expected 130: did it finish within 1.5 s?)"; fail=1; fi
+"$bp" static --resume "$s/R.h5" --json >"$s/R2.json" 2>"$s/R2.err" || { echo "FAIL: static --resume"; cat "$s/R2.err"; fail=1; }
+python3 - "$s/U.json" "$s/R2.json" <<'PY' || fail=1
+import json, sys
+U = json.load(open(sys.argv[1])); R = json.load(open(sys.argv[2]))
+assert R["complete"] and not R["interrupted"], R
+for k in ["mu_stat", "tau_max", "mu_first_flow", "z_final", "F12_final", "strain_final", "phi_curve"]:
+    assert U[k] == R[k], (k, U[k], R[k])                                   # bit-identical
+assert [r["steps"] for r in U["increment_log"]] == [r["steps"] for r in R["increment_log"]]
+PY
 bad() { "$bp" "$@" >"$s/bad.out" 2>"$s/bad.err"; rc=$?
   if [ $rc -ne 2 ] || [ "$(wc -l <"$s/bad.err")" -ne 1 ]; then echo "FAIL: '$*' rc=$rc"; cat "$s/bad.err"; fail=1; fi
   [ -e "$s/bad.h5" ] && { echo "FAIL: '$*' left an output file"; fail=1; rm -f "$s/bad.h5"; }; }
@@ -34,6 +59,18 @@ bad static "$s/pack.h5" --dtau 0 -o "$s/bad.h5"
 bad static "$s/pack.h5" --dtau -0.01 -o "$s/bad.h5"
 bad static "$s/pack.h5" --dtau nan -o "$s/bad.h5"
 bad static "$s/pack.h5" --max-steps-per-increment 0 -o "$s/bad.h5"
+bad static "$s/pack.h5" --max-steps-per-increment 1.5 -o "$s/bad.h5"
+bad static "$s/pack.h5" --max-steps-per-increment -3 -o "$s/bad.h5"
+bad static "$s/pack.h5" --dtau 1 -o "$s/bad.h5"
+bad static "$s/pack.h5" --dtau inf -o "$s/bad.h5"
+bad static "$s/pack.h5" --crystal-threshold 0 -o "$s/bad.h5"
+bad static "$s/pack.h5" --crystal-threshold 1 -o "$s/bad.h5"
+bad static "$s/pack.h5" --crystal-threshold nan -o "$s/bad.h5"
+bad static "$s/pack.h5" --max-strain-per-increment 0 -o "$s/bad.h5"
+bad static --resume "$s/S.h5"                       # finished: nothing to resume
+bad static --resume "$s/pack.h5"                    # not an S run
+bad static --resume "$s/R.h5" --dtau 0.01           # settings are the run's own
+bad static "$s/pack.h5" -o "$s/bad.h5" --resume "$s/R.h5"
 bad static "$s/S.h5" -o "$s/bad.h5"                 # an S run, not an equilibrated packing
 bad static "$s/missing.h5" -o "$s/bad.h5"
 printf 'not hdf5' >"$s/foreign.h5"; bad static "$s/foreign.h5" -o "$s/bad.h5"

@@ -105,15 +105,21 @@ uint64_t estimateShearSteps(double timeStep, double inertia, double strain);
 struct StaticDef {
   double pressure = 1.0;     ///< P imposed on σ11, σ22, σ33 [P]
   double tauStep = 0.005;    ///< δτ [P] (paper: 0.005 P)
-  /// Budget per τ increment [steps]. The paper used 5e7; the default 4e6 keeps an N = 500
-  /// run within minutes here (a larger budget can only raise τ_max).
-  uint64_t maxStepsPerIncrement = 4000000;
+  /// Budget per τ increment [steps]: the paper's 5×10⁷ (§II B 3). Nothing else ends an
+  /// increment: a sample may flow a long way and re-jam at the same τ, which counts as
+  /// equilibrium (the search §III E 1 describes).
+  uint64_t maxStepsPerIncrement = 50000000;
   uint64_t checkEvery = 200;  ///< equilibrium test interval [steps]
   double maxTau = 2.0;        ///< stop raising τ beyond this [P] (safety)
-  /// An increment whose strain grows by more than this has flowed, not found a static
-  /// equilibrium: it counts as a failure. (Not in the paper's criteria: with a large budget
-  /// a small sample above τ_max can flow, crystallise (Appendix C) and come to rest.)
-  double maxStrainPerIncrement = 0.5;
+  /// Opt-in rule the paper does not have: an increment whose strain grows by more than this
+  /// counts as a failure at once. 0 (default): no such rule.
+  double maxStrainPerIncrement = 0;
+  /// An increment whose strain grows by more than this has *flowed* (recorded; the first
+  /// flowing increment defines μ_first_flow). Does not end the increment.
+  double flowStrain = 0.5;
+  /// Appendix C: a sample whose fcc- or hcp-like bead fraction exceeds this at the end of an
+  /// increment is flagged as crystallised (random packings: ≈ 12 % hcp-like, no fcc-like).
+  double crystalThreshold = 0.3;
   EquilibriumCriteria criteria;
 };
 
@@ -124,20 +130,96 @@ struct StaticIncrement {
   Sample state;          ///< measured at equilibrium (Φ, z, p_n, fabric, strain, ...)
 };
 
-struct StaticResult {
+/// What one τ increment did, equilibrated or not.
+struct StaticIncrementRecord {
+  double tau = 0;               ///< imposed τ [P]
+  uint64_t steps = 0;           ///< steps spent at this τ
+  double strainStart = 0, strainEnd = 0;  ///< shear strain at the start and end of the increment
+  bool equilibrated = false;    ///< met procedure O's tolerances within the budget
+  bool flowed = false;          ///< strain grew by more than StaticDef::flowStrain
+  double fccFraction = 0, hcpFraction = 0;  ///< bond order at the end (Appendix C windows)
+  bool crystallised = false;    ///< fcc or hcp fraction above StaticDef::crystalThreshold
+  std::string failure;          ///< why it did not equilibrate ("" if it did)
+};
+
+/// Everything, besides the System's own state, that resumes a procedure-S run exactly.
+struct StaticDriverState {
+  int k = 0;                          ///< the current increment: τ = k δτ
+  bool incrementOpen = false;         ///< the control for increment k is set
+  uint64_t incrementStartStep = 0;    ///< System step count when increment k began
+  double incrementStartStrain = 0;    ///< shear strain when increment k began
+  bool finished = false;              ///< an increment failed, or τ passed maxTau
+  std::vector<StaticIncrementRecord> log;  ///< every finished increment, in order
+};
+
+/// The numbers a procedure-S run reports (see StaticDriver::summary).
+struct StaticSummary {
+  double tauMax = 0;          ///< the largest equilibrated τ of the whole run [P]
+  double muStat = 0;          ///< μ_stat of the random packing: τ_max, or the largest τ held
+                              ///< before the sample crystallised [P → /P]
+  double muFirstFlow = 0;     ///< the largest τ held before the first increment that flowed (or failed)
+  bool crystallised = false;  ///< some increment ended crystallised
+  double muStatCrystal = 0;   ///< τ_max of the crystallised sample (when crystallised)
+  size_t equilibrated = 0;    ///< equilibrated increments
+};
+
+/// All three diagonal stresses at P, σ12 = -τ through Eq. A6.
+ControlDef shearStressControl(double tau, double pressure);
+
+/// Procedure S as a steppable driver: τ = 0, δτ, 2δτ, ... each held until equilibrium (O's
+/// tolerances) or until the step budget is spent; the first τ that does not equilibrate
+/// ends the run. advance() runs a bounded number of steps so that callers can checkpoint,
+/// draw or stop between calls; state() with System::state() resumes bit-identically.
+class StaticDriver {
+ public:
+  enum class Event { Running, IncrementDone, Finished };
+
+  /// A fresh run from an equilibrated packing (st = {}) or a resumed one.
+  StaticDriver(System& sys, StaticDef d, StaticDriverState st = {});
+
+  /// Steps up to `maxSteps` (in checkEvery chunks, equilibrium tested between them).
+  /// Returns IncrementDone when an increment ended in equilibrium (then lastIncrement()
+  /// holds it), Finished when the run ended, Running otherwise.
+  Event advance(uint64_t maxSteps);
+  bool done() const { return st_.finished; }
+
+  double tau() const { return st_.k * d_.tauStep; }
+  uint64_t stepsInIncrement() const;
+  double strainInIncrement() const;
+  const StaticDef& def() const { return d_; }
+  const StaticDriverState& state() const { return st_; }
+  const EquilibriumStatus& lastStatus() const { return status_; }
+  const StaticIncrement& lastIncrement() const { return last_; }
+  StaticSummary summary() const;
+
+ private:
+  void openIncrement();
+  Event test();  ///< the equilibrium test and the stop rules, at a grid step
+  void closeIncrement(bool ok, const std::string& failure);
+  System& sys_;
+  StaticDef d_;
+  StaticDriverState st_;
+  EquilibriumStatus status_;
+  StaticIncrement last_;
+};
+
+/// The summary of a finished increment log (one definition, used by the driver and by
+/// readers of run files).
+StaticSummary summarizeStatic(const std::vector<StaticIncrementRecord>& log);
+
+struct StaticRunResult {
   double tauMax = 0;     ///< the largest τ with an equilibrium [P]; μ_stat = τ_max / P
   bool interrupted = false;
   uint64_t steps = 0;
   std::vector<StaticIncrement> increments;  ///< equilibrated ones, τ ascending (τ = 0 first)
   EquilibriumStatus lastStatus;             ///< of the increment that failed (or was stopped)
-  std::string flowReason;                   ///< set if the failed increment ended because the cell deformed too far
+  StaticSummary summary;
+  std::vector<StaticIncrementRecord> log;
 };
 
-/// All three diagonal stresses at P, σ12 = -τ through Eq. A6.
-ControlDef shearStressControl(double tau, double pressure);
-/// Procedure S: τ = 0, δτ, 2δτ, ... each equilibrated in turn; stops at the first τ that
-/// does not equilibrate within the budget. `onIncrement` is called after each success.
-StaticResult runProcedureS(System& sys, const StaticDef& d, const DriverCallbacks& cb = {},
+/// Procedure S to the end in one call (tests, scripts): the driver in a loop. `onIncrement`
+/// is called after each success; cb.progress between checks may stop it.
+StaticRunResult runProcedureS(System& sys, const StaticDef& d, const DriverCallbacks& cb = {},
                            const std::function<void(const StaticIncrement&, const System&)>& onIncrement = {});
 
 }  // namespace bp

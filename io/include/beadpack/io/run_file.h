@@ -20,6 +20,14 @@
 //                                plus /observables/increments/tau/value[K]
 //   /parameters                attrs: every RunParameters field
 //   /checkpoint                the SystemState (gear arrays, edges, offset, list state, control)
+//   /procedure_s               procedure S only (absent in older files): attrs of the driver
+//                              (tau_step, pressure, max_steps_per_increment, check_every,
+//                              max_tau, max_strain_per_increment, flow_strain,
+//                              crystal_threshold, k, increment_open, increment_start_step,
+//                              increment_start_strain, finished) and one row per finished
+//                              increment: tau, steps (uint64), strain_start, strain_end,
+//                              equilibrated, flowed, crystallised (uint8), fcc, hcp; attr
+//                              failure (one string per row)
 //   /results                   attr json: the command's JSON summary (string)
 //
 // Details (io/src/run_file.cpp):
@@ -47,6 +55,7 @@
 #include <vector>
 
 #include "beadpack/measure.h"
+#include "beadpack/procedures.h"
 #include "beadpack/system.h"
 
 namespace bp::io {
@@ -92,6 +101,13 @@ struct RunData {
   std::vector<Sample> increments;      ///< procedure S: state at each equilibrated τ
   std::vector<double> incrementTau;    ///< τ of each increment [P]
   std::optional<SystemState> checkpoint;  ///< /checkpoint: full integrator state
+  /// Procedure S: the driver's settings and state (with `checkpoint`, all a resume needs)
+  /// and the record of every increment, equilibrated or not (/procedure_s).
+  struct StaticProgress {
+    StaticDef def;
+    StaticDriverState state;
+  };
+  std::optional<StaticProgress> staticProgress;
   std::string resultsJson;             ///< /results: JSON summary, "" if none
 };
 
