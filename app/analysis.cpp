@@ -101,6 +101,34 @@ nlohmann::json analyzeRun(const io::RunData& run, const std::string& file, const
     j["increments"] = inc;
     j["p123_zero_at_every_increment"] = p123;
     j["phi_increment_range"] = {phiMin, phiMax};
+    if (run.staticProgress) {  // files from before the driver have no log
+      const auto& log = run.staticProgress->state.log;
+      const StaticSummary ss = summarizeStatic(log);
+      const double P = run.staticProgress->def.pressure;
+      j["mu_stat"] = ss.muStat / P;
+      j["mu_first_flow"] = ss.muFirstFlow / P;
+      j["crystallised"] = ss.crystallised;
+      j["mu_stat_crystal"] = ss.crystallised ? nlohmann::json(ss.muStatCrystal / P) : nlohmann::json();
+      size_t rejams = 0;
+      double phiMinR = phiMax, phiMaxR = phiMin;  // Φ over the random-packing increments only
+      for (size_t k = 0; k < log.size() && k < run.increments.size(); ++k) {
+        if (log[k].flowed && log[k].equilibrated) ++rejams;
+        if (log[k].tau <= ss.muStat + 1e-12 && !log[k].crystallised) {
+          phiMinR = std::min(phiMinR, run.increments[k].phi);
+          phiMaxR = std::max(phiMaxR, run.increments[k].phi);
+        }
+        inc[k]["steps"] = log[k].steps;
+        inc[k]["increment_strain"] = log[k].strainEnd - log[k].strainStart;
+        inc[k]["flowed"] = log[k].flowed;
+        inc[k]["hcp_fraction"] = log[k].hcpFraction;
+        inc[k]["fcc_fraction"] = log[k].fccFraction;
+        inc[k]["crystallised"] = log[k].crystallised;
+      }
+      j["increments"] = inc;
+      j["rejammed_increments"] = rejams;
+      j["phi_random_increment_range"] = {phiMinR, phiMaxR};
+      j["run_finished"] = run.staticProgress->state.finished;
+    }
   }
 
   if (run.params.procedure == "D" || run.params.procedure == "imported") {
