@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <regex>
 
 namespace bp::cli {
 
@@ -110,6 +111,35 @@ void Progress::finish() {
     std::fflush(stderr);
   }
   active_ = false;
+}
+
+// Indices selected by "all", "last", "k" or "a:b:step" (Python slice, b exclusive, parts optional).
+std::vector<size_t> parseFrames(const std::string& spec, size_t count) {
+  std::vector<size_t> out;
+  if (spec == "all") {
+    for (size_t k = 0; k < count; ++k) out.push_back(k);
+    return out;
+  }
+  if (spec == "last") return {count - 1};
+  static const std::regex single("^[0-9]{1,9}$"), slice("^([0-9]{0,9}):([0-9]{0,9})(?::([0-9]{1,9}))?$");
+  std::smatch m;
+  auto outside = [&] {
+    return InputError("--frames " + spec + " is outside the file (" + std::to_string(count) +
+                           " snapshots: 0.." + std::to_string(count - 1) + ")");
+  };
+  if (std::regex_match(spec, m, single)) {
+    size_t k = std::stoul(spec);
+    if (k >= count) throw outside();
+    return {k};
+  }
+  if (!std::regex_match(spec, m, slice))
+    throw InputError("--frames must be all, last, an index or a:b:step, got '" + spec + "'");
+  size_t a = m[1].length() ? std::stoul(m[1]) : 0, b = m[2].length() ? std::stoul(m[2]) : count;
+  size_t step = m[3].matched ? std::stoul(m[3]) : 1;
+  if (step == 0) throw InputError("--frames step must be >= 1");
+  if (a >= count || b > count || a >= b) throw outside();
+  for (size_t k = a; k < b; k += step) out.push_back(k);
+  return out;
 }
 
 }  // namespace bp::cli

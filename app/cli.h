@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace bp::cli {
 
@@ -53,6 +54,10 @@ class Progress {
 /// Format seconds as "1h02m", "3m05s" or "12.3s".
 std::string formatDuration(double seconds);
 
+/// Snapshot indices selected by --frames: "all", "last", "k" or "a:b:step" (Python slice, b
+/// exclusive, parts optional) among `count`; InputError (one line) when outside or malformed.
+std::vector<size_t> parseFrames(const std::string& spec, size_t count);
+
 /// The signature of a subcommand's body, run after a successful parse.
 using CommandBody = std::function<int()>;
 
@@ -65,6 +70,7 @@ void addSweep(CLI::App& app, bp::cli::CommandBody& body);
 void addReport(CLI::App& app, bp::cli::CommandBody& body);
 void addExportLammps(CLI::App& app, bp::cli::CommandBody& body);
 void addImportLammps(CLI::App& app, bp::cli::CommandBody& body);
+void addExport(CLI::App& app, bp::cli::CommandBody& body);
 void addInfo(CLI::App& app, bp::cli::CommandBody& body);
 void addPrepare(CLI::App& app, bp::cli::CommandBody& body);
 void addShear(CLI::App& app, bp::cli::CommandBody& body);

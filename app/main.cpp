@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   bp::app::addReport(app, body);
   bp::app::addExportLammps(app, body);
   bp::app::addImportLammps(app, body);
+  bp::app::addExport(app, body);
   bp::app::addInfo(app, body);
   bp::app::addPrepare(app, body);
   bp::app::addShear(app, body);

@@ -64,3 +64,25 @@ if(TARGET beadpack-gui)
   endforeach()
 endif()
 # ---- end of beadpack-gui ------------------------------------------------------------------
+
+# ---- docs/examples (issue 21) -------------------------------------------------------------
+# docs/examples/read_run.py, quoted by docs/interop.md, run on a fresh run file. Registered only
+# when python3 can import h5py, numpy and matplotlib (tools/install-deps --dev installs them):
+# without them there is no such test, never a skipping one.
+# The first python3 (PATH, then the system's, where the Debian packages go) that has them.
+find_program(BEADPACK_PYTHON3_PATH python3)
+set(BEADPACK_PY_DOCS "")
+foreach(py ${BEADPACK_PYTHON3_PATH} /usr/bin/python3)
+  if(NOT BEADPACK_PY_DOCS AND EXISTS ${py})
+    execute_process(COMMAND ${py} -c "import h5py, numpy, matplotlib" RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+    if(rc EQUAL 0)
+      set(BEADPACK_PY_DOCS ${py})
+    endif()
+  endif()
+endforeach()
+if(BEADPACK_PY_DOCS AND TARGET beadpack)
+  add_test(NAME docs.read_run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/read_run.sh $<TARGET_FILE:beadpack>
+           ${BEADPACK_PY_DOCS} ${PROJECT_SOURCE_DIR}/docs/examples/read_run.py ${CMAKE_BINARY_DIR}/docs-tests/read_run)
+  set_tests_properties(docs.read_run PROPERTIES TIMEOUT 300)
+endif()
+# ---- end of docs/examples -----------------------------------------------------------------

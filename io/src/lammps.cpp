@@ -77,6 +77,19 @@ bool toDouble(std::string_view f, double& out) {
   return end == buf + f.size() && std::isfinite(out);
 }
 
+// Box bounds are parsed and combined with the tilt in long double: a bound written as the
+// 21-digit long-double sum L + xy (io/export.h) then gives back the edge L bit-exactly.
+bool toLongDouble(std::string_view f, long double& out) {
+  char buf[64];
+  if (f.empty() || f.size() >= sizeof buf) return false;
+  std::memcpy(buf, f.data(), f.size());
+  buf[f.size()] = '\0';
+  char* end = nullptr;
+  errno = 0;
+  out = std::strtold(buf, &end);
+  return end == buf + f.size() && std::isfinite(double(out));
+}
+
 bool toUint(std::string_view f, uint64_t& out) {
   if (f.empty() || f.size() > 19) return false;
   out = 0;
@@ -324,25 +337,26 @@ std::vector<DumpFrame> readLammpsDump(const std::string& path, uint32_t expectN)
     need("ITEM: BOX BOUNDS");
     if (!item("BOX BOUNDS")) fail(path, L.lineNo, "expected 'ITEM: BOX BOUNDS'");
     const bool tri = line.find("xy") != std::string_view::npos;
-    double bound[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+    long double bound[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
     for (int a = 0; a < 3; ++a) {
       need("box bounds");
       auto f = fields(line);
       if (f.size() != size_t(tri ? 3 : 2)) fail(path, L.lineNo, "bad box bounds line");
       for (size_t k = 0; k < f.size(); ++k)
-        if (!toDouble(f[k], bound[a][k])) fail(path, L.lineNo, "non-numeric box bound '" + std::string(f[k]) + "'");
+        if (!toLongDouble(f[k], bound[a][k])) fail(path, L.lineNo, "non-numeric box bound '" + std::string(f[k]) + "'");
     }
     if (tri) {
-      fr.xy = bound[0][2]; fr.xz = bound[1][2]; fr.yz = bound[2][2];
+      fr.xy = double(bound[0][2]); fr.xz = double(bound[1][2]); fr.yz = double(bound[2][2]);
       if (fr.xz != 0 || fr.yz != 0) fail(path, L.lineNo, "xz or yz tilt: not a Lees-Edwards cell");
-      fr.lo[0] = bound[0][0] - std::min({0.0, fr.xy, fr.xz, fr.xy + fr.xz});
-      fr.hi[0] = bound[0][1] - std::max({0.0, fr.xy, fr.xz, fr.xy + fr.xz});
-      fr.lo[1] = bound[1][0] - std::min(0.0, fr.yz);
-      fr.hi[1] = bound[1][1] - std::max(0.0, fr.yz);
-      fr.lo[2] = bound[2][0];
-      fr.hi[2] = bound[2][1];
+      const long double xy = bound[0][2], xz = bound[1][2], yz = bound[2][2], zero = 0;
+      fr.lo[0] = double(bound[0][0] - std::min({zero, xy, xz, xy + xz}));
+      fr.hi[0] = double(bound[0][1] - std::max({zero, xy, xz, xy + xz}));
+      fr.lo[1] = double(bound[1][0] - std::min(zero, yz));
+      fr.hi[1] = double(bound[1][1] - std::max(zero, yz));
+      fr.lo[2] = double(bound[2][0]);
+      fr.hi[2] = double(bound[2][1]);
     } else {
-      for (int a = 0; a < 3; ++a) { fr.lo[a] = bound[a][0]; fr.hi[a] = bound[a][1]; }
+      for (int a = 0; a < 3; ++a) { fr.lo[a] = double(bound[a][0]); fr.hi[a] = double(bound[a][1]); }
     }
     for (int a = 0; a < 3; ++a)
       if (!(fr.hi[a] > fr.lo[a])) fail(path, L.lineNo, "empty box");

@@ -43,29 +43,18 @@ void Frame::text(P2 pos, std::string s, float size, const Rgba& c, float alignX,
 
 // --- Snapshot analysis ---
 
+// The network part is the engine's forceNetwork (shared with the exporters), counted at F_N > 0
+// as the pictures always have been (a bead resting on a neighbour with a vanishing force is not
+// drawn as a rattler).
 SnapshotView analyseSnapshot(const Snapshot& snap, const ContactLaw& law, int slices, bool withContacts) {
   SnapshotView sv;
   sv.snapshot = snap;
-  if (withContacts) sv.contacts = snapshotContacts(snap, law);
   size_t n = snap.positions.size();
-  sv.contactCount.assign(n, 0);
-  std::vector<double> sum(n, 0.0);
-  double total = 0;
-  uint64_t carrying = 0;
-  for (const Contact& c : sv.contacts) {
-    if (!(c.force > 0)) continue;
-    ++sv.contactCount[c.i];
-    ++sv.contactCount[c.j];
-    sum[c.i] += c.force;
-    sum[c.j] += c.force;
-    total += c.force;
-    ++carrying;
-  }
-  sv.meanForce = carrying ? total / double(carrying) : 0.0;
-  sv.beadForce.assign(n, 0.0f);
-  for (size_t i = 0; i < n; ++i)
-    if (sv.contactCount[i] > 0 && sv.meanForce > 0)
-      sv.beadForce[i] = float(sum[i] / sv.contactCount[i] / sv.meanForce);
+  ForceNetwork net = withContacts ? forceNetwork(snap, law, 0.0) : forceNetwork({}, n, 0.0);
+  sv.contacts = std::move(net.contacts);
+  sv.contactCount = std::move(net.count);
+  sv.beadForce = std::move(net.beadForce);
+  sv.meanForce = net.meanForce;
   if (n > 0 && slices > 0) sv.profile = velocityProfile(snap, slices);
   return sv;
 }
@@ -75,49 +64,6 @@ BandColumn bandColumn(const SnapshotView& sv) {
   col.strain = sv.snapshot.strain;
   col.localRate = sv.profile.localRate;
   return col;
-}
-
-// --- Periodic segments ---
-
-std::vector<std::pair<Vec3, Vec3>> splitPeriodicSegment(const PeriodicCell& cell, const Vec3& start,
-                                                        const Vec3& branch) {
-  const Vec3 end = start + branch;
-  auto at = [&](double t) { return start + t * branch; };
-  // Crossings of the planes x_a = m L_a for a = 2, 3 (x2 faces carry the Lees-Edwards offset
-  // only along x1, so they are plain planes in x2).
-  auto addPlanes = [&](int axis, double t0, double t1, double origin, std::vector<double>& ts) {
-    double d = branch[axis];
-    if (d == 0) return;
-    double a = at(t0)[axis], b = at(t1)[axis];
-    double lo = std::min(a, b), hi = std::max(a, b), L = cell.L[axis];
-    for (double m = std::floor((lo - origin) / L); m <= std::ceil((hi - origin) / L); m += 1) {
-      double t = (origin + m * L - start[axis]) / d;
-      if (t > t0 && t < t1) ts.push_back(t);
-    }
-  };
-  std::vector<double> ts = {0.0, 1.0};
-  addPlanes(1, 0, 1, 0, ts);
-  addPlanes(2, 0, 1, 0, ts);
-  std::sort(ts.begin(), ts.end());
-  // Inside each x2 layer k2 the x1 faces sit at m L1 + (shift of image (0, k2, 0)) along x1.
-  std::vector<double> all = ts;
-  for (size_t s = 0; s + 1 < ts.size(); ++s) {
-    Vec3 mid = at(0.5 * (ts[s] + ts[s + 1]));
-    bp::Image layer{{0, int(std::floor(mid[1] / cell.L[1])), 0}};
-    addPlanes(0, ts[s], ts[s + 1], cell.shiftVector(layer)[0], all);
-  }
-  std::sort(all.begin(), all.end());
-  std::vector<std::pair<Vec3, Vec3>> pieces;
-  for (size_t s = 0; s + 1 < all.size(); ++s) {
-    if (all[s + 1] - all[s] < 1e-12) continue;
-    Vec3 mid = at(0.5 * (all[s] + all[s + 1]));
-    bp::Image im = cell.wrap(mid);
-    Vec3 shift = cell.shiftVector(im);
-    Vec3 a = s == 0 ? start : at(all[s]);
-    Vec3 b = s + 2 == all.size() ? end : at(all[s + 1]);
-    pieces.push_back({a + shift, b + shift});
-  }
-  return pieces;
 }
 
 // --- Cameras and scenes ---
@@ -188,8 +134,7 @@ BeadColoring beadColoring(const SnapshotView& sv, ColorBy by) {
       double rate = s.cell.shearRate();
       double scale = std::abs(rate) > 0 ? 1.0 / std::abs(rate) : 1.0;
       for (size_t i = 0; i < n; ++i) {
-        Vec3 v = s.velocities.size() == n ? s.velocities[i] : Vec3{0, 0, 0};
-        v[0] -= rate * (s.positions[i][1] - s.cell.L[1] / 2);
+        Vec3 v = nonAffineVelocity(s.cell, s.positions[i], s.velocities.size() == n ? s.velocities[i] : Vec3{0, 0, 0});
         bc.value[i] = float(norm(v) * scale);
       }
       // Upper end of the bar: the 95th percentile, rounded up to a nice value.

@@ -12,6 +12,7 @@
 
 #include "beadpack/cell.h"
 #include "beadpack/contact.h"
+#include "beadpack/force_network.h"
 #include "beadpack/measure.h"
 #include "beadpack/render/analogy.h"
 #include "beadpack/render/colormap.h"
@@ -92,7 +93,7 @@ struct RunInfo {
 struct SnapshotView {
   Snapshot snapshot;
   std::vector<Contact> contacts;       ///< snapshotContacts(snapshot, law)
-  std::vector<int> contactCount;       ///< force-carrying contacts per bead
+  std::vector<int> contactCount;       ///< contacts with F_N > 0 per bead (forceNetwork at threshold 0)
   std::vector<float> beadForce;        ///< mean F_N over the bead's contacts / ⟨F_N⟩ (0 if none)
   double meanForce = 0;                ///< ⟨F_N⟩ over force-carrying contacts [P a²]
   VelocityProfile profile;             ///< velocityProfile(snapshot, slices)
@@ -153,12 +154,8 @@ Camera cameraFor(CameraPreset preset, const PeriodicCell& cell, float aspect, fl
 /// The twelve cell edges as thin tubes.
 void addCellOutline(Scene3D& scene, const PeriodicCell& cell, float radius, const Rgba& color);
 
-/// Splits the segment start → start + branch (start inside the primary cell) at the cell faces,
-/// each piece moved by its image shift back into the primary cell. A pair across a periodic or
-/// Lees-Edwards face gives two (or, across an edge or corner, three or four) pieces; a pair
-/// inside the cell gives one. Uses only the cell's wrap/shiftVector.
-std::vector<std::pair<Vec3, Vec3>> splitPeriodicSegment(const PeriodicCell& cell, const Vec3& start,
-                                                        const Vec3& branch);
+/// Splits a contact segment at the cell faces (the engine's, shared with the exporters).
+using bp::splitPeriodicSegment;
 
 /// Packing view scene: spheres coloured per def.colorBy, rattlers dimmed or hidden, outline.
 Scene3D buildPackingScene(const SnapshotView& sv, const ViewDef& def, const Rect& viewport);
