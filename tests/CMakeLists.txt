@@ -85,4 +85,20 @@ if(BEADPACK_PY_DOCS AND TARGET beadpack)
            ${BEADPACK_PY_DOCS} ${PROJECT_SOURCE_DIR}/docs/examples/read_run.py ${CMAKE_BINARY_DIR}/docs-tests/read_run)
   set_tests_properties(docs.read_run PROPERTIES TIMEOUT 300)
 endif()
+# tests/interop/viewers.sh: VTK's XML reader (ParaView's) and ASE's extxyz reader open the exports;
+# registered only when a python3 has vtk and ase (install-deps --dev: python3-vtk9 python3-ase).
+set(BEADPACK_PY_VIEWERS "")
+foreach(py ${BEADPACK_PYTHON3_PATH} /usr/bin/python3)
+  if(NOT BEADPACK_PY_VIEWERS AND EXISTS ${py})
+    execute_process(COMMAND ${py} -c "import vtk, ase, numpy" RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+    if(rc EQUAL 0)
+      set(BEADPACK_PY_VIEWERS ${py})
+    endif()
+  endif()
+endforeach()
+if(BEADPACK_PY_VIEWERS AND TARGET beadpack)
+  add_test(NAME interop.viewers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interop/viewers.sh $<TARGET_FILE:beadpack>
+           ${BEADPACK_PY_VIEWERS} ${CMAKE_BINARY_DIR}/interop-tests/viewers)
+  set_tests_properties(interop.viewers PROPERTIES TIMEOUT 300)
+endif()
 # ---- end of docs/examples -----------------------------------------------------------------
