@@ -186,3 +186,26 @@ TEST(ExportForceSegments, CoverEachRepulsiveContactOnce) {
   EXPECT_GT(repulsive, s.positions.size());  // a dense packing: z > 2
   EXPECT_GT(split, 0u);                      // some cross a face
 }
+
+// A snapshot without velocities is written without velocity columns (not zeros) and comes back
+// without velocities.
+TEST(ExportLammpsDump, NoVelocitiesNoColumns) {
+  Snapshot s = fixture::shakenFcc(2, 0.995, 4, 0.2, 0.0);
+  ASSERT_TRUE(s.velocities.empty());
+  const ForceNetwork net = forceNetwork(s, testLaw());
+  std::ostringstream xyz;
+  io::writeExtxyzFrame(xyz, s, net);
+  EXPECT_EQ(xyz.str().find("velo"), std::string::npos);
+  const std::string path = scratch("novel.lammpstrj");
+  {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    io::writeLammpsDumpFrame(out, s, net);
+  }
+  const io::DumpFrame f = io::readLammpsDump(path).at(0);
+  EXPECT_TRUE(f.velocities.empty());
+  const Snapshot b = io::frameToSnapshot(f, 0);
+  EXPECT_TRUE(b.velocities.empty());
+  size_t bad = 0;
+  for (size_t i = 0; i < s.positions.size(); ++i) bad += !same(b.positions[i], s.positions[i]);
+  EXPECT_EQ(bad, 0u);
+}

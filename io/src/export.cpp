@@ -164,7 +164,7 @@ void writeVtkBeads(std::ostream& out, const Snapshot& snap, const ForceNetwork& 
   std::vector<int32_t> id(n), contacts(n);
   std::vector<uint8_t> rattler(n);
   std::vector<double> radius(n, 0.5), meanF(n);
-  std::vector<Vec3> v(n, Vec3{0, 0, 0}), w(n);
+  std::vector<Vec3> v(n, Vec3{0, 0, 0}), w(n);  // written only when the snapshot has velocities
   for (size_t i = 0; i < n; ++i) {
     id[i] = int32_t(i);
     contacts[i] = net.count[i];
@@ -178,8 +178,10 @@ void writeVtkBeads(std::ostream& out, const Snapshot& snap, const ForceNetwork& 
   }
   g.pointData.push_back(makeArray("id", 1, id, enc));
   g.pointData.push_back(makeArray("radius", 1, radius, enc));
-  g.pointData.push_back(vec3Array("velocity", v, enc));
-  g.pointData.push_back(vec3Array("nonaffine_velocity", w, enc));
+  if (haveV) {
+    g.pointData.push_back(vec3Array("velocity", v, enc));
+    g.pointData.push_back(vec3Array("nonaffine_velocity", w, enc));
+  }
   g.pointData.push_back(makeArray("contacts", 1, contacts, enc));
   g.pointData.push_back(makeArray("rattler", 1, rattler, enc));
   g.pointData.push_back(makeArray("mean_f", 1, meanF, enc));
@@ -250,16 +252,19 @@ void writeExtxyzFrame(std::ostream& out, const Snapshot& snap, const ForceNetwor
   out << n << "\n"
       << "Lattice=\"" << x(c.L[0]) << " 0 0 " << x(c.offset) << " " << x(c.L[1]) << " 0 0 0 " << x(c.L[2])
       << "\" Origin=\"0 0 0\" pbc=\"T T T\" "
-      << "Properties=species:S:1:pos:R:3:radius:R:1:velo:R:3:nonaffine_velo:R:3:contacts:I:1:rattler:I:1"
+      << "Properties=species:S:1:pos:R:3:radius:R:1" << (haveV ? ":velo:R:3:nonaffine_velo:R:3" : "")
+      << ":contacts:I:1:rattler:I:1"
       << " Time=" << x(snap.time) << " Strain=" << x(snap.strain) << " Step=" << snap.step
       << " lees_edwards_offset=" << x(c.offset) << " shear_rate=" << x(c.shearRate()) << "\n";
   for (size_t i = 0; i < n; ++i) {
     const Vec3& r = snap.positions[i];
-    const Vec3 v = haveV ? snap.velocities[i] : Vec3{0, 0, 0};
-    const Vec3 w = nonAffineVelocity(c, r, v);
-    out << "X " << x(r[0]) << " " << x(r[1]) << " " << x(r[2]) << " 0.5 " << x(v[0]) << " " << x(v[1]) << " "
-        << x(v[2]) << " " << x(w[0]) << " " << x(w[1]) << " " << x(w[2]) << " " << net.count[i] << " "
-        << (net.count[i] == 0 ? 1 : 0) << "\n";
+    out << "X " << x(r[0]) << " " << x(r[1]) << " " << x(r[2]) << " 0.5 ";
+    if (haveV) {
+      const Vec3& v = snap.velocities[i];
+      const Vec3 w = nonAffineVelocity(c, r, v);
+      out << x(v[0]) << " " << x(v[1]) << " " << x(v[2]) << " " << x(w[0]) << " " << x(w[1]) << " " << x(w[2]) << " ";
+    }
+    out << net.count[i] << " " << (net.count[i] == 0 ? 1 : 0) << "\n";
   }
 }
 
@@ -281,12 +286,15 @@ void writeLammpsDumpFrame(std::ostream& out, const Snapshot& snap, const ForceNe
   out << "ITEM: TIME\n" << x(snap.time) << "\nITEM: TIMESTEP\n" << snap.step << "\nITEM: NUMBER OF ATOMS\n" << n
       << "\nITEM: BOX BOUNDS xy xz yz pp pp pp\n"
       << xlo << " " << xhi << " " << ld(xy) << "\n0 " << ld(c.L[1]) << " 0\n0 " << ld(c.L[2]) << " 0\n"
-      << "ITEM: ATOMS id type radius x y z vx vy vz contacts rattler\n";
+      << "ITEM: ATOMS id type radius x y z" << (haveV ? " vx vy vz" : "") << " contacts rattler\n";
   for (size_t i = 0; i < n; ++i) {
     const Vec3& r = snap.positions[i];
-    const Vec3 v = haveV ? snap.velocities[i] : Vec3{0, 0, 0};
-    out << i + 1 << " 1 0.5 " << x(r[0]) << " " << x(r[1]) << " " << x(r[2]) << " " << x(v[0]) << " " << x(v[1])
-        << " " << x(v[2]) << " " << net.count[i] << " " << (net.count[i] == 0 ? 1 : 0) << "\n";
+    out << i + 1 << " 1 0.5 " << x(r[0]) << " " << x(r[1]) << " " << x(r[2]) << " ";
+    if (haveV) {
+      const Vec3& v = snap.velocities[i];
+      out << x(v[0]) << " " << x(v[1]) << " " << x(v[2]) << " ";
+    }
+    out << net.count[i] << " " << (net.count[i] == 0 ? 1 : 0) << "\n";
   }
 }
 

@@ -7,7 +7,9 @@
 // flag (no force-carrying contact: the beads counted in p0). The force network (VTK only) is
 // one line per contact with F_N > 0, split at the faces it crosses by splitPeriodicSegment as
 // in the renderer's force view, with F_N and f = F_N/⟨F_N⟩ (⟨F_N⟩ over the same contacts).
-// All of it comes from ForceNetwork (beadpack/force_network.h), the renderer's analysis.
+// All of it comes from ForceNetwork (beadpack/force_network.h), the renderer's analysis. A
+// snapshot without velocities (an import of a dump without vx vy vz) is written without the
+// velocity fields, not with zeros.
 //
 // Geometry: beadpack's primary cell is the rectangle [0, L1) x [0, L2) x [0, L3) holding the
 // wrapped beads; its lattice of images has the vectors (L1, 0, 0), (Δ, L2, 0), (0, 0, L3). The
