@@ -93,6 +93,8 @@ struct DumpFrame {
 /// Every frame of a dump file. Throws LammpsError for a missing, empty, foreign or
 /// truncated file, non-numeric fields, missing id/x/y/z columns, duplicate or out-of-range
 /// ids, a tilt in xz or yz (not a Lees-Edwards cell), or `expectN` (> 0) ≠ frame atoms.
+/// Box bounds and tilts are parsed and combined in long double, so that the bounds written by
+/// writeLammpsDumpFrame (io/export.h) give back the box edges bit-exactly.
 std::vector<DumpFrame> readLammpsDump(const std::string& path, uint32_t expectN = 0);
 
 /// The unwrapped (accumulated) xy tilt of successive frames: LAMMPS flips the tilt by

@@ -95,7 +95,7 @@ struct SnapshotView {
   std::vector<Contact> contacts;       ///< snapshotContacts(snapshot, law)
   std::vector<int> contactCount;       ///< contacts with F_N > 0 per bead (forceNetwork at threshold 0)
   std::vector<float> beadForce;        ///< mean F_N over the bead's contacts / ⟨F_N⟩ (0 if none)
-  double meanForce = 0;                ///< ⟨F_N⟩ over force-carrying contacts [P a²]
+  double meanForce = 0;                ///< ⟨F_N⟩ over contacts with F_N > 0 [P a²]
   VelocityProfile profile;             ///< velocityProfile(snapshot, slices)
 };
 /// withContacts = false skips the contact search (profile-only views).
