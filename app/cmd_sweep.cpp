@@ -1317,16 +1317,20 @@ int runSweep(const SweepOptions& o0, const std::set<std::string>& given, const s
     for (auto& [key, ready] : packReady) {
       if (badPacks.count(key) || stopRequested()) continue;
       const fs::path sp = F.statics(key.first, key.second);
+      bool resume = false;
       if (fs::exists(sp)) {
         io::RunData d = readRunOrFail(sp.string());
         auto j = nlohmann::json::parse(d.resultsJson, nullptr, false);
         if (!j.is_discarded() && j.value("complete", false)) continue;
-        fs::remove(sp);  // an interrupted procedure S restarts (it has no resume)
+        resume = d.staticProgress && d.checkpoint && !d.staticProgress->state.finished;
+        if (!resume) fs::remove(sp);  // written before procedure S could resume: restart it
       }
-      std::fprintf(stderr, "procedure S on %s ...\n", packName(key.first, key.second).c_str());
-      const std::string cmd = "'" + self + "' static '" + F.packing(key.first, key.second).string() + "' --threads " +
-                              std::to_string(o.threads) + " --json -o '" + sp.string() + "' > '" + sp.string() +
-                              ".json'";
+      std::fprintf(stderr, "procedure S on %s%s ...\n", packName(key.first, key.second).c_str(),
+                   resume ? " (resumed from its checkpoint)" : "");
+      const std::string cmd =
+          resume ? "'" + self + "' static --resume '" + sp.string() + "' --json > '" + sp.string() + ".json'"
+                 : "'" + self + "' static '" + F.packing(key.first, key.second).string() + "' --threads " +
+                       std::to_string(o.threads) + " --json -o '" + sp.string() + "' > '" + sp.string() + ".json'";
       const int rc = std::system(cmd.c_str());
       if (rc != 0) std::fprintf(stderr, "  procedure S failed (rc %d)\n", rc), ++failed;
     }
