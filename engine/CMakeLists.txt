@@ -9,6 +9,7 @@ add_library(beadpack_engine STATIC
   src/procedures.cpp
   src/statistics.cpp
   src/fit.cpp
+  src/quasistatic.cpp
 )
 target_include_directories(beadpack_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(Eigen3 REQUIRED NO_MODULE)

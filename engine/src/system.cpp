@@ -419,6 +419,34 @@ void System::evaluate() {
   obs_.maxNetForce = std::sqrt(m2);
 }
 
+void System::setStaticConfiguration(const PeriodicCell& cell, const std::vector<Vec3>& positions) {
+  if (positions.size() != n_) throw std::invalid_argument("setStaticConfiguration: wrong number of positions");
+  for (int a = 0; a < 3; ++a) {
+    if (!(cell.L[a] > 0) || !std::isfinite(cell.L[a])) throw std::invalid_argument("cell edges must be > 0");
+    edge_[a] = gear::Scalar{};
+    edge_[a].x[0] = cell.L[a];
+  }
+  // Δ and Δ + k L1 give the same images: keep the stored branch (no spurious list drift).
+  const double off = offset_.x[0];
+  offset_ = gear::Scalar{};
+  offset_.x[0] = cell.offset - cell.L[0] * std::round((cell.offset - off) / cell.L[0]);
+  double d2max = 0;
+  for (uint32_t i = 0; i < n_; ++i) {
+    const Vec3& r = positions[id_[i]];
+    double d2 = 0;
+    for (int a = 0; a < 3; ++a) {
+      s_[a][i] = r[a] / cell.L[a];
+      s1_[a][i] = s2_[a][i] = s3_[a][i] = 0;
+      const double d = (s_[a][i] - sb_[a][i]) * cell.L[a];
+      d2 += d * d;
+    }
+    d2max = std::max(d2max, d2);
+  }
+  maxDisp2_ = d2max;
+  if (listNeedsRebuild()) rebuild();
+  evaluate();
+}
+
 // One time step: the cell (a few scalars) predicted serially, the beads in one parallel region
 // (beadPasses), then the cell corrected serially.
 void System::step(uint64_t nsteps) {

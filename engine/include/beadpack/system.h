@@ -106,6 +106,14 @@ class System {
   void step(uint64_t n = 1);
   /// Forces, stress and observables at the current state (no time advance).
   void evaluate();
+  /// For energy minimisers (procedure Q, engine/include/beadpack/quasistatic.h): puts the beads
+  /// at `positions` (real, by bead id) in a cell with `cell`'s edges and offset, all velocities
+  /// and cell rates zero (so the viscous forces and the kinetic stress vanish), and evaluates:
+  /// forces() and observables() are then the elastic ones. The neighbour list is rebuilt only
+  /// when the Verlet criterion requires it; a rebuild wraps the beads into the cell (read
+  /// positions() back to stay in the same images and avoid needless rebuilds). An offset that
+  /// differs from the stored one by a multiple of L1 (the same images) is kept as stored.
+  void setStaticConfiguration(const PeriodicCell& cell, const std::vector<Vec3>& positions);
 
   // ---- state ----
   uint32_t size() const { return n_; }
