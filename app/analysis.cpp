@@ -1,8 +1,11 @@
 #include "analysis.h"
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include "beadpack/measure.h"
+#include "beadpack/quasistatic.h"
 #include "beadpack/statistics.h"
 #include "run_common.h"
 
@@ -73,6 +76,76 @@ nlohmann::json microstructure(const std::vector<const Snapshot*>& snaps, const C
   return j;
 }
 
+// Procedure Q: the minimiser's cost (elastic and plastic steps apart) and the stress drops
+// (plastic events) of the series from row `start` on, with the distribution of their sizes.
+nlohmann::json quasistaticAnalysis(const io::RunData& run, size_t start, double threshold) {
+  const auto col = [&](const char* name) {
+    auto it = run.columns.find(name);
+    return it != run.columns.end() ? it->second : std::vector<double>(run.series.size(), 0.0);
+  };
+  std::vector<double> strain, mu;
+  for (const Sample& s : run.series) {
+    strain.push_back(s.strain);
+    mu.push_back(s.mu);
+  }
+  const auto iters = col("iterations"), conv = col("converged"), energy = col("energy"), moved = col("moved_beads");
+  const auto drops = detectStressDrops(strain, mu, energy, moved, threshold);
+  nlohmann::json q;
+  // Iterations per step: plastic steps are the rows inside a drop.
+  std::vector<char> plastic(mu.size(), 0);
+  for (const StressDrop& d : drops)
+    for (size_t k = d.begin + 1; k <= d.end; ++k) plastic[k] = 1;
+  double itE = 0, itP = 0;
+  size_t nE = 0, nP = 0, bad = 0;
+  for (size_t k = 1; k < mu.size(); ++k) {
+    (plastic[k] ? itP : itE) += iters[k];
+    (plastic[k] ? nP : nE) += 1;
+    bad += conv[k] == 0 ? 1 : 0;
+  }
+  q["iterations_elastic_mean"] = nE ? itE / double(nE) : 0.0;
+  q["iterations_plastic_mean"] = nP ? itP / double(nP) : 0.0;
+  q["elastic_steps"] = nE;
+  q["plastic_steps"] = nP;
+  q["not_converged"] = bad;
+  q["strain_step"] = run.params.strainStep;
+  std::vector<double> dmu, de, mv;
+  for (const StressDrop& d : drops)
+    if (d.begin >= start) {
+      dmu.push_back(d.dmu);
+      de.push_back(d.energyReleased / double(run.params.n));
+      mv.push_back(double(d.moved));
+    }
+  const double span = strain.empty() ? 0.0 : strain.back() - strain[std::min(start, strain.size() - 1)];
+  nlohmann::json sd;
+  sd["threshold_dmu"] = threshold;
+  sd["count"] = dmu.size();
+  sd["count_whole_run"] = drops.size();
+  sd["per_unit_strain"] = span > 0 ? double(dmu.size()) / span : 0.0;
+  auto describe = [](std::vector<double> x) {
+    nlohmann::json j;
+    if (x.empty()) return j;
+    std::sort(x.begin(), x.end());
+    j["mean"] = stats::mean(x);
+    j["median"] = x[x.size() / 2];
+    j["max"] = x.back();
+    j["total"] = std::accumulate(x.begin(), x.end(), 0.0);
+    return j;
+  };
+  sd["dmu"] = describe(dmu);
+  sd["energy_released_per_bead"] = describe(de);
+  sd["moved_beads"] = describe(mv);
+  // Size distribution: counts in logarithmic bins of Δμ, 4 per decade from 1e-5.
+  std::vector<double> edges;
+  for (int k = 0; k <= 24; ++k) edges.push_back(1e-5 * std::pow(10.0, k / 4.0));
+  std::vector<int> counts(edges.size() - 1, 0);
+  for (double x : dmu)
+    for (size_t k = 0; k + 1 < edges.size(); ++k)
+      if (x >= edges[k] && x < edges[k + 1]) ++counts[k];
+  sd["dmu_histogram"] = {{"edges", edges}, {"counts", counts}};
+  q["stress_drops"] = sd;
+  return q;
+}
+
 }  // namespace
 
 nlohmann::json analyzeRun(const io::RunData& run, const std::string& file, const AnalysisOptions& o) {
@@ -103,7 +176,7 @@ nlohmann::json analyzeRun(const io::RunData& run, const std::string& file, const
     j["phi_increment_range"] = {phiMin, phiMax};
   }
 
-  if (run.params.procedure == "D" || run.params.procedure == "imported") {
+  if (run.params.procedure == "D" || run.params.procedure == "Q" || run.params.procedure == "imported") {
     const auto& S = run.series;
     if (S.size() < 16) throw cli::InputError("'" + file + "' has only " + std::to_string(S.size()) +
                                              " time-series rows: too few to analyse (shear longer)");
@@ -164,6 +237,12 @@ nlohmann::json analyzeRun(const io::RunData& run, const std::string& file, const
     for (const Snapshot& s : run.snapshots)
       if (s.strain >= strain[start]) snaps.push_back(&s);
     if (!snaps.empty() && o.microstructure) j["microstructure"] = microstructure(snaps, law, o.forceBins, o.forceMax);
+    if (run.params.procedure == "Q") {
+      nlohmann::json q = quasistaticAnalysis(run, start, o.dropThreshold);
+      j["stress_drops"] = q["stress_drops"];
+      q.erase("stress_drops");
+      j["quasistatic"] = q;
+    }
   } else {
     if (run.series.empty() && run.snapshots.empty())
       throw cli::InputError("'" + file + "' holds no state to analyse");

@@ -15,6 +15,7 @@ struct AnalysisOptions {
   int forceBins = 20;      ///< bins of the force distribution
   double forceMax = 5.0;   ///< upper end of the force histogram [<F_N>]
   bool microstructure = true;  ///< also analyse the snapshots (force distribution, fabric, bond order)
+  double dropThreshold = 1e-4; ///< procedure Q: a step whose μ falls by more than this is plastic
 };
 
 /// The JSON document `beadpack analyze --json` prints. `file` is only reported and used in

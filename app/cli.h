@@ -75,4 +75,5 @@ void addBench(CLI::App& app, bp::cli::CommandBody& body);
 void addSlider(CLI::App& app, bp::cli::CommandBody& body);
 void addRender(CLI::App& app, bp::cli::CommandBody& body);
 void addDemo(CLI::App& app, bp::cli::CommandBody& body);
+void addQuasistatic(CLI::App& app, bp::cli::CommandBody& body);
 }  // namespace bp::app

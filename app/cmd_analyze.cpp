@@ -15,6 +15,7 @@ struct AnalyzeOptions {
   double fromStrain = -1;
   int forceBins = 20;
   double forceMax = 5.0;
+  double dropThreshold = 1e-4;
   bool json = false;
 };
 
@@ -24,6 +25,7 @@ int runAnalyze(const AnalyzeOptions& o) {
   ao.fromStrain = o.fromStrain;
   ao.forceBins = o.forceBins;
   ao.forceMax = o.forceMax;
+  ao.dropThreshold = o.dropThreshold;
   nlohmann::json j = analyzeRun(run, o.input, ao);
   if (o.json) {
     cli::printJson(j);
@@ -46,6 +48,20 @@ int runAnalyze(const AnalyzeOptions& o) {
   } else {
     std::printf("  Phi %.5f   z %.4f   z* %.4f   rattlers %.4f\n", j["phi"].get<double>(), j["z"].get<double>(),
                 j["z_backbone"].get<double>(), j["rattlers"].get<double>());
+  }
+  if (j.contains("stress_drops")) {
+    const auto& q = j["quasistatic"];
+    const auto& sd = j["stress_drops"];
+    std::printf("  FIRE iterations  %.0f per elastic step, %.0f per plastic step; %zu not converged\n",
+                q["iterations_elastic_mean"].get<double>(), q["iterations_plastic_mean"].get<double>(),
+                q["not_converged"].get<size_t>());
+    std::printf("  stress drops     %zu in the steady part (%.1f per unit strain, dmu > %g)", sd["count"].get<size_t>(),
+                sd["per_unit_strain"].get<double>(), sd["threshold_dmu"].get<double>());
+    if (sd["count"].get<size_t>() > 0)
+      std::printf(": dmu mean %.2e, max %.2e; energy released %.2e per bead; %.1f beads moved",
+                  sd["dmu"]["mean"].get<double>(), sd["dmu"]["max"].get<double>(),
+                  sd["energy_released_per_bead"]["mean"].get<double>(), sd["moved_beads"]["mean"].get<double>());
+    std::printf("\n");
   }
   const auto& pn = j["p_n"];
   std::printf("  p_n:");
@@ -70,6 +86,8 @@ void addAnalyze(CLI::App& app, cli::CommandBody& body) {
   sub->add_option("--from-strain", o->fromStrain, "start of the steady part (default: detected)")->check(cli::nonNegative());
   sub->add_option("--force-bins", o->forceBins, "bins of the force distribution")->check(CLI::Range(2, 10000))->capture_default_str();
   sub->add_option("--force-max", o->forceMax, "upper end of the force histogram, in units of <F_N>")
+      ->check(cli::positive())->capture_default_str();
+  sub->add_option("--drop-threshold", o->dropThreshold, "procedure Q: a fall of mu larger than this is a stress drop")
       ->check(cli::positive())->capture_default_str();
   sub->add_flag("--json", o->json, "print results as JSON on stdout");
   sub->callback([o, &body] { body = [o] { return runAnalyze(*o); }; });

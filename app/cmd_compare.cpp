@@ -16,7 +16,7 @@ struct CompareOptions {
   bool json = false;
 };
 
-// The configurations that represent a run's state: procedure D, snapshots at strain ≥
+// The configurations that represent a run's state: procedure D (and Q), snapshots at strain ≥
 // fromStrain; S, one per equilibrated τ; otherwise the last snapshot.
 std::vector<double> forcesOf(const io::RunData& run, double fromStrain, size_t& used) {
   ContactLaw law(systemDefFrom(run.params).material);
@@ -24,7 +24,7 @@ std::vector<double> forcesOf(const io::RunData& run, double fromStrain, size_t& 
   used = 0;
   for (size_t k = 0; k < run.snapshots.size(); ++k) {
     const Snapshot& s = run.snapshots[k];
-    const bool take = run.params.procedure == "D" || run.params.procedure == "imported" ? s.strain >= fromStrain
+    const bool take = run.params.procedure == "D" || run.params.procedure == "Q" || run.params.procedure == "imported" ? s.strain >= fromStrain
                       : run.params.procedure == "S" ? true
                                                     : k + 1 == run.snapshots.size();
     if (!take) continue;

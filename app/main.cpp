@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   bp::app::addCompare(app, body);
   bp::app::addBench(app, body);
   bp::app::addSlider(app, body);
+  bp::app::addQuasistatic(app, body);
 #ifdef BEADPACK_WITH_RENDER
   bp::app::addRender(app, body);
   bp::app::addDemo(app, body);

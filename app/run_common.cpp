@@ -60,8 +60,12 @@ void Checkpointer::write(const io::RunData& run) {
 }
 
 bool Checkpointer::checkpointAndContinue(io::RunData& run, const System& s) {
+  return checkpointAndContinue(run, [&s] { return s.state(); });
+}
+
+bool Checkpointer::checkpointAndContinue(io::RunData& run, const std::function<SystemState()>& state) {
   if (due()) {
-    run.checkpoint = s.state();
+    run.checkpoint = state();
     write(run);
   }
   return !stopRequested();

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <chrono>
+#include <functional>
 #include <string>
 
 #include "beadpack/io/run_file.h"
@@ -37,6 +38,8 @@ class Checkpointer {
   /// The progress callback's tail: when due, store the system's state in run and write it;
   /// then false if a stop was requested (SIGINT/SIGTERM), true to go on.
   bool checkpointAndContinue(io::RunData& run, const System& s);
+  /// The same with the state to store given by `state` (procedure Q: its strain and step count).
+  bool checkpointAndContinue(io::RunData& run, const std::function<SystemState()>& state);
   const std::string& path() const { return path_; }
 
  private:

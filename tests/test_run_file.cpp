@@ -554,3 +554,47 @@ TEST(RunFile, LargeResultsJsonRoundTrips) {
   io::writeRunFile(path, run);
   EXPECT_EQ(io::readRunFile(path).resultsJson, run.resultsJson);
 }
+
+TEST(RunFile, ExtraColumnsAndQuasistaticParametersRoundTrip) {
+  const std::string path = scratch() + "/columns.h5";
+  io::RunData run = fullRun();
+  run.params.procedure = "Q";
+  run.params.strainStep = 1.25e-4;
+  run.params.forceTolerance = 3e-5;
+  run.params.stressTolerance = 7e-5;
+  for (size_t k = 0; k < run.series.size(); ++k) {
+    run.columns["iterations"].push_back(100.0 + k);
+    run.columns["energy"].push_back(0.1 * k + 1e-17);
+  }
+  io::writeRunFile(path, run);
+  const io::RunData back = io::readRunFile(path);
+  expectSame(run, back);
+  EXPECT_EQ(back.columns, run.columns);
+  EXPECT_EQ(back.params.strainStep, 1.25e-4);
+  EXPECT_EQ(back.params.forceTolerance, 3e-5);
+  EXPECT_EQ(back.params.stressTolerance, 7e-5);
+  // A file from before procedure Q (no column list, no Q attributes) reads with the defaults.
+  editFile(path, [](hid_t f) {
+    hid_t g = H5Gopen2(f, "/observables", H5P_DEFAULT);
+    H5Adelete(g, "extra_columns");
+    H5Gclose(g);
+    g = H5Gopen2(f, "/parameters", H5P_DEFAULT);
+    for (const char* a : {"strain_step", "force_tolerance", "stress_tolerance"}) H5Adelete(g, a);
+    H5Gclose(g);
+  });
+  const io::RunData old = io::readRunFile(path);
+  EXPECT_TRUE(old.columns.empty());
+  EXPECT_EQ(old.params.strainStep, 0.0);
+  EXPECT_EQ(old.params.forceTolerance, 1e-4);
+  EXPECT_EQ(old.series.size(), run.series.size());
+}
+
+TEST(RunFile, ExtraColumnOfWrongLengthOrNameIsRefused) {
+  io::RunData run = fullRun();
+  run.columns["iterations"] = std::vector<double>(run.series.size() + 1, 1.0);
+  EXPECT_THROW(io::writeRunFile(scratch() + "/badcol.h5", run), io::FileError);
+  run.columns.clear();
+  run.columns["mu"] = std::vector<double>(run.series.size(), 1.0);  // a Sample field's name
+  EXPECT_THROW(io::writeRunFile(scratch() + "/badcol2.h5", run), io::FileError);
+  EXPECT_FALSE(std::filesystem::exists(scratch() + "/badcol.h5"));
+}

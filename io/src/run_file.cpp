@@ -190,6 +190,14 @@ void writeObservables(hid_t file, const RunData& run) {
   Handle obs = h5::createGroup(file, "observables");
   Clock series;
   writeSamples(obs, run.series, series);
+  if (!run.columns.empty()) {
+    std::vector<std::string> names;
+    for (const auto& [name, values] : run.columns) {
+      writeElement(obs, name, series, values.data(), {values.size()});
+      names.push_back(name);
+    }
+    h5::writeStringArrayAttr(obs, "extra_columns", names);
+  }
   Handle inc = h5::createGroup(obs, "increments");
   Clock increments;
   writeSamples(inc, run.increments, increments);
@@ -219,6 +227,10 @@ void writeParameters(hid_t file, const RunParameters& p) {
   h5::writeAttr<int32_t>(g, "threads", p.threads);
   h5::writeStringAttr(g, "source", p.source);
   h5::writeStringAttr(g, "version", p.version);
+  // Procedure Q (optional on reading: files written before it have none).
+  h5::writeAttr<double>(g, "strain_step", p.strainStep);
+  h5::writeAttr<double>(g, "force_tolerance", p.forceTolerance);
+  h5::writeAttr<double>(g, "stress_tolerance", p.stressTolerance);
 }
 
 const char* shearName(ShearControl c) {
@@ -327,6 +339,14 @@ std::string invalidRun(const RunData& run) {
   if (run.incrementTau.size() != run.increments.size())
     return std::to_string(run.increments.size()) + " increments but " +
            std::to_string(run.incrementTau.size()) + " tau values";
+  for (const auto& [name, values] : run.columns) {
+    if (values.size() != run.series.size())
+      return "column " + name + " has " + std::to_string(values.size()) + " rows, the series " +
+             std::to_string(run.series.size());
+    bool clash = name.empty() || name == kContacts || name == "increments" || name.find('/') != std::string::npos;
+    for (const Field& f : kFields) clash = clash || name == f.name;
+    if (clash) return "column name '" + name + "' is empty or taken";
+  }
   if (run.checkpoint) {
     const SystemState& st = *run.checkpoint;
     if (st.id.size() != st.n)
@@ -502,6 +522,9 @@ RunParameters readParameters(hid_t file) {
   p.threads = h5::readAttr<int32_t>(g, "threads");
   p.source = h5::readStringAttr(g, "source");
   p.version = h5::readStringAttr(g, "version");
+  if (h5::hasAttr(g, "strain_step")) p.strainStep = h5::readAttr<double>(g, "strain_step");
+  if (h5::hasAttr(g, "force_tolerance")) p.forceTolerance = h5::readAttr<double>(g, "force_tolerance");
+  if (h5::hasAttr(g, "stress_tolerance")) p.stressTolerance = h5::readAttr<double>(g, "stress_tolerance");
   return p;
 }
 
@@ -606,6 +629,9 @@ RunData readContents(hid_t file, bool frames) {
   {
     Handle obs = h5::openGroup(file, "/observables");
     run.series = readSamples(obs);
+    if (h5::hasAttr(obs, "extra_columns"))
+      for (const std::string& name : h5::readStringArrayAttr(obs, "extra_columns"))
+        run.columns[name] = readValue<double>(obs, name, run.series.size(), {});
     if (h5::exists(obs, "increments")) {
       Handle inc = h5::openGroup(obs, "increments");
       run.increments = readSamples(inc);
@@ -665,6 +691,7 @@ std::string procedureName(const std::string& p) {
   if (p == "O") return "O (isotropic compression: preparing a packing)";
   if (p == "D") return "D (steady shear at constant inertial number)";
   if (p == "S") return "S (quasistatic shear by stress increments)";
+  if (p == "Q") return "Q (athermal quasistatic shear: strain steps, enthalpy minimised)";
   if (p == "imported") return "imported";
   return p;
 }

@@ -16,6 +16,8 @@
 //   /particles/all/velocity/{step, time, value[F][N][3]}
 //   /particles/all/strain/{step, time, value[F]}
 //   /observables/<name>/{step, time, value[T] or value[T][k]}   one per Sample field
+//   /observables/<column>/{step, time, value[T]}  extra per-row columns (RunData::columns), named in
+//                                attr /observables/extra_columns (procedure Q: iterations, energy, ...)
 //   /observables/increments/...  procedure S: the same fields, one row per equilibrated τ,
 //                                plus /observables/increments/tau/value[K]
 //   /parameters                attrs: every RunParameters field
@@ -41,6 +43,7 @@
 //     global heap, so a damaged file cannot crash the reader there).
 #pragma once
 
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -61,7 +64,7 @@ struct FileError : std::runtime_error {
 
 /// Everything that defines a run (stored as attributes of /parameters).
 struct RunParameters {
-  std::string procedure = "O";   ///< "O" (prepare), "D" (shear), "S" (static), "imported"
+  std::string procedure = "O";   ///< "O" (prepare), "D" (shear), "S" (static), "Q" (quasistatic), "imported"
   uint32_t n = 0;                ///< number of beads
   double kappa = 8400;           ///< stiffness number κ
   double zeta = 0.98;            ///< viscous damping ζ
@@ -76,10 +79,13 @@ struct RunParameters {
   double inertia = 0;            ///< I = γ̇ (procedure D)
   double targetStrain = 0;       ///< total strain to reach (D)
   double tauStep = 0.005;        ///< δτ (procedure S) [P]
-  uint64_t maxStepsPerIncrement = 0;  ///< budget per τ increment (S) or for equilibration (O)
+  uint64_t maxStepsPerIncrement = 0;  ///< budget per τ increment (S), for equilibration (O) or FIRE iterations per strain step (Q)
   uint64_t sampleEvery = 0;      ///< time series every k steps
   double snapshotEveryStrain = 0;  ///< snapshot interval in strain (D)
   int threads = 1;               ///< threads used (results are bit-identical per count)
+  double strainStep = 0;         ///< Δγ per step (procedure Q)
+  double forceTolerance = 1e-4;  ///< equilibrium net-force tolerance [P a²] (procedure Q)
+  double stressTolerance = 1e-4; ///< equilibrium relative σ22 tolerance (procedure Q)
   std::string source;            ///< the file this run started from ("" for O)
   std::string version;           ///< beadpack version that wrote the file
 };
@@ -93,6 +99,11 @@ struct RunData {
   std::vector<double> incrementTau;    ///< τ of each increment [P]
   std::optional<SystemState> checkpoint;  ///< /checkpoint: full integrator state
   std::string resultsJson;             ///< /results: JSON summary, "" if none
+  /// Extra per-row columns of the series (name → one value per series row), stored as
+  /// /observables/<name> (sharing the series' step and time) and listed in the attribute
+  /// /observables/extra_columns; e.g. procedure Q's minimiser iterations. Files without the
+  /// attribute (older ones, other procedures) read with no columns.
+  std::map<std::string, std::vector<double>> columns;
 };
 
 /// Writes the whole run to `path` atomically (path + ".tmp", fsync, rename). Throws

@@ -1,0 +1,257 @@
+// beadpack quasistatic: procedure Q — athermal quasistatic shear (strain steps Δγ, each followed
+// by a FIRE minimisation of the enthalpy at σ22 = P) from a packing made by `beadpack prepare`;
+// resumable from its checkpoints (engine/include/beadpack/quasistatic.h).
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "analysis.h"
+#include "beadpack/quasistatic.h"
+#include "run_common.h"
+
+namespace bp::app {
+
+namespace {
+struct QuasistaticOptions {
+  std::string input;
+  std::string resume;
+  double strain = 0;
+  double dgamma = 0;
+  double sigma22 = 1.0;
+  double forceTol = 1e-4, stressTol = 1e-4;
+  uint64_t maxIterations = 200000;
+  double snapshotEvery = 0.05;
+  double moveThreshold = 0.01;
+  int threads = 1;
+  double checkpointSeconds = 120;
+  bool force = false;
+  std::string output;
+  bool json = false;
+};
+
+constexpr double kMaxStrainStep = 0.01;
+
+// The per-step columns stored beside the series (RunData::columns).
+void record(io::RunData& run, const QuasistaticStep& s) {
+  run.series.push_back(s.sample);
+  auto& c = run.columns;
+  c["iterations"].push_back(double(s.min.iterations));
+  c["converged"].push_back(s.min.converged ? 1.0 : 0.0);
+  c["energy"].push_back(s.energy);
+  c["enthalpy"].push_back(s.enthalpy);
+  c["moved_beads"].push_back(double(s.moved));
+  c["max_displacement"].push_back(s.maxDisplacement);
+  c["stress_error"].push_back(s.min.stressError);
+}
+
+Snapshot snapshotOf(const System& sys, const QuasistaticStep& s) {
+  Snapshot snap = takeSnapshot(sys);
+  snap.step = s.index;
+  snap.time = s.strain;
+  snap.strain = s.strain;
+  return snap;
+}
+
+// A new run's RunData from the packing, after every check on the input.
+io::RunData newRun(const QuasistaticOptions& o) {
+  if (o.input.empty()) throw cli::InputError("give a packing file (from 'beadpack prepare') or --resume RUN");
+  if (o.output.empty()) throw cli::InputError("give an output file with -o");
+  if (!(o.strain > 0)) throw cli::InputError("--strain is required and must be > 0");
+  if (!(o.dgamma > 0)) throw cli::InputError("--dgamma is required and must be > 0");
+  requireOutputFolder(o.output);
+  if (o.output == o.input) throw cli::InputError("the output file is the input packing");
+  io::RunData pack = readRunOrFail(o.input);
+  if (!pack.checkpoint) throw cli::InputError("'" + o.input + "' holds no checkpoint (state) to shear");
+  if (!isEquilibratedPacking(pack) && !o.force)
+    throw cli::InputError("'" + o.input + "' is not an equilibrated packing from procedure O (--force to shear it anyway)");
+  io::RunData run;
+  run.params = pack.params;
+  run.params.procedure = "Q";
+  run.params.targetStrain = o.strain;
+  run.params.pressure = o.sigma22;
+  run.params.strainStep = o.dgamma;
+  run.params.forceTolerance = o.forceTol;
+  run.params.stressTolerance = o.stressTol;
+  run.params.maxStepsPerIncrement = o.maxIterations;
+  run.params.snapshotEveryStrain = o.snapshotEvery;
+  run.params.inertia = 0;
+  run.params.threads = o.threads;
+  run.params.source = o.input;
+  run.params.version = kVersion;
+  run.checkpoint = pack.checkpoint;
+  run.checkpoint->strain = 0;
+  run.checkpoint->steps = 0;
+  return run;
+}
+
+// The command's JSON summary: averages over the steady part (analyzeRun's blocking errors) and
+// the minimiser's cost.
+nlohmann::json summary(const io::RunData& run, const std::string& path, double wall, bool interrupted) {
+  nlohmann::json j;
+  const auto& it = run.columns.at("iterations");
+  const auto& conv = run.columns.at("converged");
+  double sum = 0, mx = 0;
+  size_t bad = 0;
+  for (size_t k = 0; k < it.size(); ++k) {
+    sum += it[k];
+    mx = std::max(mx, it[k]);
+    bad += conv[k] == 0 ? 1 : 0;
+  }
+  j["steps"] = run.series.empty() ? 0 : run.series.back().step;
+  j["strain"] = run.series.empty() ? 0.0 : run.series.back().strain;
+  j["target_strain"] = run.params.targetStrain;
+  j["dgamma"] = run.params.strainStep;
+  j["iterations_mean"] = it.empty() ? 0.0 : sum / double(it.size());
+  j["iterations_max"] = mx;
+  j["not_converged"] = bad;
+  j["interrupted"] = interrupted;
+  j["wall_s"] = wall;
+  j["output"] = path;
+  for (const char* k : {"mu", "mu_err", "phi", "phi_err", "z"}) j[k] = nullptr;
+  if (run.series.size() >= 16) {
+    AnalysisOptions ao;
+    ao.microstructure = false;
+    nlohmann::json a = analyzeRun(run, path, ao);
+    for (const char* k : {"mu", "mu_err", "phi", "phi_err", "z", "z_err", "steady_from_strain"}) j[k] = a[k];
+    if (a.contains("stress_drops")) j["stress_drops"] = a["stress_drops"]["count"];
+  }
+  return j;
+}
+
+int runQuasistatic(const QuasistaticOptions& o) {
+  installStopHandler();
+  if (o.dgamma != 0 && !(o.dgamma > 0 && o.dgamma <= kMaxStrainStep))
+    throw cli::InputError("--dgamma must be in (0, 0.01] (a quasistatic step is small)");
+  io::RunData run;
+  std::string outPath;
+  double target = o.strain;
+  if (!o.resume.empty()) {
+    if (!o.input.empty() || !o.output.empty() || o.dgamma > 0 || o.force)
+      throw cli::InputError("--resume continues a run in place: only --strain, --threads and --json may be given");
+    run = readRunOrFail(o.resume);
+    if (run.params.procedure != "Q" || !run.checkpoint || !run.columns.count("iterations"))
+      throw cli::InputError("'" + o.resume + "' is not a procedure-Q run with a checkpoint");
+    outPath = o.resume;
+    if (target == 0) target = run.params.targetStrain;
+    run.params.targetStrain = target;
+    run.params.threads = o.threads;
+    // Rows written after the checkpoint (none: checkpoints fall between steps) would be redone.
+    while (!run.series.empty() && run.series.back().step > run.checkpoint->steps) {
+      run.series.pop_back();
+      for (auto& [name, v] : run.columns) v.pop_back();
+    }
+  } else {
+    run = newRun(o);
+    outPath = o.output;
+  }
+  SystemDef def = systemDefFrom(run.params);
+  System sys(def, *run.checkpoint);
+  QuasistaticDef d;
+  d.sigma22 = run.params.pressure;
+  d.strainStep = run.params.strainStep;
+  d.targetStrain = target;
+  d.maxIterations = run.params.maxStepsPerIncrement;
+  d.criteria.force = run.params.forceTolerance;
+  d.criteria.stress = run.params.stressTolerance;
+  d.moveThreshold = o.moveThreshold;
+  QuasistaticDriver drv(sys, d, run.checkpoint->strain, run.checkpoint->steps);
+  const auto t0 = std::chrono::steady_clock::now();
+  const double snapEvery = run.params.snapshotEveryStrain;
+  double nextSnap = snapEvery > 0 ? (std::floor(drv.strain() / snapEvery + 1e-9) + 1) * snapEvery : 1e300;
+  if (o.resume.empty()) {
+    QuasistaticStep s0 = drv.relax();
+    record(run, s0);
+    run.snapshots.push_back(snapshotOf(sys, s0));
+  }
+  if (drv.done()) {
+    if (!o.json) std::printf("%s already at strain %.4f >= %.4f: nothing to do\n", outPath.c_str(), drv.strain(), target);
+  }
+  const double start = drv.strain();
+  if (!o.json || cli::stderrIsTty())
+    std::fprintf(stderr, "procedure Q: N = %u, kappa = %g, dgamma = %g, strain %.4f -> %.4f (%llu steps)\n",
+                 sys.size(), run.params.kappa, d.strainStep, start, target,
+                 (unsigned long long)std::llround(std::max(0.0, target - start) / d.strainStep));
+  Checkpointer ckpt(outPath, o.checkpointSeconds);
+  cli::Progress bar("quasistatic shear", std::max(1e-12, target - start));
+  drv.advance(UINT64_MAX, [&](const QuasistaticStep& s) {
+    record(run, s);
+    if (s.strain >= nextSnap - 0.5 * d.strainStep) {
+      run.snapshots.push_back(snapshotOf(sys, s));
+      nextSnap += snapEvery;
+    }
+    if (!s.min.converged)
+      std::fprintf(stderr, "\nstep %llu (strain %.5f) not converged: %s (max force %.3g, sigma22 error %.3g)\n",
+                   (unsigned long long)s.index, s.strain, s.min.failure.c_str(), s.min.maxForce, s.min.stressError);
+    char extra[112];
+    std::snprintf(extra, sizeof extra, " strain %.4f  mu %.3f  phi %.4f  iterations %llu", s.strain, s.sample.mu,
+                  s.sample.phi, (unsigned long long)s.min.iterations);
+    bar.update(s.strain - start, extra);
+    return ckpt.checkpointAndContinue(run, [&] { return drv.state(); });
+  });
+  bar.finish();
+  const bool interrupted = !drv.done();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (run.snapshots.empty() || run.snapshots.back().step != drv.index()) {
+    QuasistaticStep last;
+    last.index = drv.index();
+    last.strain = drv.strain();
+    run.snapshots.push_back(snapshotOf(sys, last));
+  }
+  run.checkpoint = drv.state();
+  run.resultsJson = "{}";
+  nlohmann::json j = summary(run, outPath, wall, interrupted);
+  run.resultsJson = j.dump();
+  ckpt.write(run);
+  const size_t bad = j["not_converged"].get<size_t>();
+  if (o.json) {
+    cli::printJson(j);
+  } else {
+    std::printf("%s at strain %.4f after %llu steps (%.1f s, %.0f FIRE iterations per step, max %.0f)\n",
+                interrupted ? "Interrupted (checkpoint written)" : "Reached", drv.strain(),
+                (unsigned long long)drv.index(), wall, j["iterations_mean"].get<double>(),
+                j["iterations_max"].get<double>());
+    if (!j["mu"].is_null())
+      std::printf("mu = %.4f +- %.4f, phi = %.5f +- %.5f, z = %.3f (steady from strain %.3f)\n", j["mu"].get<double>(),
+                  j["mu_err"].get<double>(), j["phi"].get<double>(), j["phi_err"].get<double>(), j["z"].get<double>(),
+                  j["steady_from_strain"].get<double>());
+    std::printf("wrote %s (%zu steps, %zu snapshots); analyse with: beadpack analyze %s\n", outPath.c_str(),
+                run.series.size(), run.snapshots.size(), outPath.c_str());
+  }
+  if (bad > 0)
+    std::fprintf(stderr, "warning: %zu step(s) did not reach the tolerances within %llu iterations (see the converged column)\n",
+                 bad, (unsigned long long)d.maxIterations);
+  if (interrupted) return 130;
+  return bad > 0 ? 3 : 0;
+}
+}  // namespace
+
+void addQuasistatic(CLI::App& app, cli::CommandBody& body) {
+  auto o = std::make_shared<QuasistaticOptions>();
+  auto* sub = app.add_subcommand(
+      "quasistatic", "Procedure Q: athermal quasistatic shear (strain steps, enthalpy minimised at sigma22 = P)");
+  sub->add_option("packing", o->input, "packing file from 'beadpack prepare'");
+  sub->add_option("--resume", o->resume, "continue this run file in place (up to --strain, default its target)");
+  sub->add_option("--strain", o->strain, "total shear strain to reach (> 0)")->check(cli::positive());
+  sub->add_option("--dgamma", o->dgamma, "strain step (0 < dgamma <= 0.01)")->check(cli::finite());
+  sub->add_option("--sigma22", o->sigma22, "imposed sigma22 [P]")->check(cli::positive())->capture_default_str();
+  sub->add_option("--force-tol", o->forceTol, "equilibrium: every bead's net force below this [P a^2]")
+      ->check(cli::positive())->capture_default_str();
+  sub->add_option("--stress-tol", o->stressTol, "equilibrium: |sigma22 - P| below this times P")
+      ->check(cli::positive())->capture_default_str();
+  sub->add_option("--max-iterations", o->maxIterations, "FIRE iterations per step before it counts as not converged")
+      ->check(CLI::Range(uint64_t(1), uint64_t(1) << 40))->capture_default_str();
+  sub->add_option("--snapshot-every-strain", o->snapshotEvery, "strain between snapshots (0: start and end only)")
+      ->check(cli::nonNegative())->capture_default_str();
+  sub->add_option("--move-threshold", o->moveThreshold, "non-affine displacement that counts a bead as moved [a]")
+      ->check(cli::positive())->capture_default_str();
+  sub->add_option("--threads", o->threads, "OpenMP threads")->check(CLI::Range(1, 256))->capture_default_str();
+  sub->add_option("--checkpoint-every", o->checkpointSeconds, "seconds between checkpoints")
+      ->check(cli::positive())->capture_default_str();
+  sub->add_flag("--force", o->force, "shear a packing that is not an equilibrated procedure-O packing");
+  sub->add_option("-o,--output", o->output, "output run file (HDF5)");
+  sub->add_flag("--json", o->json, "print results as JSON on stdout");
+  sub->callback([o, &body] { body = [o] { return runQuasistatic(*o); }; });
+}
+
+}  // namespace bp::app
