@@ -57,6 +57,19 @@ check_bad --lesson analogy --set mu_static=-1 --frames 3
 check_bad --lesson analogy --set n=10 --frames 3
 check_bad --frames 0
 check_bad --screenshot x.png
+# With a display and no --frames (an interactive start): bad input must still exit 2 with one
+# line before any window opens, not run forever (issue 18). Bounded by timeout: 124 = it hung.
+check_bad_display() {  # args...
+  timeout 30 xvfb-run -a -s "-screen 0 1280x800x24" "$gui" "$@" >badd.out 2>badd.err; rc=$?
+  if [ $rc -ne 2 ] || [ "$(wc -l <badd.err)" -ne 1 ]; then echo "FAIL: with a display, '$*' gave rc=$rc:"; cat badd.err; fail=1; fi
+}
+check_bad_display --bogus
+check_bad_display --lesson bogus
+check_bad_display --preset nope
+check_bad_display --set garbage
+check_bad_display --samples 17
+check_bad_display --wait-ready nan
+check_bad_display --lesson slider --set profile=zigzag
 # No display: one line pointing to `beadpack render`, exit 2.
 env -u DISPLAY -u WAYLAND_DISPLAY "$gui" --lesson shear --frames 3 >nodisp.out 2>nodisp.err; rc=$?
 if [ $rc -ne 2 ] || [ "$(wc -l <nodisp.err)" -ne 1 ] || ! grep -q "beadpack render" nodisp.err; then
