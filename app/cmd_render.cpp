@@ -39,6 +39,7 @@ struct RenderOptions {
   double threshold = 1;   // f > threshold
   int slices = 20;
   int fps = 25;
+  double hold = 0;  // seconds each snapshot stays on screen in a movie (0: one frame)
   bool hideRattlers = false;
   bool bench = false;
   // --live: simulate procedure D from a packing and render as it runs.
@@ -168,6 +169,23 @@ void checkParent(const std::string& out) {
     throw cli::InputError("output folder " + parent.string() + " does not exist");
 }
 
+// Frames per snapshot in a movie: --hold seconds at --fps (at least one).
+int holdCopies(const RenderOptions& o) { return o.hold > 0 ? std::max(1, int(std::lround(o.hold * o.fps))) : 1; }
+
+// The movie sink (ffmpeg, else a PNG folder next to it), each frame repeated for --hold.
+std::unique_ptr<FrameSink> movieSink(const RenderOptions& o, int width, int height) {
+  if (!ffmpegAvailable()) {
+    std::string dir = o.output.substr(0, o.output.size() - 4) + "_frames";
+    std::fprintf(stderr, "beadpack render: ffmpeg not found in PATH; writing PNG frames to %s/ instead\n", dir.c_str());
+    return std::make_unique<PngSequenceWriter>(dir);
+  }
+  MovieDef md;
+  md.fps = o.fps;
+  std::unique_ptr<FrameSink> sink = std::make_unique<MovieWriter>(o.output, width, height, md);
+  if (holdCopies(o) > 1) sink = std::make_unique<RepeatSink>(std::move(sink), holdCopies(o));
+  return sink;
+}
+
 // beadpack render --live PACK --inertia I --strain G: procedure D with a frame every G/frames.
 int runLive(const RenderOptions& o, View view, const ViewDef& def, int width, int height, OutputKind kind) {
   if (!(o.inertia > 0)) throw cli::InputError("--live needs --inertia I > 0");
@@ -246,15 +264,8 @@ int runSliderMovie(const RenderOptions& o, int width, int height, OutputKind kin
   const int nFrames = kind == OutputKind::Png ? 1 : o.liveFrames;
   OffscreenRenderer renderer;
   std::unique_ptr<FrameSink> sink;
-  if (kind == OutputKind::Movie && ffmpegAvailable()) {
-    MovieDef md;
-    md.fps = o.fps;
-    sink = std::make_unique<MovieWriter>(o.output, width, height, md);
-  } else if (kind != OutputKind::Png) {
-    std::string dir = kind == OutputKind::Movie ? o.output.substr(0, o.output.size() - 4) + "_frames" : o.output;
-    if (kind == OutputKind::Movie) std::fprintf(stderr, "beadpack render: ffmpeg not found; PNG frames in %s/\n", dir.c_str());
-    sink = std::make_unique<PngSequenceWriter>(dir);
-  }
+  if (kind == OutputKind::Movie) sink = movieSink(o, width, height);
+  else if (kind == OutputKind::Folder) sink = std::make_unique<PngSequenceWriter>(o.output);
   ViewDef vd;
   cli::Progress bar("slider movie", nFrames);
   for (int k = 1; k <= nFrames; ++k) {
@@ -294,6 +305,8 @@ int runRender(const RenderOptions& o) {
   if (kind == OutputKind::Movie && (width % 2 || height % 2))
     throw cli::InputError("an .mp4 needs an even width and height (H.264 yuv420p), got " + o.size);
   if (o.live && o.slider) throw cli::InputError("--live and --slider exclude each other");
+  if (o.hold > 0 && kind != OutputKind::Movie) throw cli::InputError("--hold sets how long each frame stays in an .mp4; the output is not one");
+  if (o.hold > 0 && o.live) throw cli::InputError("--hold is for movies of a run file or --slider, not --live (use --live-frames and --fps)");
   if (o.slider) {
     if (!o.input.empty()) throw cli::InputError("--slider simulates the toy model: give no run file");
     return runSliderMovie(o, width, height, kind);
@@ -378,15 +391,7 @@ int runRender(const RenderOptions& o) {
   std::unique_ptr<FrameSink> sink;
   std::string pngTarget;
   if (kind == OutputKind::Movie) {
-    if (ffmpegAvailable()) {
-      MovieDef md;
-      md.fps = o.fps;
-      sink = std::make_unique<MovieWriter>(o.output, width, height, md);
-    } else {
-      std::string dir = o.output.substr(0, o.output.size() - 4) + "_frames";
-      std::fprintf(stderr, "beadpack render: ffmpeg not found in PATH; writing PNG frames to %s/ instead\n", dir.c_str());
-      sink = std::make_unique<PngSequenceWriter>(dir);
-    }
+    sink = movieSink(o, width, height);
   } else if (kind == OutputKind::Folder) {
     sink = std::make_unique<PngSequenceWriter>(o.output);
   }
@@ -458,6 +463,8 @@ void addRender(CLI::App& app, cli::CommandBody& body) {
       ->check(cli::nonNegative())->capture_default_str();
   sub->add_option("--slices", o->slices, "x2 slabs of the profile and band map")->check(CLI::Range(2, 1000))->capture_default_str();
   sub->add_option("--fps", o->fps, "movie frame rate")->check(CLI::Range(1, 240))->capture_default_str();
+  sub->add_option("--hold", o->hold, "seconds each snapshot stays on screen in an .mp4 (frames repeated at --fps; default one frame)")
+      ->check(cli::inRange(0, 3600));
   sub->add_flag("--hide-rattlers", o->hideRattlers, "hide rattlers (default: drawn dimmed)");
   sub->add_flag("--bench", o->bench, "print ms per frame (build and render) on stderr");
   sub->add_flag("--live", o->live, "simulate procedure D from the packing and render as it runs (no big run file)");

@@ -165,7 +165,11 @@ TEST(RenderFrame, ViewsBuildAndNeedTheirData) {
   FrameData empty;
   EXPECT_THROW(buildFrame(View::Packing, empty, def, 640, 360), ViewError);
   EXPECT_THROW(buildFrame(View::Bands, empty, def, 640, 360), ViewError);
-  EXPECT_THROW(buildFrame(View::Series, empty, def, 640, 360), ViewError);
+  // The series view at frame 0 (no samples yet): axes and a note, not an error.
+  Frame noSamples = buildFrame(View::Series, empty, def, 640, 360);
+  bool note = false;
+  for (const auto& t : noSamples.texts) note = note || t.text.find("no samples yet") != std::string::npos;
+  EXPECT_TRUE(note);
   EXPECT_THROW(buildFrame(View::Slider, empty, def, 640, 360), ViewError);
 }
 

@@ -1,5 +1,7 @@
 #include "beadpack/render/movie.h"
 
+#include <algorithm>
+#include <cmath>
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
@@ -132,6 +134,24 @@ void MovieWriter::abort() {
   done_ = true;
   std::error_code ec;
   fs::remove(tmp_, ec);
+}
+
+// --- repeated and real-time frames ---
+
+RepeatSink::RepeatSink(std::unique_ptr<FrameSink> inner, int copies) : inner_(std::move(inner)), copies_(copies) {
+  if (!inner_ || copies_ < 1) throw OutputError("RepeatSink needs a sink and copies >= 1");
+}
+
+void RepeatSink::add(const Image& img) {
+  for (int k = 0; k < copies_; ++k) inner_->add(img);
+}
+
+int framesDue(double elapsed, int fps, long written) {
+  if (written == 0) return 1;
+  if (!(elapsed > 0) || fps <= 0) return 0;
+  // Output frame j covers [j/fps, (j+1)/fps): the frame at `elapsed` fills every slot up to it.
+  const long upTo = long(std::floor(elapsed * double(fps))) + 1;
+  return upTo > written ? int(std::min<long>(upTo - written, 10L * fps)) : 0;
 }
 
 // --- PNG sequences ---

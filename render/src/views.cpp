@@ -68,6 +68,8 @@ void add3DPanel(Frame& f, const Rect& rect, Scene3D scene, const std::string& ca
   }
 }
 
+}  // namespace
+
 void addPackingPanel(Frame& f, const Rect& rect, const SnapshotView& sv, const ViewDef& def, float fs,
                      const std::string& caption) {
   Scene3D sc = buildPackingScene(sv, def, rect);
@@ -95,6 +97,7 @@ void addForcePanel(Frame& f, const Rect& rect, const SnapshotView& sv, const Vie
   add3DPanel(f, rect, std::move(sc), caption, &bar, fs);
 }
 
+namespace {
 std::string strainCaption(const char* what, double strain) { return std::string(what) + fmt("   γ = %.3f", strain); }
 
 float fontFor(int height, float base) { return std::clamp(float(height) / 720.0f * base, 8.0f, 48.0f); }
@@ -254,7 +257,7 @@ void addSeriesPanel(Frame& f, const Rect& rect, std::span<const Sample> series, 
     Rgba color;
   };
   const Row rows[] = {{"μ", &Sample::mu, kBlue}, {"Φ", &Sample::phi, kGreen}, {"z", &Sample::z, kRed}};
-  double s0 = series.empty() ? 0 : series.front().strain, s1 = series.empty() ? 1 : series.back().strain;
+  double s0 = series.empty() ? 0 : series.front().strain, s1 = series.empty() ? 0 : series.back().strain;
   if (strainEnd > s1) s1 = strainEnd;
   if (!(s1 > s0)) s1 = s0 + 1;
   std::vector<StackRow> stack;
@@ -269,7 +272,13 @@ void addSeriesPanel(Frame& f, const Rect& rect, std::span<const Sample> series, 
     }
     stack.push_back(std::move(row));
   }
-  addStackedPlots(f, rect, "Time series against strain", "strain γ", s0, s1, stack, fs);
+  std::vector<PlotArea> areas = addStackedPlots(f, rect, "Time series against strain", "strain γ", s0, s1, stack, fs);
+  // Frame 0 of a run (the packing before shearing) has no samples yet: axes and a note, not a
+  // blank panel or an error, so a movie of the series starts at the first snapshot.
+  if (series.empty() && !areas.empty()) {
+    const Rect& a = areas.front().area;
+    f.text({a.x + a.w / 2, a.y + a.h / 2}, "no samples yet (γ = 0)", fs, {0.45f, 0.45f, 0.45f, 1}, 0.5f, 0.5f);
+  }
 }
 
 #ifdef BEADPACK_RENDER_HAVE_TOYMODEL
@@ -358,7 +367,9 @@ void addSliderPanel(Frame& f, const Rect& rect, const toy::SliderFrame& s, float
   drawForce(s.reaction, kRed);
 
   // Info lines.
-  std::string l1 = fmt("t = %.2f s", s.time) + fmt("    travel = %.3f", s.travel) + "    contact: " +
+  // The clock is the travel in wavelengths (reduced units): seconds of a toy with M = W = 1
+  // ("t = 25925.82 s" at slow piston speeds) say nothing in class.
+  std::string l1 = fmt("travel = %.3f λ", s.wavelength > 0 ? s.travel / s.wavelength : s.travel) + "    contact: " +
                    toy::contactName(s.contact) + "    take-offs: " + std::to_string(s.takeoffs);
   std::string l2 = (s.hasPiston ? fmt("piston force / W = %.3f", s.muApplied) + fmt("    running μ_D = %.4f", s.muRunning)
                                 : fmt("F / W = %.3f", s.muApplied)) +
@@ -459,7 +470,7 @@ void addAnalogyPanels(Frame& f, const Rect& rect, const FrameData& d, const View
   rf.marker2Color = rh.marker2Color = kStressDropColor;
   const Rect plotsR{right.x, right.y + sceneH, right.w, H - sceneH};
   addStackedPlots(f, plotsR, "Slider against travel   (orange: " + std::to_string(h.falls.size()) + " falls)",
-                  "piston travel x/λ = (γ − " + fmt("%.3f", m.strain0) + ") / " + fmt("%.3g", m.strainPeriod), lam(g0),
+                  std::string("piston travel x/λ = (γ ") + (m.strain0 < 0 ? "+ " : "− ") + fmt("%.3f", std::abs(m.strain0)) + ") / " + fmt("%.3g", m.strainPeriod), lam(g0),
                   lam(g1), {rf, rh}, fs);
 }
 #endif
@@ -474,7 +485,6 @@ Frame buildFrame(View view, const FrameData& d, const ViewDef& def, int width, i
     throw ViewError(std::string("the ") + viewName(view) + " view needs a snapshot (the run file has none)");
   if (view == View::Bands && d.bands.empty())
     throw ViewError("the bands view needs snapshots of a sheared run (the run file has none)");
-  if (view == View::Series && d.series.empty()) throw ViewError("the series view needs a time series (the run file has none)");
   float fs = fontFor(height, 14);
   Rect all{0, 0, float(width), float(height)};
   Rect inset{0.01f * width, 0.01f * height, 0.98f * width, 0.98f * height};
@@ -524,8 +534,7 @@ Frame buildFrame(View view, const FrameData& d, const ViewDef& def, int width, i
       addProfilePanel(f, {2 * w3, y0, w3, topH}, d.snapshot->profile, sfs);
       if (!d.bands.empty())
         addBandsPanel(f, {0, y0 + topH, 0.55f * W, H - topH}, d.bands, d.strainEnd, def, sfs);
-      if (!d.series.empty())
-        addSeriesPanel(f, {0.55f * W, y0 + topH, 0.45f * W, H - topH}, d.series, d.strainEnd, sfs);
+      addSeriesPanel(f, {0.55f * W, y0 + topH, 0.45f * W, H - topH}, d.series, d.strainEnd, sfs);
       break;
     }
   }

@@ -29,6 +29,10 @@ check_bad render run.h5 -o a.gif
 check_bad render run.h5 --size 641x480 -o odd.mp4
 check_bad render missing.h5 -o a.png
 check_bad render run.h5 --view slider -o a.png
+check_bad render run.h5 --hold -1 -o h.mp4
+check_bad render run.h5 --hold nan -o h.mp4
+check_bad render run.h5 --hold 1 -o a.png
+check_bad render run.h5 --fps 0 -o h.mp4
 ls a.png odd.mp4 frames >/dev/null 2>&1 && { echo "FAIL: partial output left behind"; fail=1; }
 ls ./*.tmp ./*.part.mp4 >/dev/null 2>&1 && { echo "FAIL: temporary files left behind"; fail=1; }
 
@@ -51,6 +55,18 @@ if command -v ffprobe >/dev/null; then
   snaps=$("$bp" info run.h5 | awk '/^ *snapshots/ {print $2 + 0; exit}')
   [ "$n" = "$snaps" ] || { echo "FAIL: mp4 has $n frames, expected $snaps"; fail=1; }
   [ "$wh" = "320,240" ] || { echo "FAIL: mp4 size $wh"; fail=1; }
+  # --fps and --hold set the movie's length: every snapshot stays --hold seconds on screen; the
+  # series view works from frame 0 (no samples yet at the first snapshot).
+  "$bp" render run.h5 --view series --size 320x240 --fps 10 --hold 0.5 -o hold.mp4 || { echo "FAIL: series mp4 with --hold"; fail=1; }
+  n=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 hold.mp4)
+  dur=$(ffprobe -v error -show_entries format=duration -of csv=p=0 hold.mp4)
+  [ "$n" = "$((snaps * 5))" ] || { echo "FAIL: --hold 0.5 --fps 10 gave $n frames, expected $((snaps * 5))"; fail=1; }
+  awk -v d="$dur" -v e="$snaps" 'BEGIN { exit !(d > 0.5 * e - 0.15 && d < 0.5 * e + 0.15) }' \
+    || { echo "FAIL: --hold 0.5 movie lasts $dur s, expected $(awk -v e="$snaps" 'BEGIN{print 0.5*e}') s"; fail=1; }
+  "$bp" render run.h5 --view series --size 320x240 --frames 0 -o series0.png || { echo "FAIL: series view at frame 0"; fail=1; }
+  "$bp" render --slider --size 320x240 --live-frames 6 --fps 12 --hold 0.25 -o slider_hold.mp4 || { echo "FAIL: slider --hold"; fail=1; }
+  n=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 slider_hold.mp4)
+  [ "$n" = "18" ] || { echo "FAIL: --slider --live-frames 6 --fps 12 --hold 0.25 gave $n frames, expected 18"; fail=1; }
   # Without ffmpeg in PATH: a clear message and PNG frames instead.
   PATH=/nonexistent "$(command -v "$bp" || echo "$bp")" render run.h5 --view profile --size 160x120 -o nf.mp4 2>err
   grep -q "ffmpeg not found" err || { echo "FAIL: no ffmpeg message"; cat err; fail=1; }

@@ -5,6 +5,7 @@
 // finish) removes everything they wrote.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <sys/types.h>
 #include <vector>
@@ -54,6 +55,27 @@ class MovieWriter : public FrameSink {
   bool done_ = false;
   std::string closeAndWait();
 };
+
+/// Passes every frame `copies` times to another sink (beadpack render --hold: each snapshot
+/// stays on screen copies/fps seconds). Owns the inner sink.
+class RepeatSink : public FrameSink {
+ public:
+  RepeatSink(std::unique_ptr<FrameSink> inner, int copies);
+  void add(const Image& img) override;
+  void finish() override { inner_->finish(); }
+  void abort() override { inner_->abort(); }
+  int frames() const override { return inner_->frames(); }
+
+ private:
+  std::unique_ptr<FrameSink> inner_;
+  int copies_;
+};
+
+/// Real-time recording at a fixed output rate: how many copies of the frame shown at
+/// `elapsed` seconds after the recording started are due, given `written` output frames so
+/// far (0 drops a frame, >1 duplicates it), so that the movie plays as long as the session.
+/// The first frame is always written once.
+int framesDue(double elapsed, int fps, long written);
 
 /// True if `program` (default "ffmpeg") is an executable in PATH (or an executable path).
 bool ffmpegAvailable(const std::string& program = "ffmpeg");

@@ -170,6 +170,13 @@ struct BeadColoring {
 };
 BeadColoring beadColoring(const SnapshotView& sv, ColorBy by);
 
+/// 3D panels with a caption above and a colour bar on the right (the packing and forces
+/// views; the GUI's replay lesson).
+void addPackingPanel(Frame& f, const Rect& rect, const SnapshotView& sv, const ViewDef& def, float fontSize,
+                     const std::string& caption);
+void addForcePanel(Frame& f, const Rect& rect, const SnapshotView& sv, const ViewDef& def, float fontSize,
+                   const std::string& caption);
+
 /// Plot panels (each fills `rect`, fontSize the tick-label size in px).
 void addProfilePanel(Frame& f, const Rect& rect, const VelocityProfile& profile, float fontSize);
 void addBandsPanel(Frame& f, const Rect& rect, std::span<const BandColumn> bands, double strainEnd,
