@@ -59,8 +59,9 @@ if(TARGET beadpack-gui)
   file(GLOB BEADPACK_GUI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.sh)
   foreach(script ${BEADPACK_GUI_TESTS})
     get_filename_component(name ${script} NAME_WE)
-    add_test(NAME gui.${name} COMMAND bash ${script} $<TARGET_FILE:beadpack-gui> ${CMAKE_BINARY_DIR}/gui-tests/${name})
-    set_tests_properties(gui.${name} PROPERTIES TIMEOUT 300)
+    add_test(NAME gui.${name} COMMAND bash ${script} $<TARGET_FILE:beadpack-gui> ${CMAKE_BINARY_DIR}/gui-tests/${name}
+             $<TARGET_FILE:beadpack>)
+    set_tests_properties(gui.${name} PROPERTIES TIMEOUT 420)
   endforeach()
 endif()
 # ---- end of beadpack-gui ------------------------------------------------------------------

@@ -21,8 +21,8 @@ if(NOT IMGUI_INCLUDE_DIR OR NOT IMGUI_LIBRARY OR NOT EXISTS ${IMGUI_INCLUDE_DIR}
   message(STATUS "beadpack-gui: Dear ImGui (with GLFW/OpenGL3 backends) not found, GUI not built")
   return()
 endif()
-if(NOT TARGET beadpack_render OR NOT TARGET beadpack_toymodel)
-  message(STATUS "beadpack-gui: needs the render and toymodel layers, GUI not built")
+if(NOT TARGET beadpack_render OR NOT TARGET beadpack_toymodel OR NOT TARGET beadpack_io)
+  message(STATUS "beadpack-gui: needs the io, render and toymodel layers, GUI not built")
   return()
 endif()
 message(STATUS "beadpack-gui: building (imgui ${IMGUI_LIBRARY})")
@@ -36,11 +36,13 @@ add_executable(beadpack-gui
   lesson_analogy.cpp
   lesson_slider.cpp
   lesson_collision.cpp
+  lesson_replay.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/../run_common.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../presets.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../cli.cpp)
 target_include_directories(beadpack-gui PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..
                            ${IMGUI_INCLUDE_DIR} ${IMGUI_INCLUDE_DIR}/backends)
-target_link_libraries(beadpack-gui PRIVATE beadpack_engine beadpack_toymodel beadpack_render beadpack_warnings
+target_link_libraries(beadpack-gui PRIVATE beadpack_engine beadpack_io beadpack_toymodel beadpack_render beadpack_warnings
                       ${IMGUI_LIBRARY} $<$<BOOL:${STB_LIBRARY}>:${STB_LIBRARY}> PkgConfig::GLFW3 OpenGL::GL ${CMAKE_DL_LIBS} Threads::Threads
                       nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 target_compile_definitions(beadpack-gui PRIVATE BEADPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GLFW_INCLUDE_NONE)

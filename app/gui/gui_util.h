@@ -5,8 +5,11 @@
 #include <string>
 #include <vector>
 
+#include <imgui.h>
+
 #include "beadpack/render/frame.h"
 #include "beadpack/render/plot.h"
+#include "beadpack/toymodel/profile.h"
 
 namespace bp::gui {
 
@@ -24,6 +27,28 @@ std::string fmt(const char* f, A... a) {
   char buf[512];
   std::snprintf(buf, sizeof buf, f, a...);
   return buf;
+}
+
+/// "x − 0.072" / "x + 0.072": a difference with a signed constant, without "x − -0.072".
+inline std::string minusSigned(const std::string& x, double c, const char* f = "%.3f") {
+  return x + (c < 0 ? " + " : " − ") + fmt(f, std::abs(c));
+}
+
+/// A profile for people: "sine, H = 0.1 λ", three significant digits (describe() keeps six
+/// for files and logs).
+inline std::string profileLabel(const toy::Profile& p) {
+  return fmt("%s, H = %.3g λ", p.kind().c_str(), p.stats().height / p.wavelength());
+}
+
+/// ImGui::SameLine() only if a widget with this label (a button; radio = true: a radio
+/// button or checkbox) still fits on the line: widgets flow onto the next line in a narrow
+/// panel (1024 px wide, large UI scale) instead of running past its edge.
+inline void sameLineIfFits(const char* nextLabel, bool radio = false) {
+  const ImGuiStyle& st = ImGui::GetStyle();
+  float w = ImGui::CalcTextSize(nextLabel, nullptr, true).x + 2 * st.FramePadding.x;
+  if (radio) w += ImGui::GetFrameHeight() + st.ItemInnerSpacing.x;
+  const float right = ImGui::GetItemRectMax().x + st.ItemSpacing.x + w;
+  if (right <= ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x) ImGui::SameLine();
 }
 
 /// A light panel background with a thin border, to separate the parts of a lesson.

@@ -40,6 +40,50 @@ std::string lessonNames() {
   return s;
 }
 
+LessonHelp lessonHelp(const std::string& name) {
+  if (name == "shear")
+    return {"Procedure O first compresses a gas (Φ = 0.3) into a packing: Φ and z climb. Then shear at constant "
+            "inertial number I: the beads have no friction, yet μ = −σ₁₂/σ₂₂ settles near 0.1 (plus a part that grows "
+            "with I, Eq. 12). Φ falls a little at the start of shear: that is the inertial dilation Φ(I) of Eq. 17, "
+            "which vanishes as I → 0 (Φ → Φ_iso) — no dilatancy in the quasi-static limit. The velocity profile "
+            "is nearly affine; the space-time map shows transient shear bands.",
+            {"The contacts are frictionless. Where does the resistance to shear (μ ≈ 0.1) come from?",
+             "Φ drops when shearing starts. Is that dilatancy? Run at a lower I: does the drop shrink?",
+             "Colour by contacts: how many contacts does a bead have (z), and where are the rattlers?"}};
+  if (name == "slider")
+    return {"A point pushed over a frictionless bumpy profile. With a force F it holds until F/W reaches μ_S "
+            "(the steepest slope); with a piston it keeps moving with an average push μ_D = total rise / λ at slow "
+            "speed. For a sine μ_S > μ_D; for a sawtooth they are equal. The height x₂ goes up and down but does "
+            "not grow, while the travel x₁ does: friction without dilatancy.",
+            {"Raise F/W slowly in force mode. At which value does the slider run away, and where on the profile "
+             "was it just before?",
+             "Press “μ_D vs V”: why is μ_D below μ_S at slow speed? What happens at high speed?",
+             "Switch to the sawtooth: why do μ_S and μ_D become equal? What does that say about a very large packing?"}};
+  if (name == "collision")
+    return {"Two beads meet head on. The contact law (Eqs. 1–3) is a spring with a viscous damper: the damping ζ "
+            "sets the restitution coefficient e_N, and e_N does not depend on the impact speed (flat lines in the "
+            "left plot). The paper's values: ζ = 0.05, 0.25, 0.55, 0.98 give e_N = 0.87, 0.49, 0.17, 0.0033.",
+            {"Change the impact speed V: does e_N change? Why is that convenient for a simulation?",
+             "Which ζ makes the collision almost perfectly inelastic? What does that do to a dense flow?",
+             "Raise κ: the contact gets shorter and stiffer. What does κ → ∞ mean for the beads?"}};
+  if (name == "analogy")
+    return {"Left, a small packing sheared; right, its equivalent slider (Fig. 12b) pushed as the packing shears. "
+            "The shear stress builds up while the force network holds, then drops at a rearrangement (red), as the "
+            "slider climbs and falls (orange). Φ wanders but does not keep growing; the slider's height comes back.",
+            {"No contact has friction. Which part of the slider plays the role of the force network?",
+             "Does the packing, on average, swell as it is sheared? Compare Φ with the slider's height.",
+             "Why is μ_S larger than μ_D, and what happens to the difference as N grows?"}};
+  if (name == "replay")
+    return {"A recorded run played back: the packing (or its force chains) and the velocity profile of each "
+            "snapshot, with μ and Φ against strain and a red cursor at the snapshot shown. Use it for what is too "
+            "slow live: low I, large N, procedure S (Φ flat while τ rises, Fig. 11). Scrub with the slider, change "
+            "the speed (0.25×–4×), loop.",
+            {"Scrub to where μ stops growing. From which strain is the flow steady?",
+             "Does Φ keep falling during the steady part, or fluctuate around a value?",
+             "Compare two runs at different I: which has the larger μ and the lower Φ (Eqs. 12 and 17)?"}};
+  return {};
+}
+
 double parseNumber(const std::string& key, const std::string& v, double lo, double hi) {
   errno = 0;
   char* end = nullptr;

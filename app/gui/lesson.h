@@ -92,6 +92,14 @@ const LessonEntry* findLesson(const std::string& name);
 /// "shear, slider, collision".
 std::string lessonNames();
 
+/// The Help window of a lesson: what to look for, and three questions for the class.
+struct LessonHelp {
+  std::string look;          ///< "What to look for" (a paragraph)
+  std::string questions[3];  ///< three questions for the class
+};
+/// The help of a lesson by name (every registered lesson has one; empty for an unknown name).
+LessonHelp lessonHelp(const std::string& name);
+
 // ---- value parsing for Set (throw SettingError with the key named) ----
 double parseNumber(const std::string& key, const std::string& v, double lo, double hi);
 long long parseInteger(const std::string& key, const std::string& v, long long lo, long long hi);

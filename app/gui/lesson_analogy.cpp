@@ -179,14 +179,14 @@ class AnalogyLesson : public Lesson {
     // What the pending settings give, before Reset: f and the profile change with N and I.
     try {
       SliderChoice c = chooseSlider(pending_);
-      ImGui::Text("μ_S = %.3f   μ_D = %.3f   f = μ_D/μ_S = %.2f", c.muStatic, c.muDynamic,
+      ImGui::TextWrapped("μ_S = %.3f   μ_D = %.3f   f = μ_D/μ_S = %.2f", c.muStatic, c.muDynamic,
                   std::min(1.0, c.muDynamic / c.muStatic));
-      ImGui::TextWrapped("%s", c.profile->describe().c_str());
+      ImGui::TextWrapped("%s, λ = %.3g", profileLabel(*c.profile).c_str(), c.profile->wavelength());
     } catch (const std::exception& e) {
       ImGui::TextColored({0.9f, 0.2f, 0.2f, 1}, "%s", e.what());
     }
     if (ImGui::Button("Apply & reset (R)")) Reset();
-    ImGui::SameLine();
+    sameLineIfFits("Skip to shear");
     if (ImGui::Button("Skip to shear")) sim_.post([this] { run_.skipO = true; });
     int spt = pending_.shear.stepsPerTick;
     if (ImGui::SliderInt("speed (steps/tick)", &spt, 1, 5000, "%d", ImGuiSliderFlags_Logarithmic)) {
@@ -217,8 +217,10 @@ class AnalogyLesson : public Lesson {
     data.analogy = &d.analogy;
     render::addAnalogyPanels(f, A, data, view_, fs);
     if (d.phase == "O")
-      f.text({A.x + A.w / 4, A.y + 0.5f * A.h}, "procedure O: compressing the gas (shearing starts when it is packed)",
-             1.1f * fs, kGrey, 0.5f, 0.5f);
+      // Two short lines centred in the packing half (one long line ran off its left edge at 1024 px).
+      for (int line = 0; line < 2; ++line)
+        f.text({A.x + A.w / 4, A.y + 0.5f * A.h + (float(line) - 0.5f) * 1.4f * fs},
+               line == 0 ? "procedure O: compressing the gas" : "(shearing starts when it is packed)", 1.1f * fs, kGrey, 0.5f, 0.5f);
   }
 
  private:

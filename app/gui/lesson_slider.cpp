@@ -52,6 +52,9 @@ struct SliderData {
   double muStaticExpected = 0, muDynamicExpected = 0;
   double inertia = 0;             ///< I_toy of the piston run
   double running = 0;             ///< running μ_D
+  double timeUnit = 1;            ///< √(Mλ/W): the reduced time unit [s]
+  double inertiaPerVelocity = 0;  ///< I_toy / V = √(MH/W) / λ, for the μ plot's speed axis
+  bool piston = false;            ///< drive of the running experiment
   std::vector<SweepPoint> sweep;
   std::string status, profileName;
   std::string error;              ///< a setting the model refused (shown in the window)
@@ -174,7 +177,7 @@ class SliderLesson : public Lesson {
     ImGui::Separator();
     int mode = pending_.piston ? 1 : 0;
     ImGui::RadioButton("force F", &mode, 0);
-    ImGui::SameLine();
+    sameLineIfFits("piston at speed V", true);
     ImGui::RadioButton("piston at speed V", &mode, 1);
     if ((mode == 1) != pending_.piston) pending_.piston = mode == 1, changed = true;
     if (!pending_.piston) {
@@ -202,12 +205,16 @@ class SliderLesson : public Lesson {
     if (changed) Reset();
     ImGui::Separator();
     if (ImGui::Button("Measure μ_S (force ramp)")) sim_.post([this] { measureStatic(); });
-    ImGui::SameLine();
+    sameLineIfFits("μ_D vs V");
     if (ImGui::Button("μ_D vs V")) sim_.post([this] { sweep(); });
     const SliderData& d = shown_;
     if (d.valid) {
-      ImGui::Text("μ_S: measured %s   analytic %.4f", d.muStatic < 0 ? "—" : fmt("%.4f", d.muStatic).c_str(), d.muStaticExpected);
-      ImGui::Text("μ_D: running %.4f   slow limit %.4f", d.running, d.muDynamicExpected);
+      ImGui::TextWrapped("μ_S: measured %s   analytic %.4f", d.muStatic < 0 ? "—" : fmt("%.4f", d.muStatic).c_str(), d.muStaticExpected);
+      if (d.piston) ImGui::TextWrapped("μ_D: running %.4f   slow limit %.4f", d.running, d.muDynamicExpected);
+      else
+        ImGui::TextWrapped("F/W = %.3f is %s μ_S: %s. (μ_D needs the piston; slow limit %.4f.)", d.frame.muApplied,
+                           d.frame.muApplied < d.muStaticExpected ? "below" : "above",
+                           d.frame.muApplied < d.muStaticExpected ? "the slider holds" : "it runs away", d.muDynamicExpected);
       if (!d.error.empty()) ImGui::TextColored({0.9f, 0.2f, 0.2f, 1}, "%s", d.error.c_str());
     }
   }
@@ -234,12 +241,14 @@ class SliderLesson : public Lesson {
     double slopeAng = std::atan(d.slope) * 180 / M_PI;
     std::string l = fmt("W = %.3f    ", std::hypot(fo.weight.x, fo.weight.y));
     l += (d.frame.hasPiston ? fmt("P = %.3f    ", fo.piston) : fmt("F = %.3f    ", fo.drive.x));
-    l += fmt("R = %.3f    R tilted %.1f° from vertical (tan = %.3f)    surface slope %.1f°", R, -ang,
-             std::tan(-ang * M_PI / 180), slopeAng);
+    auto noNegZero = [](double v, double eps) { return std::abs(v) < eps ? 0.0 : v; };  // no "-0.0°"
+    l += fmt("R = %.3f    R tilted %.1f° (tan = %.3f)    slope %.1f°", R, noNegZero(-ang, 0.05),
+             noNegZero(std::tan(-ang * M_PI / 180), 5e-4), noNegZero(slopeAng, 0.05));
     f.text({scene.x + fs, scene.y + scene.h - 1.2f * fs}, l, 1.1f * fs, kInk, 0, 1);
     std::string m = fmt("μ_S measured %s, analytic tan(φ0+ψmax) = %.4f", d.muStatic < 0 ? "(press Measure)" : fmt("%.4f", d.muStatic).c_str(),
                         d.muStaticExpected);
-    m += fmt("      μ_D running %.4f, slow limit (total rise / λ) = %.4f", d.running, d.muDynamicExpected);
+    if (d.piston) m += fmt("      μ_D running %.4f, slow limit (total rise / λ) = %.4f", d.running, d.muDynamicExpected);
+    else m += fmt("      F/W = %.3f %s μ_S", d.frame.muApplied, d.frame.muApplied < d.muStaticExpected ? "<" : "≥");
     f.text({scene.x + fs, scene.y + scene.h - 2.6f * fs}, m, 1.05f * fs, kGrey, 0, 1);
 
     const float by = top + scene.h + gap, bh = A.h - (by - A.y);
@@ -252,7 +261,7 @@ class SliderLesson : public Lesson {
       p.rect = pr;
       p.fontSize = fs;
       p.title = title;
-      p.x.label = "time t [s]";
+      p.x.label = "time t / √(Mλ/W)";
       p.y.label = ylab;
       p.legend = render::Legend::None;
       render::Curve cv;
@@ -264,33 +273,56 @@ class SliderLesson : public Lesson {
       }
       render::addPlot(f, p);
     };
-    plot(A.x, "Height of the slider x₂(t)", "x₂ [λ]", d.t, d.x2, kBlue);
-    plot(A.x + w + gap, "Horizontal travel x₁(t)", "x₁ [λ]", d.t, d.x1, kRed);
-    Rect pr{A.x + 2 * (w + gap), by, w, bh};
+    std::vector<double> tr(d.t);
+    for (double& t : tr) t /= d.timeUnit;
+    plot(A.x, "Height of the slider x₂(t)", "x₂ / λ", tr, d.x2, kBlue);
+    plot(A.x + w + gap, "Horizontal travel x₁(t)", "x₁ / λ", tr, d.x1, kRed);
+    drawFriction(f, {A.x + 2 * (w + gap), by, w, bh}, d, fs);
+  }
+
+  /// μ_S and μ_D on one plot: μ_D against piston speed (the sweep's points), μ_S as a
+  /// horizontal line (analytic; the measured value dashed when measured), and the slow-speed
+  /// limit μ_D → total rise / λ marked. Before a sweep the lines alone show μ_S > μ_D.
+  static void drawFriction(render::Frame& f, const render::Rect& pr, const SliderData& d, float fs) {
     panelBackground(f, pr);
-    if (d.sweep.empty()) {
-      placeholder(f, pr, "μ_D against piston speed", "press “μ_D vs V”", fs);
-    } else {
-      render::PlotDef p;
-      p.rect = pr;
-      p.fontSize = fs;
-      p.title = "μ_D against piston speed";
-      p.x.label = "log₁₀ I_toy = log₁₀ (V/λ)√(MH/W)";
-      p.y.label = "μ_D";
-      p.y.includeZero = true;
-      p.legend = render::Legend::TopLeft;
-      render::Curve meas, exp;
-      meas.color = kRed, meas.markers = true, meas.label = "measured (piston)";
-      exp.color = kInk, exp.dash = 6, exp.label = "slow limit H/λ";
-      for (const auto& s : d.sweep) {
-        meas.x.push_back(std::log10(s.inertia));
-        meas.y.push_back(s.muDynamic);
-        exp.x.push_back(std::log10(s.inertia));
-        exp.y.push_back(s.expected);
-      }
-      p.curves = {meas, exp};
-      render::addPlot(f, p);
+    render::PlotDef p;
+    p.rect = pr;
+    p.fontSize = fs;
+    p.title = "μ_S and μ_D vs speed";
+    p.x.label = "log₁₀ I_toy, I_toy = (V/λ)√(MH/W)";
+    p.y.label = "μ";
+    // Room above μ_S for its label; zero at the bottom; lines labelled at their ends (no
+    // legend over the data).
+    double top = std::max(d.muStaticExpected, d.muStatic);
+    for (const auto& s : d.sweep) top = std::max(top, s.muDynamic);
+    p.y.autoRange = false, p.y.min = 0, p.y.max = 1.25 * top;
+    p.legend = render::Legend::None;
+    // Speed axis: the sweep's speeds, else V = 1e-3..1 λ/s (the sweep's range).
+    double x0 = std::log10(std::max(1e-12, 1e-3 * d.inertiaPerVelocity)), x1 = std::log10(std::max(1e-11, d.inertiaPerVelocity));
+    for (const auto& s : d.sweep) x0 = std::min(x0, std::log10(s.inertia)), x1 = std::max(x1, std::log10(s.inertia));
+    x0 -= 0.2, x1 += 0.2;
+    p.x.autoRange = false, p.x.min = x0, p.x.max = x1;
+    render::Curve ms, lim, meas, msMeas;
+    ms.color = kBlue, ms.label = fmt("μ_S = %.3f (analytic)", d.muStaticExpected), ms.x = {x0, x1}, ms.y = {d.muStaticExpected, d.muStaticExpected};
+    lim.color = kInk, lim.dash = 6, lim.label = fmt("slow limit μ_D = %.3f", d.muDynamicExpected);
+    lim.x = {x0, x1}, lim.y = {d.muDynamicExpected, d.muDynamicExpected};
+    meas.color = kRed, meas.markers = true, meas.label = "μ_D measured (piston)";
+    for (const auto& s : d.sweep) meas.x.push_back(std::log10(s.inertia)), meas.y.push_back(s.muDynamic);
+    p.curves = {ms, lim};
+    if (d.muStatic >= 0) {
+      msMeas.color = kBlue, msMeas.dash = 4, msMeas.label = fmt("μ_S = %.3f (measured)", d.muStatic);
+      msMeas.x = {x0, x1}, msMeas.y = {d.muStatic, d.muStatic};
+      p.curves.push_back(msMeas);
     }
+    if (!meas.x.empty()) p.curves.push_back(meas);
+    render::PlotArea pa = render::addPlot(f, p);
+    // Labels just above the lines, at the left; the slow-speed limit marked at the slow end.
+    render::P2 s0 = pa.map(x0, d.muStaticExpected), l0 = pa.map(x0, d.muDynamicExpected);
+    f.text({s0.x + 0.4f * fs, s0.y - 0.3f * fs}, fmt("μ_S = %.3f", d.muStaticExpected), fs, kBlue, 0, 1);
+    f.text({l0.x + 1.0f * fs, l0.y - 0.3f * fs}, fmt("μ_D slow limit = %.3f", d.muDynamicExpected), fs, kInk, 0, 1);
+    f.fillRect({l0.x, l0.y - 0.35f * fs, 0.7f * fs, 0.7f * fs}, kInk, true);
+    f.text({pa.area.x + pa.area.w - 0.3f * fs, pa.area.y + pa.area.h - 0.4f * fs},
+           d.sweep.empty() ? "press “μ_D vs V”" : "red: μ_D measured", fs, d.sweep.empty() ? kGrey : kRed, 1, 1);
   }
 
  private:
@@ -427,7 +459,11 @@ class SliderLesson : public Lesson {
       d.running = slider_->runningFriction();
       d.inertia = slider_->inertiaNumber();
       d.sweep = sweep_;
-      d.profileName = profile_->describe();
+      d.profileName = profileLabel(*profile_);
+      d.piston = current_.piston;
+      const toy::SliderDef& sd = slider_->def();
+      d.timeUnit = std::sqrt(sd.mass * profile_->wavelength() / sd.weight);
+      d.inertiaPerVelocity = std::sqrt(sd.mass * profile_->stats().height / sd.weight) / profile_->wavelength();
       if (d.status.empty())
         d.status = current_.piston ? fmt("piston at V = %g, I_toy = %.3g, playback ×%.3g", current_.velocity, d.inertia, speed_)
                                    : fmt("force F/W = %.3f (%s), playback ×%.3g", d.frame.muApplied,

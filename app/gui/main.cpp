@@ -2,7 +2,8 @@
 // lesson drawn by beadpack's renderer on the right. Per frame: input → Step (the sync point
 // with the lesson's worker thread) → Draw (frame description → GlRenderer) → UI → swap.
 //
-//   beadpack-gui [--lesson shear|slider|collision|analogy] [--preset P] [--set key=value ...]
+//   beadpack-gui [--lesson shear|slider|collision|analogy|replay] [--preset P] [--set key=value ...]
+//   beadpack-gui RUN.h5                                             (the replay lesson)
 //   beadpack-gui --lesson NAME --frames N --screenshot out.png     (automation: exits 0)
 #include <GL/gl.h>
 #include <GLFW/glfw3.h>
@@ -23,6 +24,7 @@
 #include "beadpack/render/image_io.h"
 #include "beadpack/render/movie.h"
 #include "cli.h"
+#include "gui_util.h"
 #include "lesson.h"
 #include "presets.h"
 
@@ -32,6 +34,8 @@ using namespace bp;
 
 struct Options {
   std::string lesson = "shear";
+  bool lessonGiven = false;
+  std::string runFile;      ///< beadpack-gui RUN.h5: the replay lesson on this file
   std::string preset;
   std::vector<std::pair<std::string, std::string>> sets;
   long frames = 0;          ///< automation: run this many frames, then exit
@@ -41,16 +45,17 @@ struct Options {
   bool paused = false;
   int samples = -1;         ///< MSAA samples of the window; -1: 4, or 0 on software GL (llvmpipe)
   double waitReady = 0;     ///< automation: wait up to this many seconds for the lesson to be ready
+  double scale = 1;         ///< UI scale (projector: 1.5–2)
 };
 
 const char* kUsage =
-    "usage: beadpack-gui [--lesson NAME] [--preset P] [--set key=value ...] [--size WxH] [--paused]\n"
+    "usage: beadpack-gui [RUN.h5] [--lesson NAME] [--preset P] [--set key=value ...] [--size WxH] [--paused]\n"
     "                    [--frames N [--screenshot out.png]] [--record out.mp4] [--samples 0..16]\n"
-    "                    [--wait-ready SECONDS] [--list] [--help]\n"
+    "                    [--wait-ready SECONDS] [--scale 0.5..3] [--list] [--help]\n"
     "       beadpack-gui --image-info A.png | --image-diff A.png B.png   (test helpers, no display)\n"
     "Lessons: shear (Shear a bead pack), slider (Bumpy slider), collision (Two beads colliding),\n"
-    "         analogy (Packing and slider side by side).\n"
-    "Keys: space play/pause, → single step, R reset, Ctrl-P screenshot, F1 help.\n"
+    "         analogy (Packing and slider side by side), replay (Replay a run file: beadpack-gui RUN.h5).\n"
+    "Keys: space play/pause, → single step, R reset, Ctrl-P screenshot, Ctrl +/− UI scale, F1 help.\n"
     "Without a display use `beadpack render` / `beadpack demo` (offscreen).\n";
 
 /// Parses the command line; errors go to `errors` (one line each).
@@ -67,7 +72,7 @@ Options parseArgs(int argc, char** argv, std::vector<std::string>& errors, bool&
     std::string a = argv[i];
     if (a == "--help" || a == "-h") help = true;
     else if (a == "--list") list = true;
-    else if (a == "--lesson") o.lesson = value(i, a);
+    else if (a == "--lesson") o.lesson = value(i, a), o.lessonGiven = true;
     else if (a == "--preset") o.preset = value(i, a);
     else if (a == "--paused") o.paused = true;
     else if (a == "--samples") {
@@ -79,6 +84,13 @@ Options parseArgs(int argc, char** argv, std::vector<std::string>& errors, bool&
     } else if (a == "--wait-ready") {
       try {
         o.waitReady = gui::parseNumber("--wait-ready", value(i, a), 0, 3600);
+      } catch (const gui::SettingError& e) {
+        errors.push_back(e.what());
+      }
+    }
+    else if (a == "--scale") {
+      try {
+        o.scale = gui::parseNumber("--scale", value(i, a), 0.5, 3);
       } catch (const gui::SettingError& e) {
         errors.push_back(e.what());
       }
@@ -103,7 +115,16 @@ Options parseArgs(int argc, char** argv, std::vector<std::string>& errors, bool&
       if (std::sscanf(s.c_str(), "%dx%d", &o.width, &o.height) != 2 || o.width < 640 || o.height < 400 ||
           o.width > 4096 || o.height > 4096)
         errors.push_back("--size must be WxH within 640x400..4096x4096, got '" + s + "'");
+    } else if (!a.empty() && a[0] != '-') {
+      if (!o.runFile.empty()) errors.push_back("one run file to replay, got '" + o.runFile + "' and '" + a + "'");
+      o.runFile = a;
     } else errors.push_back("unknown argument '" + a + "' (see --help)");
+  }
+  if (!o.runFile.empty()) {
+    if (o.lessonGiven && o.lesson != "replay")
+      errors.push_back("a run file (" + o.runFile + ") opens the replay lesson, not --lesson " + o.lesson);
+    o.lesson = "replay";
+    o.sets.insert(o.sets.begin(), {"file", o.runFile});
   }
   if (!o.screenshot.empty() && o.frames == 0) errors.push_back("--screenshot needs --frames N");
   return o;
@@ -135,6 +156,13 @@ std::unique_ptr<gui::Lesson> makeLesson(const Options& o, std::string& name, std
     }
   }
   return lesson;
+}
+
+/// Framebuffer pixels per window unit (HiDPI).
+float sxEarly(GLFWwindow* w, int fbw) {
+  int ww = 1, wh = 1;
+  glfwGetWindowSize(w, &ww, &wh);
+  return float(fbw) / float(std::max(1, ww));
 }
 
 void* glLoader(const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }
@@ -181,9 +209,36 @@ struct App {
   std::string message;              ///< last screenshot / recording message
   bool help = false;
   bool screenshotRequested = false;
+  float scale = 1;  ///< UI scale (--scale, Ctrl +/−, A−/A+): panel font and widgets, plot labels
+
+  void setScale(float s) {
+    scale = std::clamp(s, 0.5f, 3.0f);
+    ImGui::GetIO().FontGlobalScale = scale;
+    ImGuiStyle& st = ImGui::GetStyle();
+    st = baseStyle;
+    st.ScaleAllSizes(scale);
+  }
+  ImGuiStyle baseStyle;
+  struct {
+    bool helpVisible = true;
+    float overflowX = 0, overflowY = 0;  ///< panel content beyond its width / height [px]
+  } layout;  ///< printed at the end of an automation run (tests)
   std::unique_ptr<render::MovieWriter> movie;
   std::string moviePath;
+  std::chrono::steady_clock::time_point movieStart;  ///< the recording's t = 0 (frame timestamps)
   int shotCounter = 0;
+  /// Output rate of recordings: window frames (~10 fps on software GL) are duplicated or
+  /// dropped to this rate by their timestamps, so a 20 s session plays 20 s.
+  static constexpr int kRecordFps = 20;
+
+  /// Adds the window's back buffer to the recording as often as its timestamp asks.
+  void recordFrame(int fbw, int fbh) {
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - movieStart).count();
+    const int copies = render::framesDue(t, kRecordFps, movie->frames());
+    if (copies == 0) return;
+    render::Image img = readWindow(fbw, fbh, true);
+    for (int k = 0; k < copies; ++k) movie->add(img);
+  }
 
   void switchLesson(const std::string& name) {
     if (lesson) lesson->stopWorker();
@@ -204,8 +259,9 @@ struct App {
   void startRecording(const std::string& path, int w, int h) {
     try {
       if (!render::ffmpegAvailable()) throw render::OutputError("ffmpeg not found: recording needs ffmpeg in PATH");
-      movie = std::make_unique<render::MovieWriter>(path, w & ~1, h & ~1, render::MovieDef{30, 20, "veryfast", "ffmpeg"});
+      movie = std::make_unique<render::MovieWriter>(path, w & ~1, h & ~1, render::MovieDef{kRecordFps, 20, "veryfast", "ffmpeg"});
       moviePath = path;
+      movieStart = std::chrono::steady_clock::now();
       message = "recording " + path + " ...";
     } catch (const std::exception& e) {
       movie.reset();
@@ -217,7 +273,8 @@ struct App {
     try {
       int n = movie->frames();
       movie->finish();
-      message = "saved " + moviePath + " (" + std::to_string(n) + " frames)";
+      message = "saved " + moviePath + " (" + std::to_string(n) + " frames, " + gui::fmt("%.1f s", double(n) / kRecordFps) + ")";
+      if (opt.frames > 0) std::fprintf(stderr, "beadpack-gui: %s\n", message.c_str());
     } catch (const std::exception& e) {
       errors.push_back(std::string("recording: ") + e.what());
     }
@@ -232,7 +289,7 @@ void drawPanel(App& app, float width, float height) {
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar);
   // Widgets leave 9.5 em for their labels ("speed (steps/tick)", "I inertial no.") at every width.
   ImGui::PushItemWidth(-9.5f * ImGui::GetFontSize());
-  ImGui::Text("beadpack — frictionless bead packs");
+  ImGui::TextWrapped("beadpack — frictionless bead packs");
   int current = 0;
   const auto& ls = gui::lessons();
   std::vector<std::string> titles;
@@ -240,7 +297,11 @@ void drawPanel(App& app, float width, float height) {
     titles.push_back(ls[i].title);
     if (ls[i].name == app.lessonName) current = int(i);
   }
-  if (ImGui::BeginCombo("lesson", titles[size_t(current)].c_str())) {
+  // The lesson picker spans the panel (no label column): "Packing and slider side by side"
+  // fits at 1024 px wide.
+  ImGui::TextUnformatted("Lesson:");
+  ImGui::SetNextItemWidth(-1);
+  if (ImGui::BeginCombo("##lesson", titles[size_t(current)].c_str())) {
     for (size_t i = 0; i < ls.size(); ++i)
       if (ImGui::Selectable(titles[i].c_str(), int(i) == current) && int(i) != current) app.switchLesson(ls[i].name);
     ImGui::EndCombo();
@@ -252,39 +313,56 @@ void drawPanel(App& app, float width, float height) {
     if (ImGui::SmallButton("dismiss")) app.errors.clear();
   }
   ImGui::Separator();
+  // Buttons flow onto the next line when the panel is narrow (1024x640, large --scale).
+  bool first = true;
+  auto button = [&](const char* label) {
+    if (!first) gui::sameLineIfFits(label);
+    first = false;
+    return ImGui::Button(label);
+  };
   bool playing = app.lesson->playing();
-  if (ImGui::Button(playing ? "Pause (space)" : "Play (space)")) app.lesson->setPlaying(!playing);
-  ImGui::SameLine();
-  if (ImGui::Button("Step (→)")) app.lesson->singleStep();
-  ImGui::SameLine();
-  if (ImGui::Button("Reset (R)")) app.reset();
-  if (ImGui::Button("Screenshot (Ctrl-P)")) app.screenshotRequested = true;
-  ImGui::SameLine();
+  if (button(playing ? "Pause (space)" : "Play (space)")) app.lesson->setPlaying(!playing);
+  if (button("Step (→)")) app.lesson->singleStep();
+  if (button("Reset (R)")) app.reset();
+  if (button("Help (F1)")) app.help = !app.help;
+  {
+    // Layout check for the tests: the Help button lies inside the panel.
+    const ImVec2 mx = ImGui::GetItemRectMax(), wp = ImGui::GetWindowPos(), ws = ImGui::GetWindowSize();
+    app.layout.helpVisible = mx.x <= wp.x + ws.x + 0.5f && mx.y <= wp.y + ws.y + 0.5f;
+  }
+  if (button("Screenshot (Ctrl-P)")) app.screenshotRequested = true;
   if (!app.movie) {
-    if (ImGui::Button("Record MP4")) app.startRecording(app.nextName(".mp4"), int(ImGui::GetIO().DisplaySize.x * ImGui::GetIO().DisplayFramebufferScale.x), int(ImGui::GetIO().DisplaySize.y * ImGui::GetIO().DisplayFramebufferScale.y));
-  } else if (ImGui::Button("Stop recording")) {
+    if (button("Record MP4")) app.startRecording(app.nextName(".mp4"), int(ImGui::GetIO().DisplaySize.x * ImGui::GetIO().DisplayFramebufferScale.x), int(ImGui::GetIO().DisplaySize.y * ImGui::GetIO().DisplayFramebufferScale.y));
+  } else if (button("Stop recording")) {
     app.stopRecording();
   }
-  ImGui::SameLine();
-  if (ImGui::Button("Help (F1)")) app.help = !app.help;
+  if (button("A−")) app.setScale(app.scale / 1.15f);
+  if (button("A+")) app.setScale(app.scale * 1.15f);
   if (!app.message.empty()) ImGui::TextWrapped("%s", app.message.c_str());
   ImGui::Separator();
   app.lesson->DrawControls();
   ImGui::PopItemWidth();
+  app.layout.overflowX = ImGui::GetScrollMaxX();
+  app.layout.overflowY = ImGui::GetScrollMaxY();
   ImGui::End();
 }
 
 void drawHelp(App& app) {
   if (!app.help) return;
-  ImGui::SetNextWindowSize({620, 0}, ImGuiCond_Appearing);
+  ImGui::SetNextWindowSize({620 * app.scale, 0}, ImGuiCond_Appearing);
   ImGui::Begin("Help", &app.help);
-  ImGui::TextWrapped("Keys: space play/pause, → single step, R reset (applies the settings), Ctrl-P screenshot "
-                     "(PNG in the current folder), F1 this help.");
-  ImGui::TextWrapped("Shear: drag the 3D view to orbit, scroll to zoom. The plots show μ, Φ and z against strain; "
-                     "the dashed line is the running mean over the steady part, the bar its blocking error.");
-  ImGui::TextWrapped("Slider: choose a profile (or draw one), push it with a force or a piston, and compare the "
-                     "measured μ_S and μ_D with the analytic values.");
+  const gui::LessonEntry* e = gui::findLesson(app.lessonName);
+  const gui::LessonHelp h = gui::lessonHelp(app.lessonName);
+  ImGui::Text("%s", e ? e->title.c_str() : app.lessonName.c_str());
   ImGui::Separator();
+  ImGui::TextUnformatted("What to look for");
+  ImGui::TextWrapped("%s", h.look.c_str());
+  ImGui::Spacing();
+  ImGui::TextUnformatted("Three questions for the class");
+  for (int i = 0; i < 3; ++i) ImGui::TextWrapped("%d. %s", i + 1, h.questions[i].c_str());
+  ImGui::Separator();
+  ImGui::TextWrapped("Keys: space play/pause, → single step, R reset (applies the settings), Ctrl-P screenshot "
+                     "(PNG in the current folder), Ctrl +/− UI scale, F1 this help.");
   ImGui::TextWrapped("Settings of this lesson (--set key=value):\n%s", app.lesson->Keys().c_str());
   ImGui::End();
 }
@@ -336,11 +414,12 @@ int main(int argc, char** argv) {
   App app;
   app.opt = opt;
   app.lesson = makeLesson(opt, app.lessonName, errors);
-  if (automation && !errors.empty()) {
-    for (const auto& e : errors) std::fprintf(stderr, "beadpack-gui: error: %s\n", e.c_str());
+  // Every option and setting is checked before the window opens, with or without a display:
+  // bad input is one line on stderr and exit 2 (never a window that runs with defaults).
+  if (!errors.empty()) {
+    std::fprintf(stderr, "beadpack-gui: error: %s\n", errors.front().c_str());
     return 2;
   }
-  app.errors = errors;
 
   glfwSetErrorCallback(onGlfwError);
   if (!glfwInit()) {
@@ -396,6 +475,8 @@ int main(int argc, char** argv) {
     ImGui::StyleColorsLight();
     ImGui::GetStyle().FrameRounding = 3;
     loadFonts();
+    app.baseStyle = ImGui::GetStyle();
+    app.setScale(float(opt.scale));
     ImGui_ImplGlfw_InitForOpenGL(window, true);
     ImGui_ImplOpenGL3_Init("#version 330 core");
 
@@ -423,6 +504,10 @@ int main(int argc, char** argv) {
         if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT, true)) app.lesson->singleStep();
         if (ImGui::IsKeyPressed(GLFW_KEY_R, false) && !io.KeyCtrl) app.reset();
         if (ImGui::IsKeyPressed(GLFW_KEY_P, false) && io.KeyCtrl) app.screenshotRequested = true;
+        if (io.KeyCtrl && (ImGui::IsKeyPressed(GLFW_KEY_EQUAL, false) || ImGui::IsKeyPressed(GLFW_KEY_KP_ADD, false)))
+          app.setScale(app.scale * 1.15f);
+        if (io.KeyCtrl && (ImGui::IsKeyPressed(GLFW_KEY_MINUS, false) || ImGui::IsKeyPressed(GLFW_KEY_KP_SUBTRACT, false)))
+          app.setScale(app.scale / 1.15f);
         if (ImGui::IsKeyPressed(GLFW_KEY_F1, false)) app.help = !app.help;
       }
       glfwGetFramebufferSize(window, &fbw, &fbh);
@@ -435,12 +520,13 @@ int main(int argc, char** argv) {
       app.lesson->Step();
 
       // ---- draw: the lesson's frame description through beadpack's renderer ----
-      const float panelW = std::min(420.0f, 0.3f * float(fbw));
-      const float statusH = 30;
+      // The panel grows with the UI scale, up to 40 % of the window.
+      const float panelW = std::min(420.0f * app.scale * sxEarly(window, fbw), (app.scale > 1 ? 0.4f : 0.32f) * float(fbw));
+      const float statusH = 30 * app.scale;
       gui::DrawContext ctx;
       ctx.width = fbw, ctx.height = fbh;
       ctx.area = {panelW + 8, 6, float(fbw) - panelW - 14, float(fbh) - statusH - 10};
-      ctx.fontSize = std::clamp(float(fbh) / 900.0f * 14.0f, 11.0f, 22.0f);
+      ctx.fontSize = std::clamp(float(fbh) / 900.0f * 14.0f, 11.0f, 22.0f) * app.scale;
       ctx.time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       double mx = 0, my = 0;
       glfwGetCursorPos(window, &mx, &my);
@@ -509,7 +595,7 @@ int main(int argc, char** argv) {
       }
       if (app.movie) {
         try {
-          app.movie->add(readWindow(fbw, fbh, true));
+          app.recordFrame(fbw, fbh);
         } catch (const std::exception& e) {
           app.errors.push_back(std::string("recording: ") + e.what());
           app.movie->abort();
@@ -521,6 +607,8 @@ int main(int argc, char** argv) {
         double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - tCount).count();
         std::fprintf(stderr, "beadpack-gui: lesson %s, %ld frames in %.2f s (%.1f fps), %dx%d, %s\n", app.lessonName.c_str(),
                      frame, s, double(frame) / s, fbw, fbh, app.lesson->Status().c_str());
+        std::fprintf(stderr, "beadpack-gui: layout: help_visible=%d panel_overflow_x=%.0f panel_overflow_y=%.0f scale=%.2f\n",
+                     int(app.layout.helpVisible), app.layout.overflowX, app.layout.overflowY, app.scale);
         break;
       }
     }
