@@ -196,6 +196,25 @@ TEST(RenderFrame, NiceTicksAndLabels) {
   EXPECT_EQ(formatTick(3, 1), "3");
   auto u = niceTicks(0, 1, 5);
   EXPECT_EQ(u.size(), 6u);
+  // A span below the values' rounding level (a constant series) returns, without ticks
+  // (it used to loop forever: v += step did not advance v).
+  EXPECT_TRUE(niceTicks(0.63, std::nextafter(std::nextafter(0.63, 1.0), 1.0), 5).empty());
+}
+
+TEST(RenderFrame, NearlyConstantSeriesPlots) {
+  // Φ of an imported run with a fixed box: equal up to the last bits. The series view must
+  // build (it hung in niceTicks).
+  std::vector<Sample> series(5);
+  for (int k = 0; k < 5; ++k) {
+    series[k].strain = 0.1 * k;
+    series[k].mu = 0.2;
+    series[k].phi = k % 2 ? 0.63 : std::nextafter(0.63, 1.0);
+    series[k].z = 6;
+  }
+  FrameData d;
+  d.series = series;
+  Frame f = buildFrame(View::Series, d, ViewDef{}, 640, 360);
+  EXPECT_FALSE(f.texts.empty());
 }
 
 TEST(RenderFrame, ColorMapsEndpoints) {

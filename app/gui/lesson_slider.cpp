@@ -289,7 +289,7 @@ class SliderLesson : public Lesson {
     p.rect = pr;
     p.fontSize = fs;
     p.title = "μ_S and μ_D vs speed";
-    p.x.label = "log₁₀ I_toy, I_toy = (V/λ)√(MH/W)";
+    p.x.label = "log₁₀ I_toy";  // I_toy = (V/λ)√(MH/W) (docs/gui.md)
     p.y.label = "μ";
     // Room above μ_S for its label; zero at the bottom; lines labelled at their ends (no
     // legend over the data).

@@ -50,7 +50,7 @@ void resolveRange(const Axis& ax, const std::vector<Curve>& curves, bool isX, do
     } else if (a <= b) {
       if (ax.includeZero) a = std::min(a, 0.0), b = std::max(b, 0.0);
       double pad = 0.05 * (b - a);
-      if (pad == 0) pad = std::max(1e-3, 0.05 * std::abs(a));
+      if (pad <= 1e-12 * std::abs(a)) pad = std::max(1e-3, 0.05 * std::abs(a));  // constant data
       lo = a - pad;
       hi = b + pad;
       // Snap the ends outward to tick spacing when the snap costs little room.
@@ -78,6 +78,9 @@ std::vector<std::pair<double, std::string>> axisTicks(const Axis& ax, double lo,
 std::vector<double> niceTicks(double lo, double hi, int target) {
   std::vector<double> ticks;
   if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi)) return ticks;
+  // A span at the rounding level of the values (a constant series, e.g. Φ of an imported
+  // fixed box) would need steps below one ulp: v += step never advances. No ticks then.
+  if (hi - lo <= 1e-12 * std::max(std::abs(lo), std::abs(hi))) return ticks;
   double raw = (hi - lo) / std::max(1, target);
   double mag = std::pow(10.0, std::floor(std::log10(raw)));
   const double mult[] = {0.5, 1.0, 2.0, 2.5, 5.0, 10.0};

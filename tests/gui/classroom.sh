@@ -42,6 +42,13 @@ grep -q "snapshot 1/$snaps," replay_start.err || { echo "FAIL: paused replay not
 awk '{split($3,f,"="); exit !(f[2] > 0.005)}' replay.diff || { echo "FAIL: replay start and end identical: $(cat replay.diff)"; fail=1; }
 # The packing from procedure O (no time series) replays too.
 xrun --size 1280x720 pack.h5 --frames 3 >pack.out 2>pack.err || { echo "FAIL: replay of a packing"; cat pack.err; fail=1; }
+# A run imported from LAMMPS dumps (here: our own run exported as a dump and read back) replays
+# to its end (a nearly constant Φ series once hung the plot's tick search).
+"$bp" export run.h5 --format lammps-dump -o dump >/dev/null 2>&1 && "$bp" import-lammps dump/* --kappa 1000 -o imported.h5 >/dev/null 2>&1 \
+  || { echo "FAIL: export/import-lammps for the replay"; fail=1; }
+xrun --size 1280x720 imported.h5 --set replay_speed=4 --set loop=off --frames 120 >imp.out 2>imp.err \
+  || { echo "FAIL: replay of an imported run rc=$?"; cat imp.err; fail=1; }
+grep -q "snapshot $snaps/$snaps, .*end of run" imp.err || { echo "FAIL: imported replay did not reach its end:"; cat imp.err; fail=1; }
 # Bad replay input: exit 2, one line, before any window.
 for args in "missing.h5" "run.h5 --lesson shear" "--lesson replay --set replay_speed=8" "run.h5 --set snapshot=999" "run.h5 run.h5"; do
   # shellcheck disable=SC2086
