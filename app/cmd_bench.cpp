@@ -7,6 +7,10 @@
 #include <filesystem>
 #include <memory>
 
+#include <sys/resource.h>
+
+#include "beadpack/simd.h"
+
 #include "beadpack/procedures.h"
 #include "run_common.h"
 
@@ -24,8 +28,18 @@ struct BenchOptions {
   std::string experiment = "shear";  // shear: procedure D (σ22 held, γ̇ = I); nve: fixed cell, no shear
   double skin = 0;
   std::string packing;
+  std::string simd = "auto";
   bool json = false;
 };
+
+// CPU seconds used by the process so far (all threads): on a loaded machine a steadier
+// measure than the wall clock of how much work a run took.
+double cpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec) + double(u.ru_stime.tv_sec) +
+         1e-6 * double(u.ru_stime.tv_usec);
+}
 
 std::string cachePath(uint32_t n, double kappa) {
   const char* xdg = std::getenv("XDG_CACHE_HOME");
@@ -66,6 +80,12 @@ io::RunData makeBenchPacking(uint32_t n, double kappa, const std::string& path, 
 }
 
 int runBench(const BenchOptions& o) {
+  std::string simdPath;
+  try {
+    simdPath = simd::resolve(o.simd);  // before any work: an unsupported path is bad input
+  } catch (const std::invalid_argument& e) {
+    throw cli::InputError(e.what());
+  }
   io::RunData pack;
   std::string source = o.packing;
   if (!o.packing.empty()) {
@@ -86,6 +106,7 @@ int runBench(const BenchOptions& o) {
   SystemDef def = systemDefFrom(pack.params);
   def.threads = o.threads;
   def.fixedTimeStep = o.dt;
+  def.simd = simdPath;
   if (o.skin > 0) def.skin = o.skin;
   System sys(def, *pack.checkpoint);
   // nve: the cell fixed and no shear (what LAMMPS's plain fix nve/sphere integrates); the
@@ -94,17 +115,19 @@ int runBench(const BenchOptions& o) {
   sys.step(200);  // warm-up: first list build and sort, caches
   // Best of --repeat timings (this is shared hardware: the fastest is the least disturbed);
   // every repeat continues the same run from where the previous one stopped.
-  double wall = 0;
+  double wall = 0, cpu = 0;
   uint64_t rebuilds = 0;
   System::PhaseTimes ph;
   for (int rep = 0; rep < o.repeat; ++rep) {
     sys.resetPhaseTimes();
     const uint64_t r0 = sys.rebuilds();
+    const double c0 = cpuSeconds();
     const auto t0 = std::chrono::steady_clock::now();
     sys.step(o.steps);
     const double w = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (rep == 0 || w < wall) {
       wall = w;
+      cpu = cpuSeconds() - c0;
       ph = sys.phaseTimes();
       rebuilds = sys.rebuilds() - r0;
     }
@@ -127,12 +150,18 @@ int runBench(const BenchOptions& o) {
                    {"phi", sys.packingFraction()},
                    {"packing", source},
                    {"experiment", o.experiment},
+                   {"simd", sys.simdPath()},
+                   {"simd_available", simd::available()},
+                   {"cpu_seconds", cpu},
+                   {"contacts", sys.observables().contacts},
+                   // forces phase per contact (the contact count at the end of the timing)
+                   {"force_ns_per_contact", 1e9 * ph.forces / (double(o.steps) * double(std::max<uint64_t>(1, sys.observables().contacts)))},
                    {"phase_seconds", {{"forces", ph.forces}, {"integrate", ph.integrate}, {"neighbor", ph.neighbor}}}};
   if (o.json) {
     cli::printJson(j);
     return 0;
   }
-  std::printf("beadpack bench: N = %u, %d thread(s), dt = %.3g, %llu steps (z = %.2f, Phi = %.4f)\n", sys.size(),
+  std::printf("beadpack bench: %s kernel, N = %u, %d thread(s), dt = %.3g, %llu steps (z = %.2f, Phi = %.4f)\n", sys.simdPath().c_str(), sys.size(),
               o.threads, sys.timeStep(), (unsigned long long)o.steps, z, sys.packingFraction());
   std::printf("  %.3g particle-steps/s  (%.0f steps/s)\n", sps * sys.size(), sps);
   std::printf("  forces %.3f s, integration %.3f s, neighbour list %.3f s (%llu rebuilds)\n", ph.forces, ph.integrate,
@@ -156,6 +185,8 @@ void addBench(CLI::App& app, cli::CommandBody& body) {
   sub->add_option("--experiment", o->experiment, "shear (procedure D, sigma22 held) or nve (fixed cell, no shear)")
       ->check(CLI::IsMember({"shear", "nve"}))->capture_default_str();
   sub->add_option("--inertia", o->inertia, "shear rate during the timing")->check(cli::positive())->capture_default_str();
+  sub->add_option("--simd", o->simd, "contact-kernel instruction set: auto, scalar (the reference), avx512, avx2, sse4")
+      ->check(CLI::IsMember(simd::knownNames()))->capture_default_str();
   sub->add_option("--packing", o->packing, "use this packing (run file) instead of the cached standard one");
   sub->add_flag("--json", o->json, "print results as JSON on stdout");
   sub->callback([o, &body] { body = [o] { return runBench(*o); }; });

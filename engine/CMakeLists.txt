@@ -3,6 +3,7 @@ add_library(beadpack_engine STATIC
   src/cell.cpp
   src/neighbor_list.cpp
   src/system.cpp
+  src/contact_kernel.cpp
   src/scene.cpp
   src/collision.cpp
   src/measure.cpp
@@ -10,9 +11,18 @@ add_library(beadpack_engine STATIC
   src/statistics.cpp
   src/fit.cpp
 )
-target_include_directories(beadpack_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(beadpack_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 find_package(Eigen3 REQUIRED NO_MODULE)
-target_link_libraries(beadpack_engine PUBLIC OpenMP::OpenMP_CXX PRIVATE beadpack_warnings Eigen3::Eigen)
+# Google Highway (Debian libhwy-dev): the contact kernel is compiled for AVX-512, AVX2 and SSE4
+# in one portable binary and dispatched at run time (src/contact_kernel.cpp, include/beadpack/simd.h).
+find_package(hwy REQUIRED)
+target_link_libraries(beadpack_engine PUBLIC OpenMP::OpenMP_CXX PRIVATE beadpack_warnings Eigen3::Eigen hwy::hwy)
 # sqrt without errno: lets the contact kernel's sqrt be vectorised (results are unchanged:
 # IEEE sqrt either way; only the errno side effect for negative arguments is dropped).
-target_compile_options(beadpack_engine PRIVATE -fno-math-errno)
+# No contraction into FMA: the SIMD paths (compiled with FMA available) must round exactly as
+# the scalar reference does on baseline x86-64, which has no FMA.
+target_compile_options(beadpack_engine PRIVATE -fno-math-errno -ffp-contract=off)
+# The kernel's 4-wide helpers are inline per target; GCC's note about the 32-byte vector ABI
+# on the SSE4 target concerns calls that never happen.
+set_source_files_properties(src/contact_kernel.cpp PROPERTIES COMPILE_OPTIONS -Wno-psabi)

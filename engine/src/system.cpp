@@ -1,5 +1,8 @@
 #include "beadpack/system.h"
 
+#include "beadpack/simd.h"
+#include "contact_kernel.h"
+
 #include <omp.h>
 
 #include <algorithm>
@@ -99,6 +102,8 @@ void System::init(const PeriodicCell& cell) {
   if (!(def_.timeStepFactor > 0) || !(def_.skin > 0) || !(def_.cellMassFactor > 0))
     throw std::invalid_argument("time-step factor, skin and cell-mass factor must be > 0");
   threads_ = std::max(1, def_.threads);
+  simdPath_ = simd::resolve(def_.simd);
+  contactFn_ = kernel::contactKernel(simdPath_);
   cellMass_ = def_.cellMassFactor * n_ * kMass;
   sb_ = xs_ = s_;
   point_.assign(n_, BeadPoint{});
@@ -229,6 +234,10 @@ void System::kinematicsRange(const PeriodicCell& c, uint32_t b, uint32_t e, Kine
 // h^{1/4} = √√h. Part q of the rows accumulates into its own buffer fbuf_[q] (no atomics);
 // the buffers are summed in part order by reduceRange: bit-identical for a given thread count.
 void System::forceRows(const std::array<Vec3, 27>& S, const std::array<Vec3, 27>& V, int q, ContactSums& acc) {
+  if (contactFn_) {
+    forceRowsSimd(S, V, q, acc);
+    return;
+  }
   const double el = law_.elastic, vi = law_.viscous;
   const bool clamp = law_.clampTensile;
   const uint32_t* start = list_.start.data();
@@ -284,6 +293,35 @@ void System::forceRows(const std::array<Vec3, 27>& S, const std::array<Vec3, 27>
     }
     f[i].x += fxi; f[i].y += fyi; f[i].z += fzi;
   }
+  acc = a;
+}
+
+// The same sums through the dispatched kernel (contact_kernel.cpp; bit-identical results).
+void System::forceRowsSimd(const std::array<Vec3, 27>& S, const std::array<Vec3, 27>& V, int q, ContactSums& acc) {
+  alignas(32) double S4[27][4], V4[27][4];
+  for (int k = 0; k < 27; ++k)
+    for (int a = 0; a < 4; ++a) {
+      S4[k][a] = a < 3 ? S[k][a] : 0.0;
+      V4[k][a] = a < 3 ? V[k][a] : 0.0;
+    }
+  kernel::ContactArgs args;
+  args.start = list_.start.data();
+  args.nbr = list_.neighbor.data();
+  args.img = list_.image.data();
+  args.pt = &point_.data()->x;
+  args.f = &fbuf_[q].data()->x;
+  args.S = S4;
+  args.V = V4;
+  args.rowBegin = rowBegin_[q];
+  args.rowEnd = rowBegin_[q + 1];
+  args.elastic = law_.elastic;
+  args.viscous = law_.viscous;
+  args.clamp = law_.clampTensile;
+  kernel::ContactOut out;
+  contactFn_(args, out);
+  ContactSums a;
+  for (int k = 0; k < 6; ++k) a.s[k] = out.s[k];
+  a.contacts = out.contacts;
   acc = a;
 }
 

@@ -20,6 +20,11 @@
 
 namespace bp {
 
+namespace kernel {
+struct ContactArgs;
+struct ContactOut;
+}  // namespace kernel
+
 /// How the shear degree of freedom is driven (paper Table I).
 enum class ShearControl {
   None,    ///< γ̇ = 0 (procedure O)
@@ -46,6 +51,9 @@ struct SystemDef {
   double skin = 0.2;              ///< Verlet skin [a]; list cut-off a + skin
   int threads = 1;                ///< OpenMP threads; results bit-identical for a given count
   int sortEvery = 20;             ///< spatially sort beads every this many list rebuilds (0: never)
+  /// Contact-kernel instruction set (beadpack/simd.h): "auto" (the best this CPU runs),
+  /// "scalar" (the reference), "avx512", "avx2", "sse4". All give bit-identical results.
+  std::string simd = "auto";
 };
 
 /// Quantities from the most recent force evaluation (predicted state of the last step,
@@ -121,6 +129,8 @@ class System {
   /// Packing fraction Φ = N π a³ / (6 Ω).
   double packingFraction() const;
   const SystemDef& def() const { return def_; }
+  /// The contact-kernel path in use (SystemDef::simd resolved: never "auto").
+  const std::string& simdPath() const { return simdPath_; }
   const ContactLaw& contactLaw() const { return law_; }
   const Observables& observables() const { return obs_; }
   /// Number of list rebuilds so far.
@@ -166,6 +176,7 @@ class System {
   template <bool Predict>
   void kinematicsRange(const PeriodicCell& c, uint32_t b, uint32_t e, KinematicSums& acc);
   void forceRows(const std::array<Vec3, 27>& S, const std::array<Vec3, 27>& V, int part, ContactSums& acc);
+  void forceRowsSimd(const std::array<Vec3, 27>& S, const std::array<Vec3, 27>& V, int part, ContactSums& acc);
   template <bool Correct>
   void reduceRange(const PeriodicCell& c, uint32_t b, uint32_t e, CorrectorMax& acc);
   template <bool Integrate>
@@ -180,6 +191,8 @@ class System {
 
   SystemDef def_;
   ContactLaw law_;
+  std::string simdPath_ = "scalar";
+  void (*contactFn_)(const kernel::ContactArgs&, kernel::ContactOut&) = nullptr;  ///< nullptr: scalar
   ControlDef control_;
   uint32_t n_ = 0;
   int threads_ = 1;

@@ -1,0 +1,24 @@
+// Instruction-set paths of the contact kernel, chosen at run time (docs/benchmarks.md,
+// "Vectorized contact kernel"). "scalar" is the reference C++ kernel in system.cpp; the other
+// paths are the Highway kernel (engine/src/contact_kernel.cpp) compiled for several x86
+// instruction sets in one portable binary, dispatched on what the CPU reports. Every path gives
+// bit-identical forces, stress and trajectories (same IEEE operations in the same order).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace bp::simd {
+
+/// Paths this build and this CPU can run, fastest first, always ending with "scalar":
+/// a subset of {"avx512", "avx2", "sse4", "scalar"}.
+std::vector<std::string> available();
+/// What "auto" selects: the first entry of available().
+std::string best();
+/// "auto" → best(); a name in available() → itself; throws std::invalid_argument naming
+/// the problem for an unknown name or a path this CPU or build cannot run.
+std::string resolve(const std::string& name);
+/// Every name resolve() may accept on some machine ("auto", "scalar", "avx512", "avx2", "sse4").
+const std::vector<std::string>& knownNames();
+
+}  // namespace bp::simd
