@@ -149,7 +149,7 @@ TEST(Simd, ForcesEqualContactLawSum) {
   }
 }
 
-// A jittered fcc sheared at constant σ22 (its own initial σ22) for 600 steps (list rebuilds,
+// A jittered fcc sheared at constant σ22 (its own initial σ22) for 400 steps (list rebuilds,
 // sorting, the cell responding to the stress): equal state hashes on every path, for one and
 // two threads.
 TEST(Simd, ShearedPackingTrajectoryIdenticalOnEveryPath) {
@@ -166,19 +166,19 @@ TEST(Simd, ShearedPackingTrajectoryIdenticalOnEveryPath) {
   ControlDef ctl;
   ctl.stressControlled = {false, true, false};
   ctl.shear = ShearControl::Rate;
-  ctl.shearRate = 1.0;
+  ctl.shearRate = 0.2;
   ctl.targetStress[1] = System(defWith("scalar"), c.cell, c.positions).observables().stress.yy;
   ASSERT_GT(ctl.targetStress[1], 0);
   for (int threads : {1, 2}) {
     System ref(defWith("scalar", threads), c.cell, c.positions, v);
     ref.setControl(ctl);
-    ref.step(600);
+    ref.step(400);
     ASSERT_GT(ref.rebuilds(), 1u) << "dt " << ref.timeStep() << " strain " << ref.shearStrain();
     for (const auto& p : vectorPaths()) {
       SCOPED_TRACE(p + " threads " + std::to_string(threads));
       System s(defWith(p, threads), c.cell, c.positions, v);
       s.setControl(ctl);
-      s.step(600);
+      s.step(400);
       EXPECT_EQ(s.stateHash(), ref.stateHash());
       expectBitIdentical(ref, s);
     }

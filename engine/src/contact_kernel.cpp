@@ -44,6 +44,7 @@ namespace hn = hwy::HWY_NAMESPACE;
 
 typedef double V4 __attribute__((vector_size(32)));
 typedef long long I4 __attribute__((vector_size(32)));
+typedef double V2 __attribute__((vector_size(16)));
 
 inline V4 load4(const double* p) {
   V4 v;
@@ -58,8 +59,7 @@ constexpr double kDiameter = 1.0;
 
 struct Buffer {
   alignas(64) double d[kBuf][4];  // r_ij (x, y, z, 0)
-  alignas(64) double r2[kBuf + 8];
-  alignas(64) double dot[kBuf + 8];  // (v_j - v_i + V_k) · r_ij
+  alignas(64) double rd[kBuf + 8][2];  // r², (v_j - v_i + V_k) · r_ij
   alignas(64) double fr[kBuf + 8];   // F_N / r
   uint32_t i[kBuf], j[kBuf];
 };
@@ -69,15 +69,17 @@ inline void lawPass(Buffer& b, uint32_t m, double el, double vi, bool clamp) {
   const hn::ScalableTag<double> d;
   const size_t N = hn::Lanes(d);
   for (uint32_t c = m; c < ((m + N - 1) / N) * N; ++c) {
-    b.r2[c] = 0.25;
-    b.dot[c] = 0;
+    b.rd[c][0] = 0.25;
+    b.rd[c][1] = 0;
   }
   const auto one = hn::Set(d, kDiameter), vel = hn::Set(d, el), vvi = hn::Set(d, vi), zero = hn::Zero(d);
   for (uint32_t c = 0; c < m; c += uint32_t(N)) {
-    const auto r = hn::Sqrt(hn::Load(d, b.r2 + c));
+    hn::Vec<decltype(d)> r2, dot;
+    hn::LoadInterleaved2(d, b.rd[c], r2, dot);
+    const auto r = hn::Sqrt(r2);
     const auto ir = hn::Div(one, r);
     const auto h = hn::Sub(one, r);
-    const auto hdot = hn::Mul(hn::Neg(hn::Load(d, b.dot + c)), ir);
+    const auto hdot = hn::Mul(hn::Neg(dot), ir);
     const auto sh = hn::Sqrt(h);
     auto F = hn::Add(hn::Mul(hn::Mul(vel, h), sh), hn::Mul(hn::Mul(vvi, hn::Sqrt(sh)), hdot));
     if (clamp) F = hn::IfThenElse(hn::Lt(F, zero), zero, F);  // std::max(F, 0.0)
@@ -135,15 +137,17 @@ void ContactRows(const ContactArgs& a, ContactOut& out) {
         const uint8_t k = a.img[p];
         const double* pj = a.pt + 8 * size_t(j);
         const V4 d = (load4(pj) - xi) + load4(a.S[k]);
-        const V4 q = d * d;
-        const double r2 = (q[0] + q[1]) + q[2];
-        const V4 u = ((load4(pj + 4) - vi) + load4(a.V[k])) * d;
+        const V4 q = d * d;                                        // dx², dy², dz², 0
+        const V4 u = ((load4(pj + 4) - vi) + load4(a.V[k])) * d;  // the terms of v·r
+        // Both three-term sums at once, in the reference's order (a + b) + c.
+        const V4 lo = __builtin_shuffle(q, u, I4{0, 4, 2, 6}), hi = __builtin_shuffle(q, u, I4{1, 5, 3, 7});
+        const V4 s01 = lo + hi;
+        const V2 rd = V2{s01[0], s01[1]} + V2{lo[2], lo[3]};
         store4(b.d[m], d);
-        b.r2[m] = r2;
-        b.dot[m] = (u[0] + u[1]) + u[2];
+        std::memcpy(b.rd[m], &rd, sizeof rd);
         b.i[m] = i;
         b.j[m] = j;
-        m += r2 < kDiameter * kDiameter ? 1u : 0u;
+        m += rd[0] < kDiameter * kDiameter ? 1u : 0u;
       }
     }
   }
