@@ -178,7 +178,7 @@ struct Path {
   const char* name;
   int64_t target;
 };
-// Fastest first. HWY_AVX3 is AVX-512 F/VL/DQ/BW; the AVX3_DL extras (VNNI, VBMI2, …) do
+// HWY_AVX3 is AVX-512 F/VL/DQ/BW; the AVX3_DL extras (VNNI, VBMI2, …) do
 // nothing for doubles and are not compiled (see engine/CMakeLists.txt).
 constexpr Path kPaths[] = {{"avx512", HWY_AVX3}, {"avx2", HWY_AVX2}, {"sse4", HWY_SSE4}};
 
@@ -208,7 +208,16 @@ std::vector<std::string> available() {
   return out;
 }
 
-std::string best() { return available().front(); }
+// What "auto" picks, by what docs/benchmarks.md measured: AVX2 beat AVX-512 (the kernel's
+// 512-bit square roots and divisions are no faster per lane, and its 4-wide filter and scatter
+// are the same code), and the SSE4 build of the 4-wide parts lost to the scalar reference.
+std::string best() {
+  const auto av = available();
+  for (const char* p : {"avx2", "avx512"})
+    for (const auto& a : av)
+      if (a == p) return a;
+  return "scalar";
+}
 
 const std::vector<std::string>& knownNames() {
   static const std::vector<std::string> names{"auto", "scalar", "avx512", "avx2", "sse4"};

@@ -30,6 +30,13 @@ bad bench --dt nan --packing "$s/pack.h5"
 bad bench --packing "$s/missing.h5"
 bad bench --bogus
 bad bench --experiment npt --packing "$s/pack.h5"
+bad bench --simd avx1024 --packing "$s/pack.h5"
 "$bp" bench --packing "$s/pack.h5" --steps 100 --experiment nve --json >"$s/nve.json" 2>/dev/null || { echo "FAIL: bench --experiment nve"; fail=1; }
 python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d['experiment']=='nve' and d['steps']==100, d" "$s/nve.json" || fail=1
+# the kernel path: "auto" reports the path it resolved to; every path this CPU runs is accepted
+python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d['simd'] in d['simd_available'] and d['simd'] != 'auto' and d['simd_available'][-1] == 'scalar', d" "$s/b.json" || fail=1
+for p in $(python3 -c "import json,sys; print(' '.join(json.load(open(sys.argv[1]))['simd_available']))" "$s/b.json"); do
+  "$bp" bench --packing "$s/pack.h5" --steps 50 --simd "$p" --json >"$s/simd.json" 2>/dev/null || { echo "FAIL: bench --simd $p"; fail=1; }
+  python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d['simd']==sys.argv[2] and d['contacts'] > 0, d" "$s/simd.json" "$p" || fail=1
+done
 exit $fail
