@@ -4,9 +4,10 @@
 // System::forceRows (the scalar reference) computes, with the same IEEE operations in the same
 // order, so forces, stress and trajectories are bit-identical on every path:
 //
-//   A  filter: for each pair of the part's rows (in list order), r_ij = (x_j - x_i) + S_k,
-//      r² = (dx² + dy²) + dz², the relative velocity (v_j - v_i) + V_k and its dot product with
-//      r_ij, written branch-free into a compact buffer that keeps the pairs in contact (r < a);
+//   A  filter: for each pair of the part's rows (in list order), r_ij = (x_j - x_i) + S_k and
+//      r² = (dx² + dy²) + dz², written branch-free into a compact buffer that keeps the pairs
+//      in contact (r < a); then, for the buffered contacts only, the relative velocity
+//      (v_j - v_i) + V_k and its dot product with r_ij;
 //   B  law, on full vectors over the buffer: r = √r², 1/r, h = a - r, ḣ = -(v·r)/r,
 //      F = (Ẽ/3) h √h + ζ√(2mcẼ) √√h ḣ, F/r — the three square roots and the division that
 //      dominate the scalar kernel, here N lanes per instruction;
@@ -44,7 +45,6 @@ namespace hn = hwy::HWY_NAMESPACE;
 
 typedef double V4 __attribute__((vector_size(32)));
 typedef long long I4 __attribute__((vector_size(32)));
-typedef double V2 __attribute__((vector_size(16)));
 
 inline V4 load4(const double* p) {
   V4 v;
@@ -62,7 +62,17 @@ struct Buffer {
   alignas(64) double rd[kBuf + 8][2];  // r², (v_j - v_i + V_k) · r_ij
   alignas(64) double fr[kBuf + 8];   // F_N / r
   uint32_t i[kBuf], j[kBuf];
+  uint8_t k[kBuf];
 };
+
+// v·r for the buffered contacts only (the filter computed r² alone).
+inline void dotPass(Buffer& b, uint32_t m, const double* pt, const double (*V)[4]) {
+  for (uint32_t c = 0; c < m; ++c) {
+    const V4 d = load4(b.d[c]);
+    const V4 u = ((load4(pt + 8 * size_t(b.j[c]) + 4) - load4(pt + 8 * size_t(b.i[c]) + 4)) + load4(V[b.k[c]])) * d;
+    b.rd[c][1] = (u[0] + u[1]) + u[2];
+  }
+}
 
 // Pass B over buf[0, m): F/r on full vectors (the lanes past m are padded with a harmless r²).
 inline void lawPass(Buffer& b, uint32_t m, double el, double vi, bool clamp) {
@@ -122,13 +132,14 @@ void ContactRows(const ContactArgs& a, ContactOut& out) {
   uint32_t m = 0;
   uint64_t contacts = 0;
   auto flush = [&] {
+    dotPass(b, m, a.pt, a.V);
     lawPass(b, m, a.elastic, a.viscous, a.clamp);
     scatterPass(b, m, a.f, s);
     contacts += m;
     m = 0;
   };
   for (uint32_t i = a.rowBegin; i < a.rowEnd; ++i) {
-    const V4 xi = load4(a.pt + 8 * size_t(i)), vi = load4(a.pt + 8 * size_t(i) + 4);
+    const V4 xi = load4(a.pt + 8 * size_t(i));
     for (uint32_t p0 = a.start[i]; p0 < a.start[i + 1]; p0 += kBuf) {
       const uint32_t p1 = std::min(a.start[i + 1], p0 + kBuf);
       if (m + (p1 - p0) > kBuf) flush();
@@ -138,16 +149,13 @@ void ContactRows(const ContactArgs& a, ContactOut& out) {
         const double* pj = a.pt + 8 * size_t(j);
         const V4 d = (load4(pj) - xi) + load4(a.S[k]);
         const V4 q = d * d;                                        // dx², dy², dz², 0
-        const V4 u = ((load4(pj + 4) - vi) + load4(a.V[k])) * d;  // the terms of v·r
-        // Both three-term sums at once, in the reference's order (a + b) + c.
-        const V4 lo = __builtin_shuffle(q, u, I4{0, 4, 2, 6}), hi = __builtin_shuffle(q, u, I4{1, 5, 3, 7});
-        const V4 s01 = lo + hi;
-        const V2 rd = V2{s01[0], s01[1]} + V2{lo[2], lo[3]};
+        const double r2 = (q[0] + q[1]) + q[2];
         store4(b.d[m], d);
-        std::memcpy(b.rd[m], &rd, sizeof rd);
+        b.rd[m][0] = r2;
         b.i[m] = i;
         b.j[m] = j;
-        m += rd[0] < kDiameter * kDiameter ? 1u : 0u;
+        b.k[m] = k;
+        m += r2 < kDiameter * kDiameter ? 1u : 0u;
       }
     }
   }
