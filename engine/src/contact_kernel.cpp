@@ -218,7 +218,7 @@ std::vector<std::string> available() {
 
 // What "auto" picks, by what docs/benchmarks.md measured: AVX2 beat AVX-512 (the kernel's
 // 512-bit square roots and divisions are no faster per lane, and its 4-wide filter and scatter
-// are the same code), and the SSE4 build of the 4-wide parts lost to the scalar reference.
+// are the same code), and the SSE4 build of the 4-wide parts is no faster than the scalar reference.
 std::string best() {
   const auto av = available();
   for (const char* p : {"avx2", "avx512"})

@@ -14,7 +14,7 @@ namespace bp::simd {
 /// a subset of {"avx512", "avx2", "sse4", "scalar"}.
 std::vector<std::string> available();
 /// What "auto" selects: "avx2" if available, else "avx512", else "scalar" — the fastest
-/// measured (docs/benchmarks.md); "sse4" is never chosen automatically (it lost to scalar).
+/// measured (docs/benchmarks.md); "sse4" is never chosen automatically (no faster than scalar).
 std::string best();
 /// "auto" → best(); a name in available() → itself; throws std::invalid_argument naming
 /// the problem for an unknown name or a path this CPU or build cannot run.
