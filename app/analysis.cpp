@@ -51,8 +51,10 @@ nlohmann::json microstructure(const std::vector<const Snapshot*>& snaps, const C
   const double w = fmax / bins;
   size_t above = 0;
   for (double f : forces) {
-    const int k = int(f / w);
-    if (k < bins) hist[k] += 1.0; else ++above;
+    // In double first: f / w can exceed INT_MAX (--force-max 1e-8) or be negative (a
+    // tensile end-of-contact force), neither a valid index.
+    const double q = f / w;
+    if (q >= 0 && q < double(bins)) hist[size_t(q)] += 1.0; else ++above;
   }
   for (int k = 0; k < bins; ++k) {
     centres[k] = (k + 0.5) * w;

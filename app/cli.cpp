@@ -63,6 +63,65 @@ CLI::Validator inRange(double lo, double hi) {
       desc);
 }
 
+QuantityRange rangeOf(Quantity q) {
+  switch (q) {
+    case Quantity::Kappa: return {1, 1e8, false, "stiffness number kappa"};
+    case Quantity::Zeta: return {0, 10, false, "damping zeta"};
+    case Quantity::Inertia: return {1e-6, 1, false, "inertial number I"};
+    case Quantity::Strain: return {1e-6, 1e4, false, "strain"};
+    case Quantity::StrainStep: return {0, 1e4, false, "strain interval"};
+    case Quantity::Stress: return {1e-3, 1e3, false, "stress [P]"};
+    case Quantity::StressStep: return {1e-6, 1, false, "stress increment [P]"};
+    case Quantity::ImpactVelocity: return {1e-6, 100, false, "impact velocity"};
+    case Quantity::TimeStep: return {1e-12, 1, false, "time step"};
+    case Quantity::CellMass: return {1e-3, 1e3, false, "cell mass [N m]"};
+    case Quantity::Friction: return {1e-4, 10, false, "friction coefficient"};
+    case Quantity::Length: return {1e-4, 1e4, false, "length"};
+    case Quantity::SliderVelocity: return {1e-4, 1e3, false, "velocity"};
+    case Quantity::SliderDamping: return {1e-4, 1e3, false, "damping"};
+    case Quantity::ForceRatio: return {1e-3, 1e3, false, "force [<F_N>]"};
+    case Quantity::Seconds: return {0.1, 1e7, false, "seconds"};
+  }
+  return {0, 0, false, "?"};
+}
+
+CLI::Validator physical(Quantity q) {
+  const QuantityRange r = rangeOf(q);
+  const std::string desc = std::string(r.lowOpen ? "(" : "[") + CLI::detail::to_string(r.lo) + ", " +
+                           CLI::detail::to_string(r.hi) + "]";
+  return CLI::Validator(
+      [r, desc](std::string& s) -> std::string {
+        double v; std::string why;
+        if (!parseFinite(s, v, why)) return why;
+        const bool ok = (r.lowOpen ? v > r.lo : v >= r.lo) && v <= r.hi;
+        return ok ? std::string() : "'" + s + "' is outside the meaningful range of a " + r.what + ", " + desc;
+      },
+      desc);
+}
+
+CLI::Validator count(unsigned long long lo, unsigned long long hi) {
+  const std::string desc = "integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  return CLI::Validator(
+      [lo, hi, desc](std::string& s) -> std::string {
+        if (s.empty() || s.size() > 20 || s.find_first_not_of("0123456789") != std::string::npos)
+          return "'" + s + "' is not a whole number >= 0 (plain digits)";
+        errno = 0;
+        const unsigned long long v = std::strtoull(s.c_str(), nullptr, 10);
+        if (errno == ERANGE || v < lo || v > hi) return "'" + s + "' must be an " + desc;
+        return std::string();
+      },
+      desc);
+}
+
+void requireStepEstimate(double steps, const std::string& what, double limit) {
+  if (!std::isfinite(steps) || steps > limit) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.3g", steps);
+    throw InputError(what + " would need about " + std::string(std::isfinite(steps) ? buf : "infinitely many") +
+                     " time steps (more than " + CLI::detail::to_string(limit) + "): choose values in range");
+  }
+}
+
 void printJson(const nlohmann::json& j) { std::cout << j.dump(2) << std::endl; }
 
 bool stderrIsTty() { return isatty(STDERR_FILENO) == 1; }

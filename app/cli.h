@@ -16,6 +16,12 @@ struct InputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A run that could not reach its goal (e.g. its state became non-finite): main() prints one
+/// line and exits with code 3 (exit_codes.h); the last good file is kept.
+struct NotReachedError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 /// Validators for numeric flags: reject nan/inf/overflow (1e400) with a named message.
 CLI::Validator finite();
 /// Finite and > 0.
@@ -24,6 +30,41 @@ CLI::Validator positive();
 CLI::Validator nonNegative();
 /// Finite and in [lo, hi].
 CLI::Validator inRange(double lo, double hi);
+
+/// The physically meaningful range of each kind of numeric option, in reduced units
+/// (a = m = P = 1; the toy model's M = W = 1). One table (cli.cpp, docs/exit-codes.md), used
+/// by every command, so that no flag value reaches a simulation that would overflow, hang or
+/// produce NaN. Checked at parse time.
+enum class Quantity {
+  Kappa,          ///< stiffness number κ = (Ẽ/P)^(2/3): [1, 1e8]
+  Zeta,           ///< viscous damping ζ (fraction of critical): [0, 10]
+  Inertia,        ///< inertial number I = shear rate: [1e-6, 1]
+  Strain,         ///< a total shear strain: [1e-6, 1e4]
+  StrainStep,     ///< a strain interval (dumps, snapshots, discards): [0, 1e4]
+  Stress,         ///< an imposed stress in units of P (σ22, P): [1e-3, 1e3]
+  StressStep,     ///< a stress increment δτ [P]: [1e-6, 1]
+  ImpactVelocity, ///< collide: relative normal velocity: [1e-6, 100]
+  TimeStep,       ///< an explicit Δt: [1e-12, 1]
+  CellMass,       ///< cell mass in units of N m: [1e-3, 1e3]
+  Friction,       ///< a friction coefficient μ: [1e-4, 10]
+  Length,         ///< toy model: H or λ: [1e-4, 1e4]
+  SliderVelocity, ///< toy model: piston velocity V: [1e-4, 1e3]
+  SliderDamping,  ///< toy model: dimensionless damping c: [1e-4, 1e3]
+  ForceRatio,     ///< a force in units of <F_N>: [1e-3, 1e3]
+  Seconds,        ///< a wall-clock interval: [0.1, 1e7]
+};
+/// The validator of a Quantity: finite, within its range, the message names the range.
+CLI::Validator physical(Quantity q);
+/// [lo, hi] of a Quantity (lo excluded when lowOpen).
+struct QuantityRange { double lo, hi; bool lowOpen; const char* what; };
+QuantityRange rangeOf(Quantity q);
+/// A whole number in [lo, hi] written as plain digits: refuses "-1" (which would wrap to
+/// 2^64 - 1 in an unsigned option), "2.5", "1e3", "0x10".
+CLI::Validator count(unsigned long long lo, unsigned long long hi);
+
+/// Refuses a run whose estimated step count is not finite or above `limit` (default 1e11:
+/// about a year at 3000 steps/s), before it starts: InputError naming the estimate.
+void requireStepEstimate(double steps, const std::string& what, double limit = 1e11);
 
 /// Print a JSON document on stdout (2-space indent, newline).
 void printJson(const nlohmann::json& j);

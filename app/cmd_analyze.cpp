@@ -67,10 +67,10 @@ void addAnalyze(CLI::App& app, cli::CommandBody& body) {
   auto o = std::make_shared<AnalyzeOptions>();
   auto* sub = app.add_subcommand("analyze", "Steady-state averages with blocking error bars, microstructure");
   sub->add_option("file", o->input, "run or packing file")->required();
-  sub->add_option("--from-strain", o->fromStrain, "start of the steady part (default: detected)")->check(cli::nonNegative());
+  sub->add_option("--from-strain", o->fromStrain, "start of the steady part (default: detected)")->check(cli::physical(cli::Quantity::StrainStep));
   sub->add_option("--force-bins", o->forceBins, "bins of the force distribution")->check(CLI::Range(2, 10000))->capture_default_str();
   sub->add_option("--force-max", o->forceMax, "upper end of the force histogram, in units of <F_N>")
-      ->check(cli::positive())->capture_default_str();
+      ->check(cli::physical(cli::Quantity::ForceRatio))->capture_default_str();
   sub->add_flag("--json", o->json, "print results as JSON on stdout");
   sub->callback([o, &body] { body = [o] { return runAnalyze(*o); }; });
 }

@@ -62,11 +62,11 @@ void addCollide(CLI::App& app, cli::CommandBody& body) {
   auto opts = std::make_shared<CollideOptions>();
   auto* sub = app.add_subcommand("collide", "Head-on collision of two beads: restitution coefficient e_N");
   sub->add_option("--zeta", opts->zeta, "viscous damping ζ (fraction of critical), >= 0")
-      ->check(cli::nonNegative())->capture_default_str();
+      ->check(cli::physical(cli::Quantity::Zeta))->capture_default_str();
   sub->add_option("--kappa", opts->kappa, "stiffness number κ = (Ẽ/P)^(2/3), > 0")
-      ->check(cli::positive())->capture_default_str();
+      ->check(cli::physical(cli::Quantity::Kappa))->capture_default_str();
   sub->add_option("--velocity", opts->velocity, "impact (relative normal) velocity, in sqrt(P a/m)... reduced units, > 0")
-      ->check(cli::positive())->capture_default_str();
+      ->check(cli::physical(cli::Quantity::ImpactVelocity))->capture_default_str();
   sub->add_option("--delta", opts->delta, "time-step factor δ of Eq. 4 (0 < δ <= 0.2)")
       ->check(cli::inRange(1e-5, 0.2))->capture_default_str();
   sub->add_option("--damping", opts->damping, "stiffness in Eq. 3: secant (paper's quoted e_N) or tangent (as printed)")

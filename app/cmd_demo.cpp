@@ -29,9 +29,12 @@ struct DemoOptions {
 
 int runDemo(const DemoOptions& o) {
   namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories(o.out, ec);
-  if (!fs::is_directory(o.out)) throw cli::InputError("cannot create output folder '" + o.out + "'");
+  // The output guard (io/output_guard.h): a folder (created if its parent exists) whose two
+  // files are regular or new.
+  io::checkOutputFolder(o.out, false);
+  if (fs::is_directory(o.out))
+    for (const char* f : {"demo.mp4", "summary.png"}) io::checkOutputFile((fs::path(o.out) / f).string());
+  io::checkOutputFolder(o.out, true);
   int width = 0, height = 0;
   if (std::sscanf(o.size.c_str(), "%dx%d", &width, &height) != 2 || width < 64 || height < 64 || width > 4096 ||
       height > 4096 || width % 2 || height % 2)
@@ -117,7 +120,7 @@ void addDemo(CLI::App& app, cli::CommandBody& body) {
   auto o = std::make_shared<DemoOptions>();
   auto* sub = app.add_subcommand("demo", "Assemble, shear and film a small bead pack (what `make demo` runs)");
   sub->add_option("--n", o->n, "beads")->check(CLI::Range(50u, 5000u))->capture_default_str();
-  sub->add_option("--kappa", o->kappa, "stiffness number")->check(cli::positive())->capture_default_str();
+  sub->add_option("--kappa", o->kappa, "stiffness number")->check(cli::physical(cli::Quantity::Kappa))->capture_default_str();
   sub->add_option("--inertia", o->inertia, "inertial number I")->check(cli::inRange(1e-4, 1.0))->capture_default_str();
   sub->add_option("--strain", o->strain, "shear strain")->check(cli::inRange(0.01, 100))->capture_default_str();
   sub->add_option("--frames", o->frames, "movie frames")->check(CLI::Range(1, 10000))->capture_default_str();

@@ -30,16 +30,7 @@ struct ExportOptions {
   bool zeroVelocities = false, json = false;
 };
 
-void writeText(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) throw cli::InputError("cannot write '" + path + "'");
-  }
-  std::filesystem::rename(tmp, path);
-}
+void writeText(const std::string& path, const std::string& text) { io::writeTextAtomically(path, text); }
 
 // pair style, neighbour settings: shared by every deck (and bench/lammps-compare).
 std::string settingsText(const io::RunParameters& p, const io::GranularCoefficients& g) {
@@ -122,7 +113,9 @@ std::string deckText(const ExportOptions& o, const io::RunParameters& p, const S
     << "compute pvir all pressure NULL virial\n";
   const auto dumpLine = [&](uint64_t every) {
     std::ostringstream d;
-    d << "dump trj all custom " << every << " dump.lammpstrj id x y z vx vy vz\n"
+    // fx fy fz: the forces of velocity Verlet's evaluation, from which import-lammps recovers
+    // the half-step velocities those (damping) forces were computed with.
+    d << "dump trj all custom " << every << " dump.lammpstrj id x y z vx vy vz fx fy fz\n"
       << "dump_modify trj sort id time yes format float %.17g\n";
     return d.str();
   };
@@ -181,7 +174,7 @@ std::string deckText(const ExportOptions& o, const io::RunParameters& p, const S
     << "fix_modify integ temp tflow\n"
     << "fix shear all deform 1 xy erate ${gdot} remap v flip yes\n"
     << "thermo " << th << "\n"
-    << "thermo_style custom step time temp pxx pyy pzz pxy ly xy\n"
+    << "thermo_style custom step time temp pxx pyy pzz pxy ly xy vol\n"
     << "thermo_modify temp tflow norm no\n"
     << dumpLine(every)
     << "run " << steps << "\n"
@@ -192,16 +185,13 @@ std::string deckText(const ExportOptions& o, const io::RunParameters& p, const S
 int runExport(const ExportOptions& o) {
   namespace fs = std::filesystem;
   io::RunData run = readRunOrFail(o.input);
-  // Output folder: created if its parent exists.
+  // Output folder: created if its parent exists; its three files must be regular or new.
   fs::path out(o.output);
-  if (!fs::is_directory(out)) {
-    fs::path parent = out.parent_path();
-    if (parent.empty()) parent = ".";
-    if (!fs::is_directory(parent)) throw cli::InputError("output folder '" + parent.string() + "' does not exist");
-    std::error_code ec;
-    fs::create_directory(out, ec);
-    if (ec) throw cli::InputError("cannot create output folder '" + o.output + "': " + ec.message());
-  }
+  io::checkOutputFolder(o.output, false, {o.input});
+  for (const char* f : {"data.lammps", "in.settings", "in.lammps"})
+    if (fs::is_directory(out)) io::checkOutputFile((out / f).string(), {o.input});
+  io::checkOutputFolder(o.output, true, {o.input});
+  const io::OutputLock lock((out / "in.lammps").string());
   Snapshot snap;
   if (!run.snapshots.empty()) {
     const int k = o.snapshot < 0 ? int(run.snapshots.size()) + o.snapshot : o.snapshot;
@@ -225,6 +215,15 @@ int runExport(const ExportOptions& o) {
   if (dt <= 0) {
     const double P = run.params.pressure > 0 ? run.params.pressure : 1.0;
     dt = run.params.timeStepFactor / std::sqrt(law.tangentStiffnessAtForce(P));
+  }
+  {
+    // The deck's step counts must be representable and sane (no 'run 9223372036854775808').
+    const double I = o.inertia > 0 ? o.inertia : (run.params.inertia > 0 ? run.params.inertia : 0.01);
+    if (!(dt > 0) || !std::isfinite(dt)) throw cli::InputError("no usable time step (got " + std::to_string(dt) + "): give --dt");
+    if (o.run == "shear") {
+      cli::requireStepEstimate(o.strain / (I * dt), "the LAMMPS shear run (strain " + std::to_string(o.strain) + ")");
+      if (o.dumpEvery == 0) cli::requireStepEstimate(o.dumpStrain / (I * dt), "--dump-every-strain");
+    }
   }
   io::GranularCoefficients g = io::granularCoefficients(def.material);
   const std::string dir = out.string();
@@ -265,7 +264,7 @@ struct ImportOptions {
 };
 
 int runImport(const ImportOptions& o) {
-  requireOutputFolder(o.output);
+  const io::OutputLock lock = guardOutput(o.output, o.dumps);
   std::vector<io::DumpFrame> frames;
   std::string firstSource;
   for (const std::string& path : o.dumps) {
@@ -298,11 +297,13 @@ int runImport(const ImportOptions& o) {
   strain[0] = frames[0].xy / frames[0].length()[1];
   for (size_t k = 1; k < frames.size(); ++k)
     strain[k] = strain[k - 1] + (tilt[k] - tilt[k - 1]) / (0.5 * (frames[k].length()[1] + frames[k - 1].length()[1]));
+  // The Lees-Edwards rate (image velocity): LAMMPS's own h_rate, i.e. the tilt's rate of
+  // change from the dump (fix deform xy erate: erate × the initial ly, constant); --inertia
+  // (γ̇ L2) only when there is a single frame.
   for (size_t k = 0; k < frames.size(); ++k) {
-    if (o.inertia > 0) { rate[k] = o.inertia * frames[k].length()[1]; continue; }
-    if (frames.size() < 2) break;
     const size_t a = k == 0 ? 0 : k - 1, b = k + 1 < frames.size() ? k + 1 : k;
-    if (time[b] > time[a]) rate[k] = (tilt[b] - tilt[a]) / (time[b] - time[a]);
+    if (frames.size() >= 2 && time[b] > time[a]) rate[k] = (tilt[b] - tilt[a]) / (time[b] - time[a]);
+    else if (o.inertia > 0) rate[k] = o.inertia * frames[k].length()[1];
   }
   io::RunData run;
   run.params.procedure = "imported";
@@ -320,12 +321,32 @@ int runImport(const ImportOptions& o) {
   mat.viscousDamping = o.zeta;
   mat.dampingForm = o.damping == "tangent" ? DampingForm::Tangent : DampingForm::Secant;
   ContactLaw law(mat);
+  // Velocity Verlet (LAMMPS) evaluates the damping forces with half-step velocities
+  // v − (Δt/2) f/m: with the dumped forces, the contact stress is measured with those, i.e.
+  // with the forces the dynamics actually applied (docs/lammps.md, "Round trip").
+  double dtRun = o.dt;
+  if (!(dtRun > 0) && frames.size() >= 2 && frames[1].step > frames[0].step && time[1] > time[0])
+    dtRun = (time[1] - time[0]) / double(frames[1].step - frames[0].step);
+  const bool halfStep = !frames.front().forces.empty() && !frames.front().velocities.empty() && dtRun > 0;
+  if (!halfStep && !frames.front().velocities.empty() && !o.json)
+    std::fprintf(stderr, "import-lammps: note: the dump has no fx fy fz (or no time step): damping forces are "
+                         "evaluated with the full-step velocities (biased for velocity-Verlet runs; docs/lammps.md)\n");
   cli::Progress progress("import-lammps", double(frames.size()));
   for (size_t k = 0; k < frames.size(); ++k) {
-    Snapshot s = io::frameToSnapshot(frames[k], rate[k]);
+    // The state the dumped forces (and LAMMPS's thermo pressure) belong to: fix deform moves
+    // the tilt at the end of each step, after the forces and before the output, so the
+    // configuration of the force evaluation had the tilt one step earlier, xy − Δxy/step;
+    // its damping used the half-step velocities. A file's first frame is its run's setup
+    // output (forces of the dumped state itself): no correction (docs/lammps.md, Round trip).
+    io::DumpFrame atForces = frames[k];
+    const bool setupFrame = frames[k].firstInFile || frames[k].step == 0;
+    if (!setupFrame && dtRun > 0) atForces.xy -= rate[k] * dtRun;
+    Snapshot s = io::frameToSnapshot(atForces, rate[k]);
     s.time = time[k];
     s.strain = strain[k];
-    run.series.push_back(io::measureSnapshot(s, law));
+    run.series.push_back(io::measureSnapshot(s, law, halfStep && !setupFrame
+                                                         ? io::halfStepVelocities(atForces, rate[k], dtRun)
+                                                         : std::vector<Vec3>{}));
     if (k % size_t(o.snapshotEvery) == 0 || k + 1 == frames.size()) run.snapshots.push_back(std::move(s));
     progress.update(double(k + 1));
   }
@@ -338,7 +359,9 @@ int runImport(const ImportOptions& o) {
                    {"strain", {strain.front(), strain.back()}},
                    {"mu_last", run.series.back().mu},
                    {"phi_last", run.series.back().phi},
-                   {"z_last", run.series.back().z}};
+                   {"z_last", run.series.back().z},
+                   {"half_step_damping", halfStep},
+                   {"dt", dtRun}};
   run.resultsJson = j.dump();
   try {
     io::writeRunFile(o.output, run);
@@ -369,21 +392,21 @@ void addExportLammps(CLI::App& app, cli::CommandBody& body) {
                                    "none (forces and stress only)")
       ->check(CLI::IsMember({"prepare", "shear", "none"}))->capture_default_str();
   sub->add_option("--snapshot", o->snapshot, "which snapshot to export (negative: from the end)")->capture_default_str();
-  sub->add_option("--dt", o->dt, "time step (default: the run's own)")->check(cli::positive());
+  sub->add_option("--dt", o->dt, "time step (default: the run's own)")->check(cli::physical(cli::Quantity::TimeStep));
   sub->add_option("--inertia", o->inertia, "shear: inertial number I = shear rate (default: the run's, else 0.01)")
-      ->check(cli::positive());
-  sub->add_option("--strain", o->strain, "shear: total strain")->check(cli::positive())->capture_default_str();
+      ->check(cli::physical(cli::Quantity::Inertia));
+  sub->add_option("--strain", o->strain, "shear: total strain")->check(cli::physical(cli::Quantity::Strain))->capture_default_str();
   sub->add_option("--steps", o->steps, "prepare: step budget")->check(CLI::Range(uint64_t(1), uint64_t(1) << 50))
       ->capture_default_str();
-  sub->add_option("--pressure", o->pressure, "imposed P (default: the run's)")->check(cli::positive());
+  sub->add_option("--pressure", o->pressure, "imposed P (default: the run's)")->check(cli::physical(cli::Quantity::Stress));
   sub->add_option("--dump-every-strain", o->dumpStrain, "shear: strain between dump frames")
-      ->check(cli::positive())->capture_default_str();
+      ->check(cli::physical(cli::Quantity::StrainStep))->capture_default_str();
   sub->add_option("--dump-every", o->dumpEvery, "steps between dump frames (overrides --dump-every-strain)")
       ->check(CLI::Range(uint64_t(1), uint64_t(1) << 50));
   sub->add_option("--thermo-every", o->thermoEvery, "steps between thermo lines")
       ->check(CLI::Range(uint64_t(1), uint64_t(1) << 50));
   sub->add_option("--cell-mass", o->cellMass, "barostat mass M in units of N m (default: the run's)")
-      ->check(cli::positive());
+      ->check(cli::physical(cli::Quantity::CellMass));
   sub->add_flag("--zero-velocities", o->zeroVelocities, "export the configuration at rest (no Velocities section)");
   sub->add_flag("--json", o->json, "print what was written as JSON on stdout");
   sub->callback([o, &body] { body = [o] { return runExport(*o); }; });
@@ -395,16 +418,16 @@ void addImportLammps(CLI::App& app, cli::CommandBody& body) {
                                  "Turn LAMMPS custom dumps (id x y z vx vy vz, xy tilt) into a run file");
   sub->add_option("dumps", o->dumps, "LAMMPS dump files (frames ordered by step)")->required();
   sub->add_option("-o,--output", o->output, "output run file (HDF5)")->required();
-  sub->add_option("--kappa", o->kappa, "stiffness number kappa of the LAMMPS run")->check(cli::positive())
+  sub->add_option("--kappa", o->kappa, "stiffness number kappa of the LAMMPS run")->check(cli::physical(cli::Quantity::Kappa))
       ->capture_default_str();
-  sub->add_option("--zeta", o->zeta, "viscous damping zeta of the LAMMPS run")->check(cli::nonNegative())
+  sub->add_option("--zeta", o->zeta, "viscous damping zeta of the LAMMPS run")->check(cli::physical(cli::Quantity::Zeta))
       ->capture_default_str();
   sub->add_option("--damping", o->damping, "damping form: secant or tangent")
       ->check(CLI::IsMember({"secant", "tangent"}))->capture_default_str();
   sub->add_option("--inertia", o->inertia, "imposed shear rate I (default: from the tilt history)")
-      ->check(cli::positive());
-  sub->add_option("--pressure", o->pressure, "imposed sigma22 P")->check(cli::positive())->capture_default_str();
-  sub->add_option("--dt", o->dt, "time step, when the dumps have no ITEM: TIME")->check(cli::positive());
+      ->check(cli::physical(cli::Quantity::Inertia));
+  sub->add_option("--pressure", o->pressure, "imposed sigma22 P")->check(cli::physical(cli::Quantity::Stress))->capture_default_str();
+  sub->add_option("--dt", o->dt, "time step, when the dumps have no ITEM: TIME")->check(cli::physical(cli::Quantity::TimeStep));
   sub->add_option("--snapshot-every", o->snapshotEvery, "keep every k-th frame as a snapshot (all go to the series)")
       ->check(CLI::Range(1, 1 << 30))->capture_default_str();
   sub->add_flag("--json", o->json, "print a summary as JSON on stdout");

@@ -23,7 +23,7 @@ struct PrepareOptions {
 };
 
 int runPrepare(const PrepareOptions& o) {
-  requireOutputFolder(o.output);
+  const io::OutputLock lock = guardOutput(o.output);
   installStopHandler();
   io::RunData run;
   io::RunParameters& p = run.params;
@@ -129,21 +129,21 @@ void addPrepare(CLI::App& app, cli::CommandBody& body) {
   auto* sub = app.add_subcommand("prepare", "Procedure O: assemble an isotropic random close packing under P");
   sub->add_option("--n", o->n, "number of beads (>= 2)")->check(CLI::Range(2u, 10000000u))->capture_default_str();
   sub->add_option("--kappa", o->kappa, "stiffness number κ (39000: glass at 10 kPa; 8400: 100 kPa)")
-      ->check(cli::positive())->capture_default_str();
-  sub->add_option("--zeta", o->zeta, "viscous damping ζ (0.98: e_N ≈ 3e-3)")->check(cli::nonNegative())->capture_default_str();
-  sub->add_option("--seed", o->seed, "random seed of the initial gas")->capture_default_str();
+      ->check(cli::physical(cli::Quantity::Kappa))->capture_default_str();
+  sub->add_option("--zeta", o->zeta, "viscous damping ζ (0.98: e_N ≈ 3e-3)")->check(cli::physical(cli::Quantity::Zeta))->capture_default_str();
+  sub->add_option("--seed", o->seed, "random seed of the initial gas")->check(cli::count(0, 9007199254740992ull))->capture_default_str();
   sub->add_option("--phi0", o->phi0, "packing fraction of the initial gas (0 < phi0 <= 0.4)")
       ->check(cli::inRange(1e-3, 0.4))->capture_default_str();
   sub->add_option("--damping", o->damping, "stiffness in Eq. 3: secant or tangent")
       ->check(CLI::IsMember({"secant", "tangent"}))->capture_default_str();
   sub->add_option("--delta", o->delta, "time-step factor δ of Eq. 4")->check(cli::inRange(1e-4, 0.2))->capture_default_str();
-  sub->add_option("--cell-mass", o->cellMass, "cell mass M in units of N m")->check(cli::positive())->capture_default_str();
+  sub->add_option("--cell-mass", o->cellMass, "cell mass M in units of N m")->check(cli::physical(cli::Quantity::CellMass))->capture_default_str();
   sub->add_option("--skin", o->skin, "Verlet skin [a]")->check(cli::inRange(0.01, 1.0))->capture_default_str();
   sub->add_option("--max-steps", o->maxSteps, "step budget; not equilibrated by then → exit code 3")
       ->check(CLI::Range(uint64_t(1), uint64_t(1) << 60))->capture_default_str();
   sub->add_option("--threads", o->threads, "OpenMP threads")->check(CLI::Range(1, 256))->capture_default_str();
   sub->add_option("--checkpoint-every", o->checkpointSeconds, "seconds between checkpoints")
-      ->check(cli::positive())->capture_default_str();
+      ->check(cli::physical(cli::Quantity::Seconds))->capture_default_str();
   sub->add_option("-o,--output", o->output, "output packing file (HDF5)")->required();
   sub->add_flag("--json", o->json, "print results as JSON on stdout");
   sub->callback([o, &body] { body = [o] { return runPrepare(*o); }; });

@@ -186,13 +186,12 @@ OutputKind outputKind(const std::string& out) {
   throw cli::InputError("-o must name a .png, a .mp4 or a folder (ending in /), got '" + out + "'");
 }
 
-void checkParent(const std::string& out) {
-  fs::path p = fs::path(out).lexically_normal();
-  if (!p.has_filename()) p = p.parent_path();  // "dir/" → "dir"
-  fs::path parent = p.parent_path();
-  std::error_code ec;
-  if (!parent.empty() && !fs::is_directory(parent, ec))
-    throw cli::InputError("output folder " + parent.string() + " does not exist");
+// The output guard (io/output_guard.h) before any rendering: a .png/.mp4 must be a regular
+// file or a new name in a writable folder, never a device or one of the inputs; a frames
+// folder must be a folder or a new name.
+void checkParent(const std::string& out, OutputKind kind, const std::vector<std::string>& inputs) {
+  if (kind == OutputKind::Folder) io::checkOutputFolder(out, false, inputs);
+  else io::checkOutputFile(out, inputs);
 }
 
 // beadpack render --live PACK --inertia I --strain G: procedure D with a frame every G/frames.
@@ -317,7 +316,7 @@ int runRender(const RenderOptions& o) {
   int width = 0, height = 0;
   parseSize(o.size, width, height);
   OutputKind kind = outputKind(o.output);
-  checkParent(o.output);
+  checkParent(o.output, kind, {o.input, o.staticFile});
   if (kind == OutputKind::Movie && (width % 2 || height % 2))
     throw cli::InputError("an .mp4 needs an even width and height (H.264 yuv420p), got " + o.size);
   if (o.live && o.slider) throw cli::InputError("--live and --slider exclude each other");
@@ -482,14 +481,14 @@ void addRender(CLI::App& app, cli::CommandBody& body) {
   sub->add_option("--camera", o->camera, "camera preset: oblique, front (shear plane), side, top")->capture_default_str();
   sub->add_option("--orbit", o->orbit, "camera orbit in degrees per frame")->check(cli::inRange(-360, 360))->capture_default_str();
   sub->add_option("--threshold", o->threshold, "force chains drawn for f = F_N/<F_N> above this")
-      ->check(cli::nonNegative())->capture_default_str();
+      ->check(cli::inRange(0, 1000))->capture_default_str();
   sub->add_option("--slices", o->slices, "x2 slabs of the profile and band map")->check(CLI::Range(2, 1000))->capture_default_str();
   sub->add_option("--fps", o->fps, "movie frame rate")->check(CLI::Range(1, 240))->capture_default_str();
   sub->add_flag("--hide-rattlers", o->hideRattlers, "hide rattlers (default: drawn dimmed)");
   sub->add_flag("--bench", o->bench, "print ms per frame (build and render) on stderr");
   sub->add_flag("--live", o->live, "simulate procedure D from the packing and render as it runs (no big run file)");
-  sub->add_option("--inertia", o->inertia, "--live: inertial number I")->check(cli::positive());
-  sub->add_option("--strain", o->strain, "--live: shear strain to reach")->check(cli::positive());
+  sub->add_option("--inertia", o->inertia, "--live: inertial number I")->check(cli::physical(cli::Quantity::Inertia));
+  sub->add_option("--strain", o->strain, "--live: shear strain to reach")->check(cli::physical(cli::Quantity::Strain));
   sub->add_option("--live-frames", o->liveFrames, "--live / --slider: frames to render")->check(CLI::Range(1, 100000))->capture_default_str();
   sub->add_option("--threads", o->threads, "--live: OpenMP threads")->check(CLI::Range(1, 256))->capture_default_str();
   sub->add_flag("--slider", o->slider, "render the bumpy slider pushed by a piston (toy model) instead of a run");
@@ -497,17 +496,17 @@ void addRender(CLI::App& app, cli::CommandBody& body) {
                                   "--slider / --view analogy: sine, sawtooth, fourier:a1,b1,..., equivalent:muS,muD, table:FILE.csv")
                       ->capture_default_str();
   sub->add_option("--static", o->staticFile, "--view analogy: a completed procedure-S run; its mu_stat is the slider's μ_S");
-  sub->add_option("--mu-static", o->muStatic, "--view analogy: μ_S of the equivalent slider")->check(cli::positive());
+  sub->add_option("--mu-static", o->muStatic, "--view analogy: μ_S of the equivalent slider")->check(cli::physical(cli::Quantity::Friction));
   sub->add_option("--mu-dynamic", o->muDynamic, "--view analogy: μ_D of the equivalent slider (default: the run's μ*)")
-      ->check(cli::positive());
+      ->check(cli::physical(cli::Quantity::Friction));
   sub->add_option("--strain-period", o->strainPeriod,
                   "--view analogy: strain per slider wavelength (default: mean spacing of the stress drops; --live: 0.05)")
-      ->check(cli::positive());
-  sub->add_option("--height", o->height, "--slider: peak-to-trough height H")->check(cli::positive())->capture_default_str();
-  sub->add_option("--wavelength", o->wavelength, "--slider: wavelength λ")->check(cli::positive())->capture_default_str();
-  sub->add_option("--velocity", o->velocity, "--slider: piston velocity V")->check(cli::positive())->capture_default_str();
-  sub->add_option("--damping", o->damping, "--slider: dimensionless damping c")->check(cli::positive())->capture_default_str();
-  sub->add_option("--friction", o->friction, "--slider: Coulomb friction μ0 at the surface")->check(cli::nonNegative())->capture_default_str();
+      ->check(cli::physical(cli::Quantity::Strain));
+  sub->add_option("--height", o->height, "--slider: peak-to-trough height H")->check(cli::physical(cli::Quantity::Length))->capture_default_str();
+  sub->add_option("--wavelength", o->wavelength, "--slider: wavelength λ")->check(cli::physical(cli::Quantity::Length))->capture_default_str();
+  sub->add_option("--velocity", o->velocity, "--slider: piston velocity V")->check(cli::physical(cli::Quantity::SliderVelocity))->capture_default_str();
+  sub->add_option("--damping", o->damping, "--slider: dimensionless damping c")->check(cli::physical(cli::Quantity::SliderDamping))->capture_default_str();
+  sub->add_option("--friction", o->friction, "--slider: Coulomb friction μ0 at the surface")->check(cli::physical(cli::Quantity::Zeta))->capture_default_str();
   sub->add_option("--periods", o->periods, "--slider: wavelengths of piston travel")->check(CLI::Range(1, 10000))->capture_default_str();
   sub->callback([o, profile, &body] {
     o->profileGiven = profile->count() > 0;

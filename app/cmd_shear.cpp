@@ -34,10 +34,12 @@ int runShear(const ShearOptions& o) {
   io::RunData run;
   std::string outPath;
   double target = o.strain;
+  io::OutputLock lock;
   if (!o.resume.empty()) {
     if (!o.input.empty() || !o.output.empty() || o.inertia > 0 || o.sampleEvery > 0 || o.snapshotEvery > 0 ||
         o.delta > 0 || o.cellMass > 0)
       throw cli::InputError("--resume continues a run in place: only --strain, --threads and --json may be given");
+    lock = guardOutput(o.resume);  // a second writer or resumer of the same run is refused
     run = readRunOrFail(o.resume);
     if (run.params.procedure != "D" || !run.checkpoint)
       throw cli::InputError("'" + o.resume + "' is not a procedure-D run with a checkpoint");
@@ -49,7 +51,7 @@ int runShear(const ShearOptions& o) {
     if (o.output.empty()) throw cli::InputError("give an output file with -o");
     if (!(o.inertia > 0)) throw cli::InputError("--inertia is required and must be > 0");
     if (!(o.strain > 0)) throw cli::InputError("--strain is required and must be > 0");
-    requireOutputFolder(o.output);
+    lock = guardOutput(o.output, {o.input});
     io::RunData pack = readRunOrFail(o.input);
     if (!isEquilibratedPacking(pack))
       throw cli::InputError("'" + o.input + "' is not an equilibrated packing from procedure O");
@@ -86,6 +88,9 @@ int runShear(const ShearOptions& o) {
     else cli::printJson({{"strain", start}, {"target_strain", target}, {"steps", 0}, {"output", outPath}});
     return 0;
   }
+  // Refuse absurd or overflowing step counts (I = 1e-300, strain 1e308) before starting.
+  cli::requireStepEstimate((target - start) / (d.inertia * sys.timeStep()),
+                           "shearing by strain " + std::to_string(target - start) + " at I = " + std::to_string(d.inertia));
   const uint64_t est = estimateShearSteps(sys.timeStep(), d.inertia, target - start);
   const double estWall = double(est) * sys.size() / (kNominalRate * std::max(1, run.params.threads) * 0.9);
   if (!o.json || cli::stderrIsTty())
@@ -139,18 +144,18 @@ void addShear(CLI::App& app, cli::CommandBody& body) {
   auto* sub = app.add_subcommand("shear", "Procedure D: shear a packing at constant inertial number I under sigma22 = P");
   sub->add_option("packing", o->input, "packing file from 'beadpack prepare'");
   sub->add_option("--resume", o->resume, "continue this run file in place (up to --strain, default its target)");
-  sub->add_option("--inertia", o->inertia, "inertial number I = shear rate in reduced units (> 0)")->check(cli::positive());
-  sub->add_option("--strain", o->strain, "total shear strain to reach (> 0)")->check(cli::positive());
-  sub->add_option("--sigma22", o->sigma22, "imposed sigma22 [P]")->check(cli::positive())->capture_default_str();
-  sub->add_option("--sample-every", o->sampleEvery, "steps between time-series rows (0: every strain 0.002)")
+  sub->add_option("--inertia", o->inertia, "inertial number I = shear rate in reduced units (> 0)")->check(cli::physical(cli::Quantity::Inertia));
+  sub->add_option("--strain", o->strain, "total shear strain to reach (> 0)")->check(cli::physical(cli::Quantity::Strain));
+  sub->add_option("--sigma22", o->sigma22, "imposed sigma22 [P]")->check(cli::physical(cli::Quantity::Stress))->capture_default_str();
+  sub->add_option("--sample-every", o->sampleEvery, "steps between time-series rows (0: every strain 0.002)")->check(cli::count(0, 1000000000000ull))
       ->capture_default_str();
   sub->add_option("--snapshot-every-strain", o->snapshotEvery, "strain between snapshots (0: start and end only)")
-      ->check(cli::nonNegative())->capture_default_str();
+      ->check(cli::physical(cli::Quantity::StrainStep))->capture_default_str();
   sub->add_option("--threads", o->threads, "OpenMP threads")->check(CLI::Range(1, 256))->capture_default_str();
   sub->add_option("--delta", o->delta, "time-step factor δ (default: the packing's)")->check(cli::inRange(1e-4, 0.2));
-  sub->add_option("--cell-mass", o->cellMass, "cell mass M in units of N m (default: the packing's)")->check(cli::positive());
+  sub->add_option("--cell-mass", o->cellMass, "cell mass M in units of N m (default: the packing's)")->check(cli::physical(cli::Quantity::CellMass));
   sub->add_option("--checkpoint-every", o->checkpointSeconds, "seconds between checkpoints")
-      ->check(cli::positive())->capture_default_str();
+      ->check(cli::physical(cli::Quantity::Seconds))->capture_default_str();
   sub->add_option("-o,--output", o->output, "output run file (HDF5)");
   sub->add_flag("--json", o->json, "print results as JSON on stdout");
   sub->callback([o, &body] { body = [o] { return runShear(*o); }; });

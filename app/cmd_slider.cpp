@@ -71,6 +71,10 @@ std::vector<double> parseVelocities(const std::string& list) {
     double x = std::strtod(f.c_str(), &end);
     if (f.empty() || end == f.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(x) || x <= 0)
       throw cli::InputError("--sweep-velocity: '" + f + "' is not a finite velocity > 0");
+    const cli::QuantityRange r = cli::rangeOf(cli::Quantity::SliderVelocity);
+    if (x < r.lo || x > r.hi)
+      throw cli::InputError("--sweep-velocity: '" + f + "' is outside the meaningful range of a velocity, [" +
+                            CLI::detail::to_string(r.lo) + ", " + CLI::detail::to_string(r.hi) + "]");
     v.push_back(x);
   }
   if (v.empty() || list.back() == ',')
@@ -138,6 +142,14 @@ int runSlider(const SliderOptions& opt) {
   }
   const std::vector<double> sweep = o.sweep.empty() ? std::vector<double>{} : parseVelocities(o.sweep);
   const double H = profile->peakToTrough(), L = profile->wavelength();
+  // Refuse piston runs whose length in internal steps is absurd (λ/V over the time scale
+  // √(MH/W), stiffened by the damping) before starting: --wavelength 1e4 --velocity 1e-4 ...
+  if (doPiston) {
+    const double t0 = std::sqrt(H);
+    for (double V : sweep.empty() ? std::vector<double>{o.velocity} : sweep)
+      cli::requireStepEstimate(10.0 * (o.periods + 2) * L / (V * t0) * std::max(1.0, o.damping) + 50.0 * (o.periods + 2),
+                               "the piston run at V = " + CLI::detail::to_string(V), 1e9);
+  }
 
   StaticResult st;
   if (doForce) st = measureStaticFriction(profile, def);
@@ -256,21 +268,21 @@ void addSlider(CLI::App& app, cli::CommandBody& body) {
       ;
   sub->add_option("--from-run", opts->fromRun, "equivalent slider: μ_D = μ* of this procedure-D run");
   sub->add_option("--static", opts->staticFile, "equivalent slider: μ_S = μ_stat of this procedure-S run");
-  sub->add_option("--mu-static", opts->muStatic, "equivalent slider: μ_S given directly")->check(cli::positive());
-  sub->add_option("--mu-dynamic", opts->muDynamic, "equivalent slider: μ_D given directly")->check(cli::positive());
+  sub->add_option("--mu-static", opts->muStatic, "equivalent slider: μ_S given directly")->check(cli::physical(cli::Quantity::Friction));
+  sub->add_option("--mu-dynamic", opts->muDynamic, "equivalent slider: μ_D given directly")->check(cli::physical(cli::Quantity::Friction));
   auto* hOpt = sub->add_option("--height", opts->height, "peak-to-trough height H (sine, sawtooth), > 0")
-                   ->check(cli::positive())->capture_default_str();
+                   ->check(cli::physical(cli::Quantity::Length))->capture_default_str();
   auto* lOpt = sub->add_option("--wavelength", opts->wavelength, "wavelength λ, > 0")
-                   ->check(cli::positive())->capture_default_str();
+                   ->check(cli::physical(cli::Quantity::Length))->capture_default_str();
   sub->add_option("--mode", opts->mode, "force (μ_S), piston (μ_D) or both")
       ->check(CLI::IsMember({"force", "piston", "both"}))->capture_default_str();
   sub->add_option("--velocity", opts->velocity, "piston velocity V, > 0 (I_toy = (V/λ)√(MH/W), M = W = 1)")
-      ->check(cli::positive())->capture_default_str();
+      ->check(cli::physical(cli::Quantity::SliderVelocity))->capture_default_str();
   sub->add_option("--damping", opts->damping,
                   "dimensionless viscous damping c > 0: tangential force −c (M/t0) v_t, t0 = √(MH/W)")
-      ->check(cli::positive())->capture_default_str();
+      ->check(cli::physical(cli::Quantity::SliderDamping))->capture_default_str();
   sub->add_option("--friction", opts->friction, "Coulomb friction μ0 = tan φ0 at the surface, >= 0")
-      ->check(cli::nonNegative())->capture_default_str();
+      ->check(cli::physical(cli::Quantity::Zeta))->capture_default_str();
   sub->add_option("--periods", opts->periods, "periods averaged over (after 2 transient ones), >= 1")
       ->check(CLI::Range(1, 100000))->capture_default_str();
   sub->add_option("--sweep-velocity", opts->sweep,

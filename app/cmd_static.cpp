@@ -20,7 +20,7 @@ struct StaticOptions {
 };
 
 int runStatic(const StaticOptions& o) {
-  requireOutputFolder(o.output);
+  const io::OutputLock lock = guardOutput(o.output, {o.input});
   io::RunData pack = readRunOrFail(o.input);
   if (!isEquilibratedPacking(pack))
     throw cli::InputError("'" + o.input + "' is not an equilibrated packing from procedure O");
@@ -116,13 +116,13 @@ void addStatic(CLI::App& app, cli::CommandBody& body) {
   auto o = std::make_shared<StaticOptions>();
   auto* sub = app.add_subcommand("static", "Procedure S: stepwise shear stress, static friction mu_stat");
   sub->add_option("packing", o->input, "packing file from 'beadpack prepare'")->required();
-  sub->add_option("--dtau", o->dtau, "shear stress increment δτ [P]")->check(cli::positive())->capture_default_str();
+  sub->add_option("--dtau", o->dtau, "shear stress increment δτ [P]")->check(cli::physical(cli::Quantity::StressStep))->capture_default_str();
   sub->add_option("--max-steps-per-increment", o->budget,
                   "step budget per increment (paper: 5e7; default keeps N = 500 within minutes)")
       ->check(CLI::Range(uint64_t(1), uint64_t(1) << 60))->capture_default_str();
   sub->add_option("--max-strain-per-increment", o->maxStrain,
                   "an increment straining more than this has flowed (failure), not equilibrated")
-      ->check(cli::positive())->capture_default_str();
+      ->check(cli::physical(cli::Quantity::Strain))->capture_default_str();
   sub->add_option("--threads", o->threads, "OpenMP threads")->check(CLI::Range(1, 256))->capture_default_str();
   sub->add_option("-o,--output", o->output, "output file (HDF5)")->required();
   sub->add_flag("--json", o->json, "print results as JSON on stdout");

@@ -189,16 +189,7 @@ struct Folder {
   fs::path statics(unsigned n, unsigned long long s) const { return dir / "static" / (packName(n, s) + ".h5"); }
 };
 
-void writeTextAtomic(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw std::runtime_error("cannot write " + tmp.string());
-    f << text;
-    if (!f) throw std::runtime_error("write failed: " + tmp.string());
-  }
-  fs::rename(tmp, path);
-}
+void writeTextAtomic(const fs::path& path, const std::string& text) { io::writeTextAtomically(path.string(), text); }
 
 nlohmann::json readJsonFile(const fs::path& p) {
   std::ifstream f(p);
@@ -1131,6 +1122,12 @@ int runSweep(const SweepOptions& o0, const std::set<std::string>& given, const s
     if (pr.packing.seed && pr.sweep.seeds.empty()) seeds = {*pr.packing.seed};
   }
   if (given.count("--inertia")) inertia = parseList<double>(o.inertia, "--inertia");
+  for (double I : inertia) {
+    const cli::QuantityRange r = cli::rangeOf(cli::Quantity::Inertia);
+    if (I < r.lo || I > r.hi)
+      throw cli::InputError("--inertia: " + std::to_string(I) + " is outside the meaningful range of an inertial number, [" +
+                            CLI::detail::to_string(r.lo) + ", " + CLI::detail::to_string(r.hi) + "]");
+  }
   if (given.count("--seeds")) seeds = parseList<unsigned long long>(o.seeds, "--seeds");
   if (given.count("--sizes")) {
     if (given.count("--n")) throw cli::InputError("give either --n or --sizes, not both");
@@ -1151,17 +1148,20 @@ int runSweep(const SweepOptions& o0, const std::set<std::string>& given, const s
     } catch (const std::exception&) {
       pos = 0;
     }
-    if (pos != strain.size() || !(fixedStrain > 0) || !std::isfinite(fixedStrain))
+    if (pos != strain.size() || !(fixedStrain > 0) || !std::isfinite(fixedStrain) || fixedStrain > 1e4)
       throw cli::InputError("--strain: '" + strain + "' is neither 'auto' nor a number > 0");
   }
   if (o.output.empty()) throw cli::InputError("give the sweep folder with -o DIR");
 
   Folder F{fs::path(o.output)};
-  if (fs::exists(F.dir) && !fs::is_directory(F.dir)) throw cli::InputError(o.output + " exists and is not a folder");
-  if (!fs::exists(F.dir)) {
-    const fs::path parent = fs::absolute(F.dir).parent_path();
-    if (!fs::is_directory(parent)) throw cli::InputError("the folder " + parent.string() + " does not exist");
-  }
+  // The output guard (io/output_guard.h), dry run included: a folder or a new name whose
+  // parent accepts it; the manifest and report must be regular files or new; one sweep at a
+  // time per folder (lock on its manifest).
+  io::checkOutputFolder(o.output, false);
+  if (fs::is_directory(F.dir))
+    for (const fs::path& f : {F.manifest(), F.dir / "report.md", F.dir / "report.json"}) io::checkOutputFile(f.string());
+  io::OutputLock sweepLock;
+  if (fs::is_directory(F.dir)) sweepLock = io::OutputLock(F.manifest().string());
   std::vector<Point> pts;
   for (unsigned n : sizes)
     for (auto s : seeds)
@@ -1234,6 +1234,10 @@ int runSweep(const SweepOptions& o0, const std::set<std::string>& given, const s
                rate, o.threads, o.threads > 1 ? "s" : "", o.statics ? ", procedure S (--static) not included" : "");
   if (o.dryRun) return 0;
 
+  if (!fs::is_directory(F.dir)) {
+    io::checkOutputFolder(o.output, true);
+    sweepLock = io::OutputLock(F.manifest().string());
+  }
   fs::create_directories(F.dir / "packings");
   fs::create_directories(F.dir / "runs");
   fs::create_directories(F.dir / "analysis");
@@ -1365,17 +1369,17 @@ void addSweep(CLI::App& app, cli::CommandBody& body) {
   sub->add_option("--inertia", o->inertia, "comma-separated inertial numbers, e.g. 0.3,0.1,0.032,0.01,0.0032");
   sub->add_option("--n", o->n, "number of beads")->check(CLI::Range(2u, 10000000u))->capture_default_str();
   sub->add_option("--sizes", o->sizes, "comma-separated N values (instead of --n), e.g. 500,1372,4000");
-  sub->add_option("--kappa", o->kappa, "stiffness number κ")->check(cli::positive())->capture_default_str();
-  sub->add_option("--zeta", o->zeta, "viscous damping ζ")->check(cli::nonNegative())->capture_default_str();
+  sub->add_option("--kappa", o->kappa, "stiffness number κ")->check(cli::physical(cli::Quantity::Kappa))->capture_default_str();
+  sub->add_option("--zeta", o->zeta, "viscous damping ζ")->check(cli::physical(cli::Quantity::Zeta))->capture_default_str();
   sub->add_option("--seeds", o->seeds, "comma-separated packing seeds (default 1)");
   sub->add_option("--strain", o->strain, "strain per point: 'auto' (10 (I/0.0032)^0.2 within [5, 30]) or a number");
   sub->add_option("--threads", o->threads, "OpenMP threads")->check(CLI::Range(1, 256))->capture_default_str();
   sub->add_option("--checkpoint-every", o->checkpointSeconds, "seconds between checkpoints")
-      ->check(cli::positive())->capture_default_str();
+      ->check(cli::physical(cli::Quantity::Seconds))->capture_default_str();
   sub->add_option("--rate", o->rate, "assumed particle-steps/s per thread for the first time estimate")
-      ->check(cli::positive())->capture_default_str();
+      ->check(cli::inRange(1e3, 1e12))->capture_default_str();
   sub->add_option("--discard", o->discard, "strain left out of every average, at least (the start-up transient)")
-      ->check(cli::nonNegative())->capture_default_str();
+      ->check(cli::physical(cli::Quantity::StrainStep))->capture_default_str();
   sub->add_flag("--static", o->statics, "also run procedure S on each packing (Table VII, Fig. 10)");
   sub->add_flag("--dry-run", o->dryRun, "check the input, print the plan and the time estimate, run nothing");
   sub->add_flag("--no-report", o->noReport, "do not write the report at the end");
@@ -1398,11 +1402,12 @@ void addReport(CLI::App& app, cli::CommandBody& body) {
   sub->add_flag("--json", *json, "print the results (points, fits; also DIR/report.json) as JSON on stdout");
   sub->add_option("dir", *dir, "sweep folder (from beadpack sweep)")->required();
   sub->add_option("--discard", *discard, "strain left out of every average, at least (the start-up transient)")
-      ->check(cli::nonNegative())->capture_default_str();
+      ->check(cli::physical(cli::Quantity::StrainStep))->capture_default_str();
   sub->callback([dir, discard, json, &body] {
     body = [dir, discard, json] {
       Folder F{fs::path(*dir)};
       if (!fs::is_directory(F.dir)) throw cli::InputError("'" + *dir + "' is not a folder");
+      for (const fs::path& f : {F.dir / "report.md", F.dir / "report.json"}) io::checkOutputFile(f.string());
       nlohmann::json j = writeReport(F, joinArgs(), *discard);
       std::fprintf(*json ? stderr : stdout, "wrote %s\n", (F.dir / "report.md").string().c_str());
       if (*json) cli::printJson(j);

@@ -101,6 +101,10 @@ Preset loadPreset(const std::string& nameOrPath) {
   }
   Reader r{p.string()};
   toml::table root;
+  // A regular file of at most 1 MiB (no /dev/zero, no FIFO), parsed from memory.
+  std::error_code ec;
+  if (!fs::is_regular_file(p, ec)) throw cli::InputError("preset '" + p.string() + "' is not a regular file");
+  if (fs::file_size(p, ec) > (1u << 20)) throw cli::InputError("preset '" + p.string() + "' is too large (at most 1 MiB)");
   try {
     root = toml::parse_file(p.string());
   } catch (const toml::parse_error& e) {

@@ -1,5 +1,6 @@
 #include "run_common.h"
 
+#include <cmath>
 #include <csignal>
 #include <filesystem>
 
@@ -41,13 +42,13 @@ io::RunData readRunOrFail(const std::string& path) {
   }
 }
 
-void requireOutputFolder(const std::string& path) {
-  namespace fs = std::filesystem;
-  fs::path p(path);
-  fs::path dir = p.parent_path();
-  if (dir.empty()) dir = ".";
-  if (!fs::is_directory(dir)) throw cli::InputError("output folder '" + dir.string() + "' does not exist");
-  if (fs::is_directory(p)) throw cli::InputError("output path '" + path + "' is a folder");
+void requireOutputFolder(const std::string& path, const std::vector<std::string>& inputs) {
+  io::checkOutputFile(path, inputs);
+}
+
+io::OutputLock guardOutput(const std::string& path, const std::vector<std::string>& inputs) {
+  io::checkOutputFile(path, inputs);
+  return io::OutputLock(path);
 }
 
 bool Checkpointer::due() const {
@@ -55,11 +56,25 @@ bool Checkpointer::due() const {
 }
 
 void Checkpointer::write(const io::RunData& run) {
+  // A state that became non-finite is never written over the last good checkpoint.
+  if (const std::string why = io::nonFiniteIn(run); !why.empty()) {
+    std::error_code ec;
+    throw cli::NotReachedError("the simulation state became non-finite (" + why + "); " +
+                               (std::filesystem::exists(path_, ec) ? "the last good checkpoint in '" + path_ + "' is kept"
+                                                                   : std::string("nothing was written")));
+  }
   io::writeRunFile(path_, run);
   last_ = std::chrono::steady_clock::now();
 }
 
 bool Checkpointer::checkpointAndContinue(io::RunData& run, const System& s) {
+  const auto& st = s.observables().stress;
+  if (!std::isfinite(st.xx + st.yy + st.zz + st.xy + st.xz + st.yz) || !std::isfinite(s.packingFraction())) {
+    std::error_code ec;
+    throw cli::NotReachedError("the stress became non-finite at strain " + std::to_string(s.shearStrain()) +
+                               "; " + (std::filesystem::exists(path_, ec) ? "the last good checkpoint in '" + path_ + "' is kept"
+                                                                      : std::string("nothing was written")));
+  }
   if (due()) {
     run.checkpoint = s.state();
     write(run);

@@ -4,7 +4,9 @@
 
 #include <chrono>
 #include <string>
+#include <vector>
 
+#include "beadpack/io/output_guard.h"
 #include "beadpack/io/run_file.h"
 #include "beadpack/system.h"
 #include "cli.h"
@@ -23,8 +25,14 @@ bool stopRequested();
 /// Reads a run file, turning io::FileError into cli::InputError (exit 2, one line).
 io::RunData readRunOrFail(const std::string& path);
 
-/// Checks that the folder of an output path exists (before any long work starts).
-void requireOutputFolder(const std::string& path);
+/// The output guard of every command that writes (io/output_guard.h), called before any work:
+/// refuses an empty path, a device/FIFO/folder, an output that is one of `inputs`, a folder
+/// that cannot take a new file; then locks the output (a second writer gets exit 2 naming the
+/// holder's pid). The lock is held until the returned object is destroyed.
+[[nodiscard]] io::OutputLock guardOutput(const std::string& path, const std::vector<std::string>& inputs = {});
+
+/// guardOutput's checks without the lock (outputs written once at the end by short commands).
+void requireOutputFolder(const std::string& path, const std::vector<std::string>& inputs = {});
 
 /// Writes `run` to `path` atomically when `interval` seconds have passed since the last
 /// write (or always with force = true).

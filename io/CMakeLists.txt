@@ -5,6 +5,7 @@ add_library(beadpack_io STATIC
   src/hdf5_util.cpp
   src/run_file.cpp
   src/lammps.cpp
+  src/output_guard.cpp
 )
 target_include_directories(beadpack_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

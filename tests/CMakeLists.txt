@@ -49,6 +49,10 @@ if(BEADPACK_LMP AND TARGET beadpack_io AND TARGET beadpack)
   add_dependencies(lammps_crosscheck beadpack)
   add_test(NAME lammps.crosscheck COMMAND lammps_crosscheck)
   set_tests_properties(lammps.crosscheck PROPERTIES TIMEOUT 300)
+  # The round trip measures LAMMPS's own stress (issue 19): tests/lammps/roundtrip.sh.
+  add_test(NAME lammps.roundtrip COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lammps/roundtrip.sh $<TARGET_FILE:beadpack>
+           ${BEADPACK_LMP} ${CMAKE_BINARY_DIR}/lammps-roundtrip)
+  set_tests_properties(lammps.roundtrip PROPERTIES TIMEOUT 300)
 endif()
 # ---- end of LAMMPS cross-check ----------------------------------------------------------
 
@@ -64,3 +68,23 @@ if(TARGET beadpack-gui)
   endforeach()
 endif()
 # ---- end of beadpack-gui ------------------------------------------------------------------
+
+# ---- bad-input corpus (issue 19) ----------------------------------------------------------
+# tests/badinput/cases.txt run by run_corpus.py (label badinput): every command and the GUI
+# against bad flags, numbers, files, outputs, locks and full disks; exit code, one-line
+# message, no signal, no hang, no partial output, fixtures unchanged (docs/exit-codes.md).
+if(TARGET beadpack AND TARGET beadpack_io)
+  add_executable(badinput_fixtures ${CMAKE_CURRENT_SOURCE_DIR}/badinput/make_fixtures.cpp)
+  target_link_libraries(badinput_fixtures PRIVATE beadpack_io beadpack_warnings)
+  set_target_properties(badinput_fixtures PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  set(BEADPACK_BADINPUT_GUI "")
+  if(TARGET beadpack-gui)
+    set(BEADPACK_BADINPUT_GUI "$<TARGET_FILE:beadpack-gui>")
+  endif()
+  add_test(NAME badinput.corpus
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/badinput/run_corpus.py --beadpack $<TARGET_FILE:beadpack>
+                   --gui "${BEADPACK_BADINPUT_GUI}" --helper $<TARGET_FILE:badinput_fixtures>
+                   --cases ${CMAKE_CURRENT_SOURCE_DIR}/badinput/cases.txt --work ${CMAKE_BINARY_DIR}/badinput)
+  set_tests_properties(badinput.corpus PROPERTIES LABELS badinput TIMEOUT 600)
+endif()
+# ---- end of bad-input corpus --------------------------------------------------------------

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "beadpack/io/output_guard.h"
 #include "beadpack/render/font.h"
 #include "beadpack/render/gl_renderer.h"
 #include "beadpack/render/image_io.h"
@@ -106,6 +107,16 @@ Options parseArgs(int argc, char** argv, std::vector<std::string>& errors, bool&
     } else errors.push_back("unknown argument '" + a + "' (see --help)");
   }
   if (!o.screenshot.empty() && o.frames == 0) errors.push_back("--screenshot needs --frames N");
+  // The output guard (io/output_guard.h) before the window opens: no device, FIFO or folder
+  // replaced, the folder must take a new file.
+  for (const std::string* out : {&o.screenshot, &o.record}) {
+    if (out->empty()) continue;
+    try {
+      io::checkOutputFile(*out);
+    } catch (const io::OutputError& e) {
+      errors.push_back(e.what());
+    }
+  }
   return o;
 }
 

@@ -1,5 +1,6 @@
 // LAMMPS data files and custom dumps (see beadpack/io/lammps.h for the mapping).
 #include "beadpack/io/lammps.h"
+#include "beadpack/io/output_guard.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -23,11 +24,12 @@ namespace {
 
 // Reads a whole file; LammpsError if it cannot be opened.
 std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw LammpsError("cannot open '" + path + "': " + std::strerror(errno));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  // A regular file only (no unbounded read of /dev/zero or a FIFO), at most 64 GiB.
+  try {
+    return readBoundedFile(path, size_t(64) << 30);
+  } catch (const std::runtime_error& e) {
+    throw LammpsError(e.what());
+  }
 }
 
 // A cursor over the lines of a text buffer (no copies of the buffer).
@@ -160,21 +162,7 @@ std::string lammpsDataText(const Snapshot& snap, const std::string& title) {
 
 void writeLammpsData(const std::string& path, const Snapshot& snap, const std::string& title) {
   const std::string text = lammpsDataText(snap, title);
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw LammpsError("cannot write '" + path + "': " + std::strerror(errno));
-    out << text;
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw LammpsError("cannot write '" + path + "'");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw LammpsError("cannot write '" + path + "': " + std::strerror(errno));
-  }
+  writeTextAtomically(path, text);
 }
 
 LammpsData readLammpsData(const std::string& path) {
@@ -345,7 +333,8 @@ std::vector<DumpFrame> readLammpsDump(const std::string& path, uint32_t expectN)
       for (int a = 0; a < 3; ++a) { fr.lo[a] = bound[a][0]; fr.hi[a] = bound[a][1]; }
     }
     for (int a = 0; a < 3; ++a)
-      if (!(fr.hi[a] > fr.lo[a])) fail(path, L.lineNo, "empty box");
+      if (!(fr.hi[a] > fr.lo[a]) || fr.hi[a] - fr.lo[a] > 1e12 || std::abs(fr.lo[a]) > 1e12)
+        fail(path, L.lineNo, "empty or absurd box");
     need("ITEM: ATOMS");
     if (!item("ATOMS")) fail(path, L.lineNo, "expected 'ITEM: ATOMS'");
     auto cols = fields(line.substr(12));
@@ -404,10 +393,20 @@ std::vector<DumpFrame> readLammpsDump(const std::string& path, uint32_t expectN)
                            fr.lo[1] + x[1] * len[1] + x[2] * fr.yz, fr.lo[2] + x[2] * len[2]};
       else
         fr.positions[i] = {x[0], x[1], x[2]};
+      // Wrapped coordinates lie in the box, give or take the neighbour skin; unwrapped ones
+      // (xu) may be a few boxes out. Anything farther is damage (x = 1e308).
+      for (int k = 0; k < 3; ++k) {
+        const double margin = (rankx[k] == 1 || rankx[k] == 3 ? 1e6 : 1.0) * (len[k] + std::abs(fr.xy));
+        if (!(fr.positions[i][k] >= fr.lo[k] - margin && fr.positions[i][k] <= fr.hi[k] + margin))
+          fail(path, L.lineNo, std::string("atom ") + std::to_string(id) + ": coordinate " + "xyz"[k] + " = " +
+                                   exactNumber(fr.positions[i][k]) + " is far outside the box");
+      }
       if (haveV) {
         for (int k = 0; k < 3; ++k)
           if (!toDouble(f[size_t(cv[k])], x[k])) fail(path, L.lineNo, "non-numeric field '" + std::string(f[size_t(cv[k])]) + "'");
         fr.velocities[i] = {x[0], x[1], x[2]};
+        for (int k = 0; k < 3; ++k)
+          if (std::abs(x[k]) > 1e6) fail(path, L.lineNo, "atom " + std::to_string(id) + ": velocity " + exactNumber(x[k]) + " is out of range (|v| <= 1e6)");
       }
       if (haveF) {
         for (int k = 0; k < 3; ++k)
@@ -415,6 +414,7 @@ std::vector<DumpFrame> readLammpsDump(const std::string& path, uint32_t expectN)
         fr.forces[i] = {x[0], x[1], x[2]};
       }
     }
+    fr.firstInFile = frames.empty();
     frames.push_back(std::move(fr));
   }
   if (frames.empty()) throw LammpsError("'" + path + "' is not a LAMMPS dump (no frames)");
@@ -465,7 +465,22 @@ std::vector<Vec3> snapshotForces(const Snapshot& snap, const ContactLaw& law) {
   return f;
 }
 
-Sample measureSnapshot(const Snapshot& snap, const ContactLaw& law) {
+std::vector<Vec3> halfStepVelocities(const DumpFrame& frame, double offsetRate, double dt) {
+  const size_t n = frame.positions.size();
+  if (frame.forces.size() != n || frame.velocities.size() != n || !(dt > 0)) return {};
+  DumpFrame half;
+  half.step = frame.step;
+  half.time = frame.time;
+  std::copy(frame.lo, frame.lo + 3, half.lo);
+  std::copy(frame.hi, frame.hi + 3, half.hi);
+  half.xy = frame.xy;
+  half.positions = frame.positions;
+  half.velocities.resize(n);
+  for (size_t i = 0; i < n; ++i) half.velocities[i] = frame.velocities[i] - (0.5 * dt) * frame.forces[i];
+  return frameToSnapshot(half, offsetRate).velocities;
+}
+
+Sample measureSnapshot(const Snapshot& snap, const ContactLaw& law, const std::vector<Vec3>& contactVelocities) {
   Sample s;
   s.step = snap.step;
   s.time = snap.time;
@@ -473,7 +488,14 @@ Sample measureSnapshot(const Snapshot& snap, const ContactLaw& law) {
   const uint32_t n = uint32_t(snap.positions.size());
   const PeriodicCell& c = snap.cell;
   const double iv = 1.0 / c.volume();
-  const auto contacts = snapshotContacts(snap, law);
+  std::vector<Contact> contacts;
+  if (contactVelocities.size() == n && n > 0) {
+    Snapshot forSnap = snap;
+    forSnap.velocities = contactVelocities;
+    contacts = snapshotContacts(forSnap, law);
+  } else {
+    contacts = snapshotContacts(snap, law);
+  }
   SymTensor cs;
   std::vector<Vec3> net(n, Vec3{0, 0, 0});
   for (const Contact& ct : contacts) {

@@ -1,5 +1,6 @@
 // Run files: writing (atomic), reading (validated) and describing. Layout: run_file.h.
 #include "beadpack/io/run_file.h"
+#include "beadpack/io/output_guard.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -342,17 +343,14 @@ std::string invalidRun(const RunData& run) {
   return "";
 }
 
-/// fsync a file (required) or a folder (best effort: some file systems refuse).
-void syncPath(const std::string& path, bool folder) {
-  int fd = ::open(path.c_str(), folder ? (O_RDONLY | O_DIRECTORY) : O_RDONLY);
-  if (fd < 0) {
-    if (folder) return;
-    throw Error("cannot open " + path + " to sync it: " + std::strerror(errno));
-  }
-  const int r = ::fsync(fd);
-  const int err = errno;
-  ::close(fd);
-  if (r != 0 && !folder) throw Error("cannot sync " + path + ": " + std::strerror(err));
+bool allFinite(const std::vector<double>& v) {
+  for (double x : v) if (!std::isfinite(x)) return false;
+  return true;
+}
+
+bool allFinite(const std::vector<Vec3>& v) {
+  for (const Vec3& x : v) if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2])) return false;
+  return true;
 }
 
 Handle fileAccess() {
@@ -563,6 +561,8 @@ Handle openRunFile(const std::string& path, RunSummary& head) {
   const fs::file_status st = fs::status(path, ec);
   if (!fs::exists(st)) throw FileError(path + ": no such file");
   if (fs::is_directory(st)) throw FileError(path + ": is a folder, not a run file");
+  // A device or FIFO is never a run file (and opening a FIFO would block).
+  if (!fs::is_regular_file(st)) throw FileError(path + ": is not a regular file, not a run file");
   if (::access(path.c_str(), R_OK) != 0)
     throw FileError(path + ": cannot read (" + std::strerror(errno) + ")");
   if (H5Fis_hdf5(path.c_str()) <= 0) throw FileError(path + ": not an HDF5 file");
@@ -680,29 +680,63 @@ void writeRunFile(const std::string& path, const RunData& run) {
     throw FileError(path + ": folder " + folder.string() + " does not exist");
   if (const std::string why = invalidRun(run); !why.empty())
     throw FileError(path + ": cannot write: " + why);
-  const std::string tmp = path + ".tmp";
-  try {
-    {
-      Handle fapl = fileAccess();
-      const hid_t f = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
-      Handle file(check(f, "cannot create " + tmp), H5Fclose);
-      writeContents(file, run);
-      check(H5Fflush(file, H5F_SCOPE_GLOBAL), "cannot flush " + tmp);
-      check(file.close(), "cannot close " + tmp);
-    }
-    syncPath(tmp, false);
-    if (std::rename(tmp.c_str(), path.c_str()) != 0)
-      throw Error("cannot rename " + tmp + " to " + path + ": " + std::strerror(errno));
-    syncPath(folder.string(), true);
-  } catch (const std::exception& e) {
-    std::remove(tmp.c_str());
-    throw FileError(path + ": cannot write: " + e.what());
+  writeAtomically(path, [&](const std::string& tmp) {
+    Handle fapl = fileAccess();
+    const hid_t f = H5Fcreate(tmp.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, fapl);
+    Handle file(check(f, "cannot create " + tmp), H5Fclose);
+    writeContents(file, run);
+    check(H5Fflush(file, H5F_SCOPE_GLOBAL), "cannot flush the file");
+    check(file.close(), "cannot close the file");
+  });
+}
+
+std::string nonFiniteIn(const RunData& run) {
+  const RunParameters& p = run.params;
+  auto positive = [](double v) { return std::isfinite(v) && v > 0; };
+  auto nonNegative = [](double v) { return std::isfinite(v) && v >= 0; };
+  if (!positive(p.kappa)) return "parameter kappa = " + fmt(p.kappa) + " (must be finite and > 0)";
+  if (!nonNegative(p.zeta)) return "parameter zeta = " + fmt(p.zeta) + " (must be finite and >= 0)";
+  if (!positive(p.timeStepFactor)) return "parameter delta = " + fmt(p.timeStepFactor) + " (must be finite and > 0)";
+  if (!positive(p.cellMassFactor)) return "parameter cell mass = " + fmt(p.cellMassFactor) + " (must be finite and > 0)";
+  if (!positive(p.skin)) return "parameter skin = " + fmt(p.skin) + " (must be finite and > 0)";
+  if (!positive(p.pressure)) return "parameter pressure = " + fmt(p.pressure) + " (must be finite and > 0)";
+  for (double v : {p.phi0, p.inertia, p.targetStrain, p.tauStep, p.snapshotEveryStrain})
+    if (!nonNegative(v)) return "a parameter is " + fmt(v) + " (must be finite and >= 0)";
+  for (size_t k = 0; k < run.snapshots.size(); ++k) {
+    const Snapshot& s = run.snapshots[k];
+    const std::string where = "snapshot " + std::to_string(k);
+    for (int a = 0; a < 3; ++a)
+      if (!positive(s.cell.L[a])) return where + ": cell edge L" + std::to_string(a + 1) + " = " + fmt(s.cell.L[a]);
+    if (!std::isfinite(s.cell.offset) || !std::isfinite(s.cell.offsetRate)) return where + ": non-finite Lees-Edwards offset";
+    if (!allFinite(s.positions)) return where + ": non-finite positions";
+    for (const Vec3& r : s.positions)
+      for (int a = 0; a < 3; ++a)
+        if (std::abs(r[a]) > 1e3 * s.cell.L[a] + 1e3) return where + ": a position (" + fmt(r[a]) + ") is far outside the cell";
+    if (!allFinite(s.velocities)) return where + ": non-finite velocities";
   }
+  if (run.checkpoint) {
+    const SystemState& st = *run.checkpoint;
+    for (const auto& g : st.gear)
+      if (!allFinite(g)) return "checkpoint: non-finite positions or derivatives";
+    for (int a = 0; a < 3; ++a)  // scaled positions s (gear[0..2]) lie in [0, 1) up to a drift
+      for (double s : st.gear[size_t(a)])
+        if (std::abs(s) > 1e3) return "checkpoint: a scaled position (" + fmt(s) + ") is far outside the cell";
+    for (int a = 0; a < 3; ++a) {
+      if (!positive(st.edges[size_t(a)].x[0])) return "checkpoint: cell edge L" + std::to_string(a + 1) + " = " + fmt(st.edges[size_t(a)].x[0]);
+      for (double d : st.edges[size_t(a)].x) if (!std::isfinite(d)) return "checkpoint: non-finite cell edge derivative";
+    }
+    for (double d : st.offset.x) if (!std::isfinite(d)) return "checkpoint: non-finite Lees-Edwards offset";
+    if (!positive(st.dt) || !std::isfinite(st.time) || !std::isfinite(st.strain))
+      return "checkpoint: time step " + fmt(st.dt) + ", time " + fmt(st.time) + ", strain " + fmt(st.strain);
+  }
+  return "";
 }
 
 RunData readRunFile(const std::string& path) {
   RunSummary head;
-  return readRun(path, true, head);
+  RunData run = readRun(path, true, head);
+  if (const std::string why = nonFiniteIn(run); !why.empty()) throw FileError(path + ": unusable values: " + why);
+  return run;
 }
 
 RunSummary summarizeRunFile(const std::string& path) {

@@ -1,4 +1,5 @@
 #include "beadpack/render/image_io.h"
+#include "beadpack/io/output_guard.h"
 
 #include <png.h>
 
@@ -50,16 +51,19 @@ std::vector<uint8_t> encodePng(const Image& img) {
 
 void writePng(const std::string& path, const Image& img) {
   std::vector<uint8_t> bytes = encodePng(img);
-  std::string tmp = path + ".tmp";
-  FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) throw OutputError("cannot write " + path + ": " + std::strerror(errno));
-  bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
-  ok = (std::fclose(f) == 0) && ok;
-  std::error_code ec;
-  if (ok) std::filesystem::rename(tmp, path, ec);
-  if (!ok || ec) {
-    std::filesystem::remove(tmp, ec);
-    throw OutputError("cannot write " + path);
+  // The output guard (io/output_guard.h): no device or folder replaced, temp + rename,
+  // nothing left behind on a failed write.
+  try {
+    io::writeAtomically(path, [&](const std::string& tmp) {
+      FILE* f = std::fopen(tmp.c_str(), "wbx");
+      if (!f) throw std::runtime_error(std::string("cannot create a temporary file: ") + std::strerror(errno));
+      bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
+      const int err = errno;
+      ok = (std::fclose(f) == 0) && ok;
+      if (!ok) throw std::runtime_error(std::strerror(err ? err : errno));
+    });
+  } catch (const io::OutputError& e) {
+    throw OutputError(e.what());
   }
 }
 

@@ -1,4 +1,5 @@
 #include "beadpack/render/movie.h"
+#include "beadpack/io/output_guard.h"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -41,6 +42,13 @@ MovieWriter::MovieWriter(const std::string& path, int width, int height, const M
   if (width <= 0 || height <= 0 || width % 2 || height % 2)
     throw OutputError("MP4 (yuv420p) needs an even width and height, got " + std::to_string(width) + "x" +
                       std::to_string(height));
+  // The output guard (io/output_guard.h): refuse a device, FIFO or folder, or a folder that
+  // cannot take a new file, before ffmpeg starts.
+  try {
+    io::checkOutputFile(path);
+  } catch (const io::OutputError& e) {
+    throw OutputError(e.what());
+  }
   if (!ffmpegAvailable(def.ffmpeg)) throw OutputError("ffmpeg not found in PATH");
   // A dead ffmpeg must give a write error, not kill us.
   signal(SIGPIPE, SIG_IGN);
@@ -118,6 +126,11 @@ void MovieWriter::finish() {
   if (!why.empty() || frames_ == 0) {
     fs::remove(tmp_, ec);
     throw OutputError("encoding " + path_ + " failed: " + (why.empty() ? "no frames" : why));
+  }
+  struct stat st {};
+  if (::stat(path_.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    fs::remove(tmp_, ec);
+    throw OutputError("output '" + path_ + "' is not a regular file: refusing to replace it");
   }
   fs::rename(tmp_, path_, ec);
   if (ec) {

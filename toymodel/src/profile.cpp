@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
@@ -378,6 +379,15 @@ bool parseNumber(std::string s, double& out) {
 }  // namespace
 
 void readProfileTable(const std::string& path, std::vector<double>& x, std::vector<double>& h) {
+  // A regular file of at most 16 MiB (a one-period table has a few thousand rows): no
+  // unbounded read of /dev/zero, no hang on a FIFO.
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(st)) throw std::invalid_argument("table: cannot read '" + path + "' (no such file)");
+  if (!std::filesystem::is_regular_file(st)) throw std::invalid_argument("table: '" + path + "' is not a regular file");
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec || size > (size_t(16) << 20))
+    throw std::invalid_argument("table: '" + path + "' is too large (at most 16 MiB for one period)");
   std::ifstream in(path);
   if (!in) throw std::invalid_argument("table: cannot read '" + path + "'");
   x.clear();

@@ -81,6 +81,7 @@ LammpsData readLammpsData(const std::string& path);
 struct DumpFrame {
   uint64_t step = 0;
   double time = -1;             ///< from ITEM: TIME, −1 when absent
+  bool firstInFile = false;     ///< the first frame of its file: a run's setup output
   double lo[3] = {0, 0, 0};     ///< xlo, ylo, zlo (bounds converted back from *_bound)
   double hi[3] = {0, 0, 0};
   double xy = 0, xz = 0, yz = 0;
@@ -110,7 +111,17 @@ Snapshot frameToSnapshot(const DumpFrame& frame, double offsetRate);
 /// snapshotContacts, stress Σ F_N r n⊗n / Ω plus the kinetic part Σ m ṽ⊗ṽ / Ω (ṽ relative
 /// to the affine flow γ̇ (x2 − L2/2) e1 and the mean), μ, Φ, z, z*, p_n, fabric, δe_c.
 /// step, time and strain are copied from the snapshot. maxNetForce from the contacts.
-Sample measureSnapshot(const Snapshot& snap, const ContactLaw& law);
+/// `contactVelocities` (by id, when not empty) are the velocities the contact (damping)
+/// forces are evaluated with instead of the snapshot's: for a velocity-Verlet dump, the
+/// half-step velocities v − (Δt/2) f/m that LAMMPS's force evaluation used (see
+/// halfStepVelocities); the kinetic part always uses the snapshot's full-step velocities.
+Sample measureSnapshot(const Snapshot& snap, const ContactLaw& law, const std::vector<Vec3>& contactVelocities = {});
+
+/// The velocities a velocity-Verlet integrator (LAMMPS fix nve/sphere, nph/sphere) used to
+/// evaluate the forces dumped with a frame: v(t − Δt/2) = v(t) − (Δt/2) f(t)/m (m = 1), in
+/// the snapshot's frame (same wrap and Lees-Edwards image velocity as frameToSnapshot).
+/// Empty when the frame has no forces or no velocities.
+std::vector<Vec3> halfStepVelocities(const DumpFrame& frame, double offsetRate, double dt);
 
 /// Net contact force on each bead of a snapshot (by id) from snapshotContacts.
 std::vector<Vec3> snapshotForces(const Snapshot& snap, const ContactLaw& law);
