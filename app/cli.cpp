@@ -113,6 +113,10 @@ CLI::Validator count(unsigned long long lo, unsigned long long hi) {
       desc);
 }
 
+CLI::Validator nonEmpty() {
+  return CLI::Validator([](std::string& s) { return s.empty() ? std::string("an empty value") : std::string(); }, "");
+}
+
 void requireStepEstimate(double steps, const std::string& what, double limit) {
   if (!std::isfinite(steps) || steps > limit) {
     char buf[64];

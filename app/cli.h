@@ -62,6 +62,9 @@ QuantityRange rangeOf(Quantity q);
 /// 2^64 - 1 in an unsigned option), "2.5", "1e3", "0x10".
 CLI::Validator count(unsigned long long lo, unsigned long long hi);
 
+/// A non-empty string (a list flag given as '' is a mistake, not "no list").
+CLI::Validator nonEmpty();
+
 /// Refuses a run whose estimated step count is not finite or above `limit` (default 1e11:
 /// about a year at 3000 steps/s), before it starts: InputError naming the estimate.
 void requireStepEstimate(double steps, const std::string& what, double limit = 1e11);

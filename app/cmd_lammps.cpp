@@ -400,7 +400,7 @@ void addExportLammps(CLI::App& app, cli::CommandBody& body) {
       ->capture_default_str();
   sub->add_option("--pressure", o->pressure, "imposed P (default: the run's)")->check(cli::physical(cli::Quantity::Stress));
   sub->add_option("--dump-every-strain", o->dumpStrain, "shear: strain between dump frames")
-      ->check(cli::physical(cli::Quantity::StrainStep))->capture_default_str();
+      ->check(cli::physical(cli::Quantity::Strain))->capture_default_str();
   sub->add_option("--dump-every", o->dumpEvery, "steps between dump frames (overrides --dump-every-strain)")
       ->check(CLI::Range(uint64_t(1), uint64_t(1) << 50));
   sub->add_option("--thermo-every", o->thermoEvery, "steps between thermo lines")

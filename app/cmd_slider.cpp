@@ -286,7 +286,8 @@ void addSlider(CLI::App& app, cli::CommandBody& body) {
   sub->add_option("--periods", opts->periods, "periods averaged over (after 2 transient ones), >= 1")
       ->check(CLI::Range(1, 100000))->capture_default_str();
   sub->add_option("--sweep-velocity", opts->sweep,
-                  "v1,v2,...: μ_D and δe_c/(MV²) against I_toy (the slider's Fig. 3 / Fig. 6)");
+                  "v1,v2,...: μ_D and δe_c/(MV²) against I_toy (the slider's Fig. 3 / Fig. 6)")
+      ->check(cli::nonEmpty());
   sub->add_flag("--json", opts->json, "print results as JSON on stdout");
   sub->callback([opts, hOpt, lOpt, &body] {
     opts->heightGiven = hOpt->count() > 0;

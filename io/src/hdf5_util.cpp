@@ -6,7 +6,16 @@
 
 namespace bp::io::h5 {
 
+namespace {
+// No HDF5 clean-up at exit: after a write that failed (ENOSPC, EFBIG) the file cannot be
+// closed, stays in HDF5's list, and H5_term_library segfaults on it at exit (issue 19).
+// Every file is closed explicitly, so there is nothing for the clean-up to do. Must run
+// before any other HDF5 call: a static initialiser of the only library that links HDF5.
+const int kNoAtExit = (H5dont_atexit(), 0);
+}  // namespace
+
 void silenceErrors() {
+  (void)kNoAtExit;
   // Per error stack; with the serial library there is one, so once is enough, but the call
   // is cheap and makes every entry point safe on its own.
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);

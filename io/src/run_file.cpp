@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -681,12 +682,26 @@ void writeRunFile(const std::string& path, const RunData& run) {
   if (const std::string why = invalidRun(run); !why.empty())
     throw FileError(path + ": cannot write: " + why);
   writeAtomically(path, [&](const std::string& tmp) {
-    Handle fapl = fileAccess();
-    const hid_t f = H5Fcreate(tmp.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, fapl);
-    Handle file(check(f, "cannot create " + tmp), H5Fclose);
-    writeContents(file, run);
-    check(H5Fflush(file, H5F_SCOPE_GLOBAL), "cannot flush the file");
-    check(file.close(), "cannot close the file");
+    try {
+      Handle fapl = fileAccess();
+      const hid_t f = H5Fcreate(tmp.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, fapl);
+      Handle file(check(f, "cannot create " + tmp), H5Fclose);
+      writeContents(file, run);
+      check(H5Fflush(file, H5F_SCOPE_GLOBAL), "cannot flush the file");
+      check(file.close(), "cannot close the file");
+    } catch (const std::exception& e) {
+      // HDF5's message carries the system error as "errno = N": report that one reason.
+      const std::string w = e.what();
+      const size_t k = w.find("errno = ");
+      if (k != std::string::npos) {
+        const int err = std::atoi(w.c_str() + k + 8);
+        if (err > 0) {
+          errno = err;
+          throw std::runtime_error(std::strerror(err));
+        }
+      }
+      throw;
+    }
   });
 }
 

@@ -76,7 +76,7 @@ bad = {
 for name, text in bad.items():
     open(d + name, "w").write(text)
 # Profile tables (slider --profile table:FILE)
-open(d + "table.csv", "w").write("x,h\n0,0\n0.25,0.05\n0.5,0.1\n0.75,0.05\n")
+open(d + "table.csv", "w").write("x,h\n0,0\n0.25,0.05\n0.5,0.1\n0.75,0.05\n1,0\n")
 tables = {
     "table_nan.csv": "0,0\n0.25,nan\n0.5,0.1\n0.75,0\n",
     "table_inf.csv": "0,0\n0.25,inf\n0.5,0.1\n0.75,0\n",

@@ -90,8 +90,34 @@ def quick_stat(paths):
     return out
 
 
+def unmount_under(d):
+    """Unmounts what a case's setup mounted (tiny tmpfs for full / read-only disks)."""
+    try:
+        mounts = [l.split()[1] for l in open("/proc/mounts")]
+    except OSError:
+        return
+    for m in sorted((m for m in mounts if m.startswith(d + "/")), reverse=True):
+        subprocess.run(["umount", "-l", m], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+
+
+def can_mount(work):
+    """True when this process may mount a tmpfs (root with CAP_SYS_ADMIN)."""
+    m = os.path.join(work, "mount-probe")
+    os.makedirs(m, exist_ok=True)
+    ok = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=16k", "tmpfs", m], stdout=subprocess.DEVNULL,
+                        stderr=subprocess.DEVNULL).returncode == 0
+    if ok:
+        subprocess.run(["umount", m])
+    os.rmdir(m)
+    return ok
+
+
 def run_case(case, args, subst, fixture_paths, fixture_stat):
     d = os.path.join(args.work, "cases", case["id"])
+    if "mount " in case["setup"] and not args.mount_ok:
+        return dict(case, verdict="skipped", why="cannot mount a tmpfs here (needs root)", rc=None, wall=0, err="",
+                    argv=case["command"])
+    unmount_under(d)
     shutil.rmtree(d, ignore_errors=True)
     os.makedirs(d)
     env = dict(os.environ, BEADPACK_BADINPUT="1")
@@ -107,12 +133,14 @@ def run_case(case, args, subst, fixture_paths, fixture_stat):
         except subprocess.TimeoutExpired:
             pass  # a background holder (e.g. a lock): killed after the case
     before = snapshot_tree(d)
-    cmd = case["command"]
+    cmd, want = case["command"], ""
+    if " ~~ " in cmd:
+        cmd, want = cmd.split(" ~~ ", 1)
     for k, v in subst.items():
         cmd = cmd.replace(k, v)
     argv = shlex.split(cmd)
     if argv and argv[0] == "@GUI@":
-        return dict(case, verdict="skipped", why="no GUI in this build")
+        return dict(case, verdict="skipped", why="no GUI in this build", rc=None, wall=0, err="", argv=cmd)
     t0 = time.monotonic()
     verdict, why = "pass", ""
     try:
@@ -146,6 +174,8 @@ def run_case(case, args, subst, fixture_paths, fixture_stat):
         verdict, why = "message", "last stderr line is not an error"
     elif rc == 2 and "internal error" in err:
         verdict, why = "message", "bad input reported as an internal error"
+    elif want and not re.search(want, err):
+        verdict, why = "message", f"stderr does not match '{want}'"
     if verdict == "pass":
         after = snapshot_tree(d)
         left = [p for p in after if p not in before and (rc != 0 or LEFTOVER.search(os.path.basename(p)))]
@@ -159,9 +189,14 @@ def run_case(case, args, subst, fixture_paths, fixture_stat):
     bad_fix = [p for p in fixture_paths if now[p] != fixture_stat[p]]
     if bad_fix and verdict == "pass":
         verdict, why = "damaged", "fixture " + ", ".join(os.path.basename(p) for p in bad_fix[:3])
+    unmount_under(d)
     if verdict == "pass":
         shutil.rmtree(d, ignore_errors=True)
     return dict(case, verdict=verdict, why=why, rc=rc, wall=wall, err=lines[-1] if lines else "", argv=cmd)
+
+
+def slowest(results, k=5):
+    return sorted((r for r in results if r.get("wall")), key=lambda r: -r["wall"])[:k]
 
 
 def make_fixtures(args):
@@ -203,8 +238,12 @@ def main():
     ap.add_argument("--filter", default="", help="only cases whose command matches this regex")
     args = ap.parse_args()
     args.work = os.path.abspath(args.work)
+    args.beadpack = os.path.abspath(args.beadpack)
+    args.gui = os.path.abspath(args.gui) if args.gui else ""
+    args.helper = os.path.abspath(args.helper) if args.helper else ""
     os.makedirs(args.work, exist_ok=True)
     t0 = time.monotonic()
+    args.mount_ok = can_mount(args.work)
     fix = make_fixtures(args)
     fixture_paths = sorted(os.path.join(fix, p) for p in snapshot_tree(fix))
     fixture_stat = quick_stat(fixture_paths)
@@ -239,6 +278,8 @@ def main():
     for r in failed:
         print(f"FAIL [{r['verdict']}] line {r['line']}: {r['argv']} -- {r['why']}; stderr: {r.get('err', '')[:160]}")
     ran = [r for r in results if r["verdict"] != "skipped"]
+    for r in slowest(ran):
+        print(f"slow: {r['wall']:.1f} s line {r['line']}: {r['argv'][:120]}")
     clean2 = sum(1 for r in ran if r.get("rc") == 2 and r["verdict"] == "pass")
     summary = {"cases": len(ran), "passed": len(ran) - len(failed), "clean_exit_2": clean2,
                "signals": counts.get("signal", 0), "hangs": counts.get("hang", 0),

@@ -331,6 +331,9 @@ std::shared_ptr<const Profile> makeFourierProfile(const std::vector<double>& coe
   bool any = false;
   for (double c : coefficients) {
     if (!std::isfinite(c)) throw std::invalid_argument("fourier coefficient is not finite");
+    // Lengths within the toy model's meaningful range (docs/exit-codes.md): 1e308 would
+    // stall the integrator ("time does not advance").
+    if (std::abs(c) > 1e4) throw std::invalid_argument("fourier coefficient " + fmt(c) + " is out of range (|a|, |b| <= 1e4)");
     any = any || c != 0;
   }
   if (!any) throw std::invalid_argument("fourier coefficients are all zero: the profile is flat");
@@ -349,6 +352,8 @@ std::shared_ptr<const Profile> makeTableProfile(const std::vector<double>& x,
   for (size_t i = 0; i < x.size(); ++i) {
     if (!std::isfinite(x[i]) || !std::isfinite(h[i]))
       throw std::invalid_argument("table: row " + std::to_string(i + 1) + " is not finite");
+    if (std::abs(x[i]) > 1e4 || std::abs(h[i]) > 1e4)
+      throw std::invalid_argument("table: row " + std::to_string(i + 1) + " is out of range (|x|, |h| <= 1e4)");
     if (i > 0 && !(x[i] > x[i - 1]))
       throw std::invalid_argument("table: x must increase strictly (row " + std::to_string(i + 1) +
                                   ")");
@@ -360,6 +365,7 @@ std::shared_ptr<const Profile> makeTableProfile(const std::vector<double>& x,
         "table is not one period: the last row must repeat the first h one wavelength later (h = " +
         fmt(h.front()) + " first, " + fmt(h.back()) + " last)");
   auto p = std::make_shared<TableProfile>(x, h);
+  if (!(p->wavelength() >= 1e-4)) throw std::invalid_argument("table: the wavelength is below 1e-4");
   if (!(p->peakToTrough() > 1e-12 * p->wavelength()))
     throw std::invalid_argument("table: the profile is flat (H = 0)");
   return p;
