@@ -75,7 +75,7 @@ int runBench(const BenchOptions& o) {
     source = cachePath(o.n, o.kappa);
     if (std::filesystem::exists(source)) {
       try {
-        pack = io::readRunFile(source);
+        pack = io::readUsableRunFile(source);
       } catch (const io::FileError&) {
         pack = makeBenchPacking(o.n, o.kappa, source, o.json);
       }

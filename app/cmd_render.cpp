@@ -333,7 +333,7 @@ int runRender(const RenderOptions& o) {
 
   io::RunData run;
   try {
-    run = io::readRunFile(o.input);
+    run = io::readUsableRunFile(o.input);
   } catch (const io::FileError& e) {
     throw cli::InputError(e.what());
   }

@@ -36,7 +36,7 @@ bool stopRequested() { return gStop != 0; }
 
 io::RunData readRunOrFail(const std::string& path) {
   try {
-    return io::readRunFile(path);
+    return io::readUsableRunFile(path);
   } catch (const io::FileError& e) {
     throw cli::InputError(e.what());
   }

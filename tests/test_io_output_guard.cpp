@@ -57,7 +57,7 @@ TEST(OutputGuard, RefusesNonRegularTargets) {
   ASSERT_EQ(::mkfifo((d / "fifo").c_str(), 0644), 0);
   fs::create_directory(d / "dir");
   fs::create_symlink("/dev/full", d / "devlink");
-  for (const std::string p : {"/dev/full", "/dev/null", (d / "fifo").string(), (d / "dir").string(),
+  for (const std::string p : {std::string("/dev/full"), std::string("/dev/null"), (d / "fifo").string(), (d / "dir").string(),
                               (d / "devlink").string(), (d / "dir/").string(), std::string()})
     EXPECT_TRUE(before([&] { checkOutputFile(p); })) << p;
   EXPECT_TRUE(before([&] { checkOutputFile((d / "no/such/x.h5").string()); }));
@@ -148,7 +148,7 @@ TEST(OutputGuard, FailedWriteKeepsThePreviousFileAndNoTemporary) {
 TEST(OutputGuard, BoundedReadRefusesDevicesAndLargeFiles) {
   const fs::path d = scratch("read");
   ASSERT_EQ(::mkfifo((d / "fifo").c_str(), 0644), 0);
-  for (const std::string p : {"/dev/zero", "/dev/urandom", (d / "fifo").string(), d.string(), (d / "missing").string()})
+  for (const std::string p : {std::string("/dev/zero"), std::string("/dev/urandom"), (d / "fifo").string(), d.string(), (d / "missing").string()})
     EXPECT_THROW(readBoundedFile(p, 1 << 20), std::runtime_error) << p;
   std::ofstream(d / "big") << std::string(2000, 'a');
   EXPECT_THROW(readBoundedFile((d / "big").string(), 1000), std::runtime_error);

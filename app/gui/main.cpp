@@ -69,7 +69,10 @@ Options parseArgs(int argc, char** argv, std::vector<std::string>& errors, bool&
     if (a == "--help" || a == "-h") help = true;
     else if (a == "--list") list = true;
     else if (a == "--lesson") o.lesson = value(i, a);
-    else if (a == "--preset") o.preset = value(i, a);
+    else if (a == "--preset") {
+      o.preset = value(i, a);
+      if (o.preset.empty()) errors.push_back("--preset needs a preset name or a .toml file");
+    }
     else if (a == "--paused") o.paused = true;
     else if (a == "--samples") {
       try {
@@ -343,14 +346,20 @@ int main(int argc, char** argv) {
     for (const auto& p : app::listPresets()) std::printf("preset     %s\n", p.c_str());
     return 0;
   }
+  // Bad input, one line and exit 2 (docs/exit-codes.md): a malformed command line always
+  // (before any window: --frames 0, a device as --screenshot); a lesson, preset or --set
+  // error in automation (interactively those are shown in the window).
+  auto fail = [](const std::vector<std::string>& errs) {
+    std::fprintf(stderr, "beadpack-gui: error: %s%s\n", errs.front().c_str(),
+                 errs.size() > 1 ? (" (and " + std::to_string(errs.size() - 1) + " more)").c_str() : "");
+    return 2;
+  };
+  if (!errors.empty()) return fail(errors);
   const bool automation = opt.frames > 0;
   App app;
   app.opt = opt;
   app.lesson = makeLesson(opt, app.lessonName, errors);
-  if (automation && !errors.empty()) {
-    for (const auto& e : errors) std::fprintf(stderr, "beadpack-gui: error: %s\n", e.c_str());
-    return 2;
-  }
+  if (automation && !errors.empty()) return fail(errors);
   app.errors = errors;
 
   glfwSetErrorCallback(onGlfwError);

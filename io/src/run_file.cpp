@@ -681,6 +681,7 @@ void writeRunFile(const std::string& path, const RunData& run) {
     throw FileError(path + ": folder " + folder.string() + " does not exist");
   if (const std::string why = invalidRun(run); !why.empty())
     throw FileError(path + ": cannot write: " + why);
+  if (fs::is_directory(path, ec)) throw FileError(path + ": cannot write: it is a folder");
   writeAtomically(path, [&](const std::string& tmp) {
     try {
       Handle fapl = fileAccess();
@@ -749,7 +750,11 @@ std::string nonFiniteIn(const RunData& run) {
 
 RunData readRunFile(const std::string& path) {
   RunSummary head;
-  RunData run = readRun(path, true, head);
+  return readRun(path, true, head);
+}
+
+RunData readUsableRunFile(const std::string& path) {
+  RunData run = readRunFile(path);
   if (const std::string why = nonFiniteIn(run); !why.empty()) throw FileError(path + ": unusable values: " + why);
   return run;
 }

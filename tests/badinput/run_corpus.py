@@ -133,6 +133,7 @@ def run_case(case, args, subst, fixture_paths, fixture_stat):
         except subprocess.TimeoutExpired:
             pass  # a background holder (e.g. a lock): killed after the case
     before = snapshot_tree(d)
+    fixture_stat = quick_stat(fixture_paths)  # this case's own effect on the fixtures
     cmd, want = case["command"], ""
     if " ~~ " in cmd:
         cmd, want = cmd.split(" ~~ ", 1)
@@ -176,23 +177,24 @@ def run_case(case, args, subst, fixture_paths, fixture_stat):
         verdict, why = "message", "bad input reported as an internal error"
     elif want and not re.search(want, err):
         verdict, why = "message", f"stderr does not match '{want}'"
-    if verdict == "pass":
-        after = snapshot_tree(d)
-        left = [p for p in after if p not in before and (rc != 0 or LEFTOVER.search(os.path.basename(p)))]
-        changed = [p for p in before if p in after and after[p][3] != before[p][3] and before[p][3]]
-        gone = [p for p in before if p not in after]
-        if left:
-            verdict, why = "partial_output", "left " + ", ".join(sorted(left)[:3])
-        elif changed or gone:
-            verdict, why = "damaged", "changed " + ", ".join(sorted(changed + gone)[:3])
+    # Outputs and damage are looked at whatever the verdict (counted apart: a wrong exit code
+    # that also replaced a file counts in both classes).
+    after = snapshot_tree(d)
+    left = [p for p in after if p not in before and ((rc or 0) != 0 or LEFTOVER.search(os.path.basename(p)))]
+    changed = [p for p in before if p in after and after[p][3] != before[p][3] and before[p][3]]
+    gone = [p for p in before if p not in after]
     now = quick_stat(fixture_paths)
     bad_fix = [p for p in fixture_paths if now[p] != fixture_stat[p]]
-    if bad_fix and verdict == "pass":
-        verdict, why = "damaged", "fixture " + ", ".join(os.path.basename(p) for p in bad_fix[:3])
+    damage = changed + gone + [os.path.basename(p) for p in bad_fix]
+    if verdict == "pass" and left:
+        verdict, why = "partial_output", "left " + ", ".join(sorted(left)[:3])
+    elif verdict == "pass" and damage:
+        verdict, why = "damaged", "changed " + ", ".join(sorted(damage)[:3])
     unmount_under(d)
     if verdict == "pass":
         shutil.rmtree(d, ignore_errors=True)
-    return dict(case, verdict=verdict, why=why, rc=rc, wall=wall, err=lines[-1] if lines else "", argv=cmd)
+    return dict(case, verdict=verdict, why=why, rc=rc, wall=wall, err=lines[-1] if lines else "", argv=cmd,
+                left=bool(left), damage=bool(damage))
 
 
 def slowest(results, k=5):
@@ -236,6 +238,7 @@ def main():
     ap.add_argument("--counts", default="", help="write per-class counts as JSON here")
     ap.add_argument("--no-fail", action="store_true", help="exit 0 whatever the result (to count)")
     ap.add_argument("--filter", default="", help="only cases whose command matches this regex")
+    ap.add_argument("--exclude", default="", help="leave out cases whose command matches this regex")
     args = ap.parse_args()
     args.work = os.path.abspath(args.work)
     args.beadpack = os.path.abspath(args.beadpack)
@@ -258,6 +261,8 @@ def main():
     cases = load_cases(args.cases)
     if args.filter:
         cases = [c for c in cases if re.search(args.filter, c["command"])]
+    if args.exclude:
+        cases = [c for c in cases if not re.search(args.exclude, c["command"])]
     results = []
     try:
         with cf.ThreadPoolExecutor(max_workers=args.jobs) as ex:
@@ -284,7 +289,8 @@ def main():
     summary = {"cases": len(ran), "passed": len(ran) - len(failed), "clean_exit_2": clean2,
                "signals": counts.get("signal", 0), "hangs": counts.get("hang", 0),
                "wrong_exit_codes": counts.get("wrong_exit", 0), "bad_messages": counts.get("message", 0),
-               "partial_outputs": counts.get("partial_output", 0), "damaged_files": counts.get("damaged", 0),
+               "partial_outputs": sum(1 for r in ran if r.get("left")),
+               "damaged_files": sum(1 for r in ran if r.get("damage")),
                "skipped": counts.get("skipped", 0), "seconds": round(time.monotonic() - t0, 1)}
     by_section = {}
     for r in ran:

@@ -103,13 +103,18 @@ void writeRunFile(const std::string& path, const RunData& run);
 /// "" when every number of the run's state is finite and in range (parameters: κ, ζ, δ, M,
 /// skin, P > 0 and finite; checkpoint and snapshots: finite positions, velocities, Gear
 /// derivatives, edges L > 0, offset, Δt > 0), else one line naming the first bad value.
-/// readRunFile refuses such a file (FileError); writers use it to keep the last good file.
+/// readUsableRunFile refuses such a file (FileError); writers use it to keep the last good
+/// file. (readRunFile itself stores and restores any bit pattern.)
 std::string nonFiniteIn(const RunData& run);
 
 /// Reads and validates a run file. Throws FileError (one line: path and reason) for a
 /// missing, non-HDF5, truncated or foreign file, a missing required group or a different
 /// schema version.
 RunData readRunFile(const std::string& path);
+
+/// readRunFile, then nonFiniteIn: what every command uses to load an input (a NaN, inf, 1e308
+/// position, a zero time step or cell edge is a FileError naming it).
+RunData readUsableRunFile(const std::string& path);
 
 /// What a run file holds, read without its particle frames (for `beadpack info`).
 struct RunSummary {
