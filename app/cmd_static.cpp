@@ -75,10 +75,10 @@ nlohmann::json staticResults(const io::RunData& run, const StaticDriver& drv, bo
 }
 
 /// A fresh run: the packing, its parameters and the driver settings.
-io::RunData startRun(const StaticOptions& o, StaticDef& d) {
+io::RunData startRun(const StaticOptions& o, StaticDef& d, io::OutputLock& lock) {
   if (o.input.empty()) throw cli::InputError("give a packing file (from 'beadpack prepare') or --resume RUN");
   if (o.output.empty()) throw cli::InputError("give an output file with -o");
-  requireOutputFolder(o.output);
+  lock = guardOutput(o.output, {o.input});  // not a device/folder/the input; a second writer is refused
   io::RunData pack = readRunOrFail(o.input);
   if (!isEquilibratedPacking(pack))
     throw cli::InputError("'" + o.input + "' is not an equilibrated packing from procedure O");
@@ -103,12 +103,13 @@ io::RunData startRun(const StaticOptions& o, StaticDef& d) {
 
 /// A run to continue in place: everything comes from the file (only the thread count may
 /// change, and the run is bit-identical only with the count it started with).
-io::RunData resumeRun(const StaticOptions& o, StaticDef& d, const CLI::App& sub) {
+io::RunData resumeRun(const StaticOptions& o, StaticDef& d, const CLI::App& sub, io::OutputLock& lock) {
   for (const char* opt : {"--dtau", "--max-steps-per-increment", "--max-strain-per-increment", "--flow-strain",
                           "--crystal-threshold", "--output"})
     if (sub.count(opt)) throw cli::InputError(std::string("--resume continues a run as it was started: ") + opt +
                                               " cannot be given with it");
   if (!o.input.empty()) throw cli::InputError("--resume continues a run in place: give no packing file");
+  lock = guardOutput(o.resume);  // a second writer or resumer of the same run is refused
   io::RunData run = readRunOrFail(o.resume);
   if (run.params.procedure != "S" || !run.checkpoint || !run.staticProgress)
     throw cli::InputError("'" + o.resume + "' is not a resumable procedure-S run (beadpack static)");
@@ -128,7 +129,8 @@ int runStatic(const StaticOptions& o, const CLI::App& sub) {
   if (!(o.dtau < 1)) throw cli::InputError("--dtau must be < 1 (in units of P)");
   if (!(o.crystalThreshold < 1)) throw cli::InputError("--crystal-threshold must be < 1 (a bead fraction)");
   StaticDef d;
-  io::RunData run = o.resume.empty() ? startRun(o, d) : resumeRun(o, d, sub);
+  io::OutputLock lock;
+  io::RunData run = o.resume.empty() ? startRun(o, d, lock) : resumeRun(o, d, sub, lock);
   const std::string outPath = o.resume.empty() ? o.output : o.resume;
   installStopHandler();
   SystemDef def = systemDefFrom(run.params);
@@ -219,22 +221,22 @@ void addStatic(CLI::App& app, cli::CommandBody& body) {
   sub->add_option("packing", o->input, "packing file from 'beadpack prepare'");
   sub->add_option("--resume", o->resume, "continue this procedure-S run file in place (from its last checkpoint)");
   sub->add_option("--dtau", o->dtau, "shear stress increment δτ [P], in (0, 1)")
-      ->check(cli::positive())->capture_default_str();
+      ->check(cli::physical(cli::Quantity::StressStep))->capture_default_str();
   sub->add_option("--max-steps-per-increment", o->budget,
                   "step budget per increment (the paper's 5e7); a failing increment may flow and re-jam within it")
-      ->check(CLI::Range(uint64_t(1), uint64_t(1) << 50))->capture_default_str();
+      ->check(cli::count(1, 1ull << 50))->capture_default_str();
   sub->add_option("--max-strain-per-increment", o->maxStrain,
                   "opt-in, not in the paper: an increment straining more than this fails at once (default: no cap)")
-      ->check(cli::positive());
+      ->check(cli::physical(cli::Quantity::Strain));
   sub->add_option("--flow-strain", o->flowStrain,
                   "an increment straining more than this has flowed (recorded; defines mu_first_flow)")
-      ->check(cli::positive())->capture_default_str();
+      ->check(cli::physical(cli::Quantity::Strain))->capture_default_str();
   sub->add_option("--crystal-threshold", o->crystalThreshold,
                   "fcc- or hcp-like bead fraction above which the sample counts as crystallised (Appendix C), in (0, 1)")
       ->check(cli::positive())->capture_default_str();
   sub->add_option("--threads", o->threads, "OpenMP threads")->check(CLI::Range(1, 256))->capture_default_str();
   sub->add_option("--checkpoint-every", o->checkpointSeconds, "seconds between checkpoints inside an increment")
-      ->check(cli::positive())->capture_default_str();
+      ->check(cli::physical(cli::Quantity::Seconds))->capture_default_str();
   sub->add_option("-o,--output", o->output, "output file (HDF5)");
   sub->add_flag("--json", o->json, "print results as JSON on stdout");
   sub->callback([o, sub, &body] { body = [o, sub] { return runStatic(*o, *sub); }; });

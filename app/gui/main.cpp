@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "beadpack/io/output_guard.h"
 #include "beadpack/render/font.h"
 #include "beadpack/render/gl_renderer.h"
 #include "beadpack/render/image_io.h"
@@ -73,7 +74,10 @@ Options parseArgs(int argc, char** argv, std::vector<std::string>& errors, bool&
     if (a == "--help" || a == "-h") help = true;
     else if (a == "--list") list = true;
     else if (a == "--lesson") o.lesson = value(i, a), o.lessonGiven = true;
-    else if (a == "--preset") o.preset = value(i, a);
+    else if (a == "--preset") {
+      o.preset = value(i, a);
+      if (o.preset.empty()) errors.push_back("--preset needs a preset name or a .toml file");
+    }
     else if (a == "--paused") o.paused = true;
     else if (a == "--samples") {
       try {
@@ -127,6 +131,16 @@ Options parseArgs(int argc, char** argv, std::vector<std::string>& errors, bool&
     o.sets.insert(o.sets.begin(), {"file", o.runFile});
   }
   if (!o.screenshot.empty() && o.frames == 0) errors.push_back("--screenshot needs --frames N");
+  // The output guard (io/output_guard.h) before the window opens: no device, FIFO or folder
+  // replaced, the folder must take a new file.
+  for (const std::string* out : {&o.screenshot, &o.record}) {
+    if (out->empty()) continue;
+    try {
+      io::checkOutputFile(*out);
+    } catch (const io::OutputError& e) {
+      errors.push_back(e.what());
+    }
+  }
   return o;
 }
 
@@ -410,16 +424,22 @@ int main(int argc, char** argv) {
     for (const auto& p : app::listPresets()) std::printf("preset     %s\n", p.c_str());
     return 0;
   }
+  // Bad input, one line and exit 2 (docs/exit-codes.md): a malformed command line always
+  // (before any window: --frames 0, a device as --screenshot); a lesson, preset or --set
+  // error as well (issue 18: also with a display, before any window opens).
+  auto fail = [](const std::vector<std::string>& errs) {
+    std::fprintf(stderr, "beadpack-gui: error: %s%s\n", errs.front().c_str(),
+                 errs.size() > 1 ? (" (and " + std::to_string(errs.size() - 1) + " more)").c_str() : "");
+    return 2;
+  };
+  if (!errors.empty()) return fail(errors);
   const bool automation = opt.frames > 0;
   App app;
   app.opt = opt;
   app.lesson = makeLesson(opt, app.lessonName, errors);
   // Every option and setting is checked before the window opens, with or without a display:
   // bad input is one line on stderr and exit 2 (never a window that runs with defaults).
-  if (!errors.empty()) {
-    std::fprintf(stderr, "beadpack-gui: error: %s\n", errors.front().c_str());
-    return 2;
-  }
+  if (!errors.empty()) return fail(errors);
 
   glfwSetErrorCallback(onGlfwError);
   if (!glfwInit()) {
