@@ -33,6 +33,8 @@ find_package(OpenMP REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(engine)
+# The analysis layer (engine only, no GL/HDF5): velocity field, localization.
+add_subdirectory(analysis)
 # Layers above the engine; each is added when present (they are built up issue by issue).
 set(BEADPACK_LAYERS "toymodel;io;render;app" CACHE STRING "Layers above the engine to build (when present)")
 foreach(layer ${BEADPACK_LAYERS})

@@ -13,7 +13,7 @@ if(NOT TARGET beadpack_render)
 endif()
 add_executable(beadpack main.cpp cli.cpp run_common.cpp presets.cpp analysis.cpp report_figures.cpp ${BEADPACK_CMD_SOURCES})
 target_include_directories(beadpack PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(beadpack PRIVATE beadpack_engine beadpack_io beadpack_toymodel
+target_link_libraries(beadpack PRIVATE beadpack_engine beadpack_analysis beadpack_io beadpack_toymodel
                       nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus beadpack_warnings)
 target_compile_definitions(beadpack PRIVATE BEADPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(TARGET beadpack_render)

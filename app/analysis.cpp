@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "beadpack/analysis/localization.h"
 #include "beadpack/measure.h"
 #include "beadpack/statistics.h"
 #include "run_common.h"
@@ -155,6 +156,30 @@ nlohmann::json analyzeRun(const io::RunData& run, const std::string& file, const
     Averaged a12 = averaged(tail(f12)), a1122 = averaged(tail(f1122)), a33 = averaged(tail(f33));
     j["fabric"] = {{"F12", a12.mean}, {"F12_err", a12.error}, {"F11_F22", a1122.mean}, {"F11_F22_err", a1122.error},
                    {"F33", a33.mean}, {"F33_err", a33.error}};
+    // Shear localization (docs/bands.md): the stored series, or — files written before it —
+    // the snapshots of the steady part (blocking over snapshots then).
+    {
+      std::vector<double> loc;
+      for (size_t k = start; k < S.size(); ++k)
+        if (std::isfinite(S[k].localization)) loc.push_back(S[k].localization);
+      std::string from = "series";
+      if (loc.size() < 16) {
+        loc.clear();
+        for (const Snapshot& sn : run.snapshots)
+          if (sn.strain >= strain[start] && !sn.velocities.empty() && sn.cell.offsetRate != 0) {
+            const double l = analysis::localizationIndex(sn);
+            if (std::isfinite(l)) loc.push_back(l);
+          }
+        from = "snapshots";
+      }
+      if (!loc.empty()) {
+        Averaged al = averaged(loc);
+        j["localization"] = al.mean;
+        j["localization_err"] = al.error;
+        j["localization_from"] = from;
+        j["localization_samples"] = loc.size();
+      }
+    }
     j["steady_from_strain"] = strain[start];
     j["steady_detected"] = found;
     j["samples_used"] = S.size() - start;

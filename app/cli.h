@@ -69,6 +69,7 @@ void addInfo(CLI::App& app, bp::cli::CommandBody& body);
 void addPrepare(CLI::App& app, bp::cli::CommandBody& body);
 void addShear(CLI::App& app, bp::cli::CommandBody& body);
 void addAnalyze(CLI::App& app, bp::cli::CommandBody& body);
+void addProfile(CLI::App& app, bp::cli::CommandBody& body);
 void addStatic(CLI::App& app, bp::cli::CommandBody& body);
 void addCompare(CLI::App& app, bp::cli::CommandBody& body);
 void addBench(CLI::App& app, bp::cli::CommandBody& body);

@@ -3,9 +3,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 
 #include "beadpack/procedures.h"
+#include "beadpack/scene.h"
 #include "run_common.h"
 
 namespace bp::app {
@@ -20,9 +22,29 @@ struct PrepareOptions {
   std::string output;
   bool json = false;
   double checkpointSeconds = 120;
+  std::string aspect = "1,1,1";
 };
 
+// --aspect A1,A2,A3: relative edge lengths of the cell (three finite numbers > 0).
+Vec3 parseAspect(const std::string& text) {
+  Vec3 a{};
+  size_t pos = 0;
+  for (int k = 0; k < 3; ++k) {
+    const size_t comma = text.find(',', pos);
+    const std::string part = text.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
+    char* end = nullptr;
+    a[k] = std::strtod(part.c_str(), &end);
+    if (part.empty() || end != part.c_str() + part.size() || !std::isfinite(a[k]) || !(a[k] > 0))
+      throw cli::InputError("--aspect must be three finite numbers > 0 (A1,A2,A3), got '" + text + "'");
+    if ((k < 2) != (comma != std::string::npos))
+      throw cli::InputError("--aspect must be three finite numbers > 0 (A1,A2,A3), got '" + text + "'");
+    pos = comma + 1;
+  }
+  return a;
+}
+
 int runPrepare(const PrepareOptions& o) {
+  const Vec3 aspect = parseAspect(o.aspect);
   requireOutputFolder(o.output);
   installStopHandler();
   io::RunData run;
@@ -50,7 +72,11 @@ int runPrepare(const PrepareOptions& o) {
   SystemDef def = systemDefFrom(p);
   std::unique_ptr<System> sys;
   try {
-    sys = std::make_unique<System>(makeGasSystem(def, a));
+    // The gas in a cell of the chosen aspect; procedure O then compresses each edge under
+    // its own σ_αα = P, so the final aspect is close to, not exactly, the requested one
+    // (reported as "L" and "aspect").
+    Configuration cfg = randomGas(a.n, a.phi0, a.seed, aspect);
+    sys = std::make_unique<System>(def, cfg.cell, cfg.positions);
   } catch (const std::invalid_argument& e) {
     throw cli::InputError(e.what());
   }
@@ -101,6 +127,10 @@ int runPrepare(const PrepareOptions& o) {
   j["stress_error"] = r.status.stressError;
   j["kinetic_per_bead"] = r.status.kineticPerBead;
   j["output"] = o.output;
+  const Vec3 L = sys->cell().L;
+  j["L"] = {L[0], L[1], L[2]};
+  j["aspect"] = {L[0] / L[0], L[1] / L[0], L[2] / L[0]};
+  j["aspect_requested"] = {aspect[0] / aspect[0], aspect[1] / aspect[0], aspect[2] / aspect[0]};
   run.resultsJson = j.dump();
   ckpt.write(run);
 
@@ -144,6 +174,8 @@ void addPrepare(CLI::App& app, cli::CommandBody& body) {
   sub->add_option("--threads", o->threads, "OpenMP threads")->check(CLI::Range(1, 256))->capture_default_str();
   sub->add_option("--checkpoint-every", o->checkpointSeconds, "seconds between checkpoints")
       ->check(cli::positive())->capture_default_str();
+  sub->add_option("--aspect", o->aspect, "relative cell edge lengths A1,A2,A3 (e.g. 1,3,1: tall along x2, the gradient direction)")
+      ->capture_default_str();
   sub->add_option("-o,--output", o->output, "output packing file (HDF5)")->required();
   sub->add_flag("--json", o->json, "print results as JSON on stdout");
   sub->callback([o, &body] { body = [o] { return runPrepare(*o); }; });

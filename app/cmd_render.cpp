@@ -37,7 +37,9 @@ struct RenderOptions {
   std::string camera = "oblique";
   double orbit = 0;       // degrees per frame
   double threshold = 1;   // f > threshold
-  int slices = 20;
+  int slices = 0;
+  double sliceWidth = 1.0;
+  std::vector<double> windows;
   int fps = 25;
   bool hideRattlers = false;
   bool bench = false;
@@ -313,7 +315,11 @@ int runRender(const RenderOptions& o) {
   def.forceThreshold = o.threshold;
   def.forceColorMax = std::max(o.threshold + 1, 4.0);
   def.slices = o.slices;
+  def.sliceWidth = o.sliceWidth;
+  def.windows = o.windows;
   def.hideRattlers = o.hideRattlers;
+  if (!o.windows.empty() && view != View::Profile) throw cli::InputError("--windows belongs to --view profile");
+  if (!o.windows.empty() && o.live) throw cli::InputError("--windows needs a run file (not --live)");
   int width = 0, height = 0;
   parseSize(o.size, width, height);
   OutputKind kind = outputKind(o.output);
@@ -380,15 +386,26 @@ int runRender(const RenderOptions& o) {
   bool needContacts = view == View::Packing || view == View::Forces || view == View::Dashboard || view == View::Analogy;
   bool needBands = view == View::Bands || view == View::Dashboard;
 
-  // The band map reads every snapshot's profile (cheap: no contacts).
+  // One slice count for the whole movie (from the first snapshot's L2), so that the band
+  // map's rows stay put.
+  int slices = 0;
+  if (nSnap) {
+    try {
+      slices = viewSlices(def, run.snapshots.front().cell.L[1]);
+    } catch (const std::invalid_argument& e) {
+      throw cli::InputError(std::string("--slice-width: ") + e.what());
+    }
+  }
+  // Fig. 5 windows: each must fit between every selected frame and the last snapshot.
+  for (double w : o.windows)
+    for (size_t k : frames)
+      if (run.snapshots[k].strain + w > run.snapshots.back().strain + 1e-9)
+        throw cli::InputError("--windows " + std::to_string(w) + " from snapshot " + std::to_string(k) + " (strain " +
+                              std::to_string(run.snapshots[k].strain) + ") runs past the last snapshot");
+  // The band map reads every snapshot's field (cheap: no contacts).
   std::vector<BandColumn> bands;
   if (needBands)
-    for (const Snapshot& s : run.snapshots) {
-      BandColumn c;
-      c.strain = s.strain;
-      c.localRate = velocityProfile(s, def.slices).localRate;
-      bands.push_back(std::move(c));
-    }
+    for (const Snapshot& s : run.snapshots) bands.push_back(bandColumn(analyseSnapshot(s, law, slices, false)));
   double strainEnd = 0;
   if (nSnap) strainEnd = run.snapshots.back().strain;
   if (!run.series.empty()) strainEnd = std::max(strainEnd, run.series.back().strain);
@@ -421,12 +438,22 @@ int runRender(const RenderOptions& o) {
   cli::Progress progress("rendering " + o.view, double(frames.size()));
   double buildMs = 0, drawMs = 0;
   std::optional<SnapshotView> sv;
+  std::vector<analysis::VelocityField> windowFields;
   for (size_t f = 0; f < frames.size(); ++f) {
     auto t0 = std::chrono::steady_clock::now();
     size_t k = frames[f];
     if (nSnap) {
-      sv = analyseSnapshot(run.snapshots[k], law, def.slices, needContacts);
+      sv = analyseSnapshot(run.snapshots[k], law, slices, needContacts);
       data.snapshot = &*sv;
+      windowFields.clear();
+      for (double w : o.windows) {
+        const analysis::SnapshotRange r = analysis::windowRange(run.snapshots, run.snapshots[k].strain, w);
+        std::vector<analysis::VelocityField> fs;
+        for (size_t i = r.first; i <= r.last; ++i) fs.push_back(analysis::velocityField(run.snapshots[i], slices));
+        windowFields.push_back(analysis::averageFields(fs));
+        windowFields.back().window = run.snapshots[r.last].strain - run.snapshots[r.first].strain;
+      }
+      data.windows = windowFields;
       data.strain = run.snapshots[k].strain;
       uint64_t step = run.snapshots[k].step;
       size_t rows = 0;
@@ -483,7 +510,11 @@ void addRender(CLI::App& app, cli::CommandBody& body) {
   sub->add_option("--orbit", o->orbit, "camera orbit in degrees per frame")->check(cli::inRange(-360, 360))->capture_default_str();
   sub->add_option("--threshold", o->threshold, "force chains drawn for f = F_N/<F_N> above this")
       ->check(cli::nonNegative())->capture_default_str();
-  sub->add_option("--slices", o->slices, "x2 slabs of the profile and band map")->check(CLI::Range(2, 1000))->capture_default_str();
+  sub->add_option("--slice-width", o->sliceWidth, "slice width of the velocity field in units of a (slices = round(L2/width))")
+      ->check(cli::positive())->capture_default_str();
+  sub->add_option("--slices", o->slices, "exact number of x2 slices instead of --slice-width")->check(CLI::Range(3, 1000));
+  sub->add_option("--windows", o->windows, "--view profile: also the profiles averaged over these strain windows (Fig. 5: 0.004,0.02,0.1)")
+      ->delimiter(',')->check(cli::positive());
   sub->add_option("--fps", o->fps, "movie frame rate")->check(CLI::Range(1, 240))->capture_default_str();
   sub->add_flag("--hide-rattlers", o->hideRattlers, "hide rattlers (default: drawn dimmed)");
   sub->add_flag("--bench", o->bench, "print ms per frame (build and render) on stderr");

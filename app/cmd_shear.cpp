@@ -5,8 +5,10 @@
 #include <cstdio>
 #include <memory>
 
+#include "beadpack/analysis/localization.h"
 #include "beadpack/procedures.h"
 #include "run_common.h"
+#include "shear_start.h"
 
 namespace bp::app {
 
@@ -22,6 +24,8 @@ struct ShearOptions {
   int threads = 1;
   double delta = 0, cellMass = 0;
   double checkpointSeconds = 120;
+  std::string start = kAffineStartDefault ? "affine" : "rest";
+  bool startGiven = false;
   std::string output;
   bool json = false;
 };
@@ -36,7 +40,7 @@ int runShear(const ShearOptions& o) {
   double target = o.strain;
   if (!o.resume.empty()) {
     if (!o.input.empty() || !o.output.empty() || o.inertia > 0 || o.sampleEvery > 0 || o.snapshotEvery > 0 ||
-        o.delta > 0 || o.cellMass > 0)
+        o.delta > 0 || o.cellMass > 0 || o.startGiven)
       throw cli::InputError("--resume continues a run in place: only --strain, --threads and --json may be given");
     run = readRunOrFail(o.resume);
     if (run.params.procedure != "D" || !run.checkpoint)
@@ -69,7 +73,7 @@ int runShear(const ShearOptions& o) {
     outPath = o.output;
   }
   SystemDef def = systemDefFrom(run.params);
-  System sys(def, *run.checkpoint);
+  std::unique_ptr<System> sysp = std::make_unique<System>(def, *run.checkpoint);
   ShearDef d;
   d.inertia = run.params.inertia;
   d.sigma22 = run.params.pressure;
@@ -77,9 +81,11 @@ int runShear(const ShearOptions& o) {
   d.sampleEvery = run.params.sampleEvery;
   d.snapshotEveryStrain = run.params.snapshotEveryStrain;
   if (o.resume.empty()) {
-    sys.setControl(shearRateControl(d.inertia, d.sigma22));
-    run.snapshots.push_back(takeSnapshot(sys));
+    sysp->setControl(shearRateControl(d.inertia, d.sigma22));
+    if (o.start == "affine") sysp = std::make_unique<System>(affineStart(def, *sysp, d.inertia));
+    run.snapshots.push_back(takeSnapshot(*sysp));
   }
+  System& sys = *sysp;
   const double start = sys.shearStrain();
   if (start >= target) {
     if (!o.json) std::printf("%s already at strain %.4f >= %.4f: nothing to do\n", outPath.c_str(), start, target);
@@ -99,7 +105,15 @@ int runShear(const ShearOptions& o) {
   cli::Progress bar("shearing", target - start);
   DriverCallbacks cb;
   cb.progressEvery = 500;
-  cb.sample = [&](const Sample& s) { run.series.push_back(s); };
+  // Every row also gets the localization index of the instantaneous velocity field
+  // (docs/bands.md; its cost is in docs/benchmarks.md).
+  double locSeconds = 0;
+  cb.sample = [&](const Sample& s) {
+    const auto l0 = std::chrono::steady_clock::now();
+    run.series.push_back(s);
+    run.series.back().localization = analysis::localizationIndex(takeSnapshot(sys));
+    locSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - l0).count();
+  };
   cb.snapshot = [&](const System& s) { run.snapshots.push_back(takeSnapshot(s)); };
   cb.progress = [&](const System& s) {
     char extra[96];
@@ -116,9 +130,11 @@ int runShear(const ShearOptions& o) {
   if (run.snapshots.empty() || run.snapshots.back().step != sys.stepCount()) run.snapshots.push_back(takeSnapshot(sys));
   run.checkpoint = sys.state();
   nlohmann::json j{{"strain", sys.shearStrain()}, {"target_strain", target}, {"steps", r.steps},
+                   {"start", o.resume.empty() ? nlohmann::json(o.start) : nlohmann::json(nullptr)},
                    {"interrupted", r.interrupted}, {"wall_seconds", wall}, {"series_rows", run.series.size()},
                    {"snapshots", run.snapshots.size()}, {"output", outPath},
-                   {"particle_steps_per_s", wall > 0 ? double(r.steps) * sys.size() / wall : 0.0}};
+                   {"particle_steps_per_s", wall > 0 ? double(r.steps) * sys.size() / wall : 0.0},
+                   {"localization_seconds", locSeconds}};
   run.resultsJson = j.dump();
   ckpt.write(run);
   if (o.json) {
@@ -151,9 +167,15 @@ void addShear(CLI::App& app, cli::CommandBody& body) {
   sub->add_option("--cell-mass", o->cellMass, "cell mass M in units of N m (default: the packing's)")->check(cli::positive());
   sub->add_option("--checkpoint-every", o->checkpointSeconds, "seconds between checkpoints")
       ->check(cli::positive())->capture_default_str();
+  auto* start = sub->add_option("--start", o->start,
+                                "initial bead velocities: affine (v1 = shear rate (x2 - L2/2), the images' flow) or rest")
+                    ->check(CLI::IsMember({"affine", "rest"}))->capture_default_str();
   sub->add_option("-o,--output", o->output, "output run file (HDF5)");
   sub->add_flag("--json", o->json, "print results as JSON on stdout");
-  sub->callback([o, &body] { body = [o] { return runShear(*o); }; });
+  sub->callback([o, start, &body] {
+    o->startGiven = start->count() > 0;
+    body = [o] { return runShear(*o); };
+  });
 }
 
 }  // namespace bp::app

@@ -60,7 +60,9 @@ LiveRecorder::LiveRecorder(View view, const ViewDef& def, int width, int height,
 }
 
 Frame LiveRecorder::frameOf(const System& sys, View view, int width, int height) {
-  SnapshotView sv = analyseSnapshot(takeSnapshot(sys), sys.contactLaw(), def_.slices, true);
+  Snapshot snap = takeSnapshot(sys);
+  if (slices_ == 0) slices_ = render::viewSlices(def_, snap.cell.L[1]);
+  SnapshotView sv = analyseSnapshot(snap, sys.contactLaw(), slices_, true);
   if (bands_.empty() || bands_.back().strain != sv.snapshot.strain) bands_.push_back(bandColumn(sv));
   FrameData data;
   data.info = info_;

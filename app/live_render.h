@@ -66,6 +66,7 @@ class LiveRecorder {
   std::unique_ptr<render::FrameSink> sink_;
   std::vector<Sample> series_;
   std::vector<render::BandColumn> bands_;
+  int slices_ = 0;  // velocity-field slices, fixed by the first frame
   render::Image last_;
   std::unique_ptr<AnalogyRig> analogy_;
 };

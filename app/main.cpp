@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   bp::app::addPrepare(app, body);
   bp::app::addShear(app, body);
   bp::app::addAnalyze(app, body);
+  bp::app::addProfile(app, body);
   bp::app::addStatic(app, body);
   bp::app::addCompare(app, body);
   bp::app::addBench(app, body);

@@ -1,4 +1,5 @@
 #include "run_common.h"
+#include "shear_start.h"
 
 #include <csignal>
 #include <filesystem>
@@ -98,6 +99,15 @@ nlohmann::json stateSummary(const Sample& s) {
   j["strain"] = s.strain;
   j["steps"] = s.step;
   return j;
+}
+
+System affineStart(const SystemDef& def, const System& sys, double shearRate) {
+  SystemState st = sys.state();
+  const double L1 = st.edges[0].value(), L2 = st.edges[1].value(), dt = st.dt;
+  for (size_t row = 0; row < st.gear[0].size(); ++row)
+    st.gear[3][row] = dt * shearRate * L2 * (st.gear[1][row] - 0.5) / L1;
+  st.offset.x[1] = dt * shearRate * L2;
+  return System(def, st);
 }
 
 }  // namespace bp::app

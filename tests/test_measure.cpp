@@ -71,19 +71,3 @@ TEST(Connectivity, CountsForceCarryingContactsOfCompressedLattice) {
   for (double x : f) EXPECT_NEAR(x, 1.0, 1e-12);
 }
 
-// An affine shear flow v1 = γ̇ (x2 - L2/2) gives the affine profile and local rate 1
-// everywhere, including the slabs next to the Lees-Edwards boundary.
-TEST(VelocityProfile, AffineFlowHasUnitLocalRate) {
-  Configuration cfg = randomGas(2000, 0.3, 4);
-  Snapshot s = snapshotOf(cfg);
-  const double gd = 0.1;
-  s.cell.offsetRate = gd * s.cell.L[1];
-  for (size_t i = 0; i < s.positions.size(); ++i) s.velocities[i] = {gd * (s.positions[i][1] - 0.5 * s.cell.L[1]), 0, 0};
-  VelocityProfile p = velocityProfile(s, 8);
-  double mean = 0;
-  for (auto& v : s.velocities) mean += v[0] / s.velocities.size();
-  for (int k = 0; k < 8; ++k) {
-    EXPECT_NEAR(p.localRate[k], 1.0, 0.05) << k;
-    EXPECT_NEAR(p.v1[k] + mean, p.affine[k], 0.05 * gd * s.cell.L[1]) << k;
-  }
-}

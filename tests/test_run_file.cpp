@@ -71,6 +71,7 @@ void expectSame(const Sample& a, const Sample& b) {
   EXPECT_BITS(a.offset, b.offset);
   EXPECT_BITS(a.shearRate, b.shearRate);
   EXPECT_BITS(a.maxNetForce, b.maxNetForce);
+  EXPECT_BITS(a.localization, b.localization);
   EXPECT_EQ(a.contacts, b.contacts);
 }
 
@@ -187,6 +188,7 @@ Sample makeSample(Rng& rng, uint64_t step) {
   s.offset = value(rng, k++);
   s.shearRate = value(rng, k++);
   s.maxNetForce = value(rng, k++);
+  s.localization = value(rng, k++);
   s.contacts = 1234567890123ull + step;
   return s;
 }
@@ -502,6 +504,21 @@ TEST(RunFile, MissingRequiredGroup) {
     editFile(path, [group](hid_t f) { H5Ldelete(f, group, H5P_DEFAULT); });
     expectFileError([&] { io::readRunFile(path); }, path,
                     std::string("missing required group ") + group);
+  }
+}
+
+// Files written before the localization series existed read with NaN in its place; the
+// other series are untouched.
+TEST(RunFile, MissingLocalizationColumnReadsAsNaN) {
+  const std::string path = scratch() + "/old.h5";
+  const io::RunData run = fullRun();
+  io::writeRunFile(path, run);
+  editFile(path, [](hid_t f) { H5Ldelete(f, "/observables/localization", H5P_DEFAULT); });
+  const io::RunData back = io::readRunFile(path);
+  ASSERT_EQ(back.series.size(), run.series.size());
+  for (size_t k = 0; k < run.series.size(); ++k) {
+    EXPECT_TRUE(std::isnan(back.series[k].localization));
+    EXPECT_BITS(back.series[k].mu, run.series[k].mu);
   }
 }
 

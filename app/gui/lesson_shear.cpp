@@ -21,6 +21,19 @@ namespace bp::gui {
 
 namespace {
 
+/// "Show shear bands": the regime of `beadpack demo --bands` that the GUI can run live
+/// (docs/bands.md, docs/validation.md): soft beads at low I. The GUI's cell is a cube (the
+/// demo's is 1:3:1 and larger), so fewer beads: 400 run at ~1 unit of strain a minute.
+void applyBandsPreset(ShearSettings& s) {
+  s.n = 400;
+  s.kappa = 1000;
+  s.zeta = 0.98;
+  s.inertia = 0.001;
+  s.procedureS = false;
+  s.strain = 1.0;
+  s.stepsPerTick = 2000;
+}
+
 /// What the UI receives from the worker at the sync point.
 struct ShearData {
   bool valid = false;
@@ -63,16 +76,20 @@ class ShearLesson : public Lesson {
         throw SettingError("camera: unknown value '" + v + "' (choose oblique, front, side, top)");
     } else if (k == "orbit") orbit_ = float(parseNumber(k, v, -360, 360));
     else if (k == "zoom") view_.zoom = float(parseNumber(k, v, 0.2, 5));
+    else if (k == "bands") {
+      if (parseBool(k, v)) applyBandsPreset(pending_);
+    }
     else throw SettingError("unknown key '" + k + "' for lesson shear (keys: " + keyList() + ")");
   }
 
   static std::string keyList() {
-    return std::string(kShearKeys) + ", chains, color, camera, orbit, zoom";
+    return std::string(kShearKeys) + ", chains, color, camera, orbit, zoom, bands";
   }
   std::string Keys() const override {
     return "n (50..4000 beads), kappa (κ), zeta (ζ), inertia (I), seed, phi0, procedure (D|S), strain (stop at γ),\n"
            "dtau (S: τ step), speed (steps per tick), threads, chains (on|off), color (velocity|contacts|force|uniform),\n"
-           "camera (oblique|front|side|top), orbit (deg), zoom, skip_o (on: shear without waiting for O's equilibrium)";
+           "camera (oblique|front|side|top), orbit (deg), zoom, skip_o (on: shear without waiting for O's equilibrium),\n"
+           "bands (on: the 'show shear bands' preset: N 400, κ 1000, I 0.001)";
   }
 
   void Start() override {
@@ -123,6 +140,12 @@ class ShearLesson : public Lesson {
       pending_.strain = strain;
     if (pending_.procedureS && ImGui::SliderFloat("δτ / P", &dtau, 0.002f, 0.1f, "%.3f", ImGuiSliderFlags_Logarithmic))
       pending_.dtau = dtau;
+    if (ImGui::Button("Show shear bands")) {
+      applyBandsPreset(pending_);
+      Reset();
+    }
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("Soft beads (κ = 1000) at low I = 0.001: transient bands in the space-time map (live)");
     if (ImGui::Button("Apply & reset all (R)")) Reset();
     ImGui::SameLine();
     bool inO = shown_.valid && shown_.phase == "O";
@@ -221,6 +244,16 @@ class ShearLesson : public Lesson {
   void tick() {
     if (!run_.sys) return;
     run_.tick();
+    // The band map's columns: the same field and slice width as `beadpack render --view
+    // bands` (analysis layer, 1 a slices), one column each time the simulation adds one
+    // (every 0.02 of strain), from the state at the end of that tick.
+    if (run_.bands.size() < bands_.size()) bands_.clear();  // a reset
+    if (run_.bands.size() > bands_.size()) {
+      const System& sy = *run_.sys;
+      render::SnapshotView sv = render::analyseSnapshot(takeSnapshot(sy), sy.contactLaw(), 0, false);
+      bands_.push_back(render::bandColumn(sv));
+      while (bands_.size() < run_.bands.size()) bands_.push_back(bands_.back());
+    }
     if (run_.finished) sim_.setPlaying(false);
     publish(!sim_.playing() || run_.finished);
   }
@@ -231,10 +264,11 @@ class ShearLesson : public Lesson {
     System& sys = *r.sys;
     ShearData d;
     d.valid = true;
-    d.view = std::make_shared<render::SnapshotView>(render::analyseSnapshot(takeSnapshot(sys), sys.contactLaw(), 20, true));
+    d.view = std::make_shared<render::SnapshotView>(render::analyseSnapshot(takeSnapshot(sys), sys.contactLaw(), 0, true));
     d.oSeries = r.oSeries;
     d.series = r.series;
-    d.bands = r.bands;
+    if (r.bands.empty()) bands_.clear();
+    d.bands = bands_;
     d.phase = std::string(1, r.phase);
     d.info = {sys.size(), r.phase == 'D' ? r.s.inertia : 0.0, r.s.kappa, r.s.zeta, d.phase};
     d.steps = sys.stepCount();
@@ -371,6 +405,7 @@ class ShearLesson : public Lesson {
   long received_ = 0;
   Latest<ShearData> data_;
   ShearRun run_;         // worker only
+  std::vector<render::BandColumn> bands_;  // worker only: band columns (analysis field, 1 a slices)
 };
 
 int reg = registerLesson("shear", "Shear a bead pack", [] { return std::unique_ptr<Lesson>(new ShearLesson); });

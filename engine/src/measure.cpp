@@ -148,46 +148,6 @@ std::vector<double> normalisedForces(const std::vector<Contact>& contacts) {
   return f;
 }
 
-// Slab means of v1 (mean over all beads removed). The velocity field is periodic up to
-// the Lees-Edwards jump: v1(x2 + L2) = v1(x2) + Δ̇, which the central difference uses at
-// the top and bottom slabs.
-VelocityProfile velocityProfile(const Snapshot& snap, int nSlices) {
-  if (nSlices < 3) throw std::invalid_argument("a velocity profile needs at least 3 slices");
-  VelocityProfile p;
-  const PeriodicCell& c = snap.cell;
-  const double L2 = c.L[1], w = L2 / nSlices;
-  p.shearRate = c.shearRate();
-  p.x2.resize(nSlices);
-  p.v1.assign(nSlices, 0.0);
-  p.affine.resize(nSlices);
-  p.localRate.assign(nSlices, 0.0);
-  p.count.assign(nSlices, 0);
-  double mean = 0;
-  for (const Vec3& v : snap.velocities) mean += v[0];
-  if (!snap.velocities.empty()) mean /= snap.velocities.size();
-  for (size_t i = 0; i < snap.positions.size() && i < snap.velocities.size(); ++i) {
-    Vec3 r = snap.positions[i];
-    Image im = c.wrap(r);
-    const double v1 = snap.velocities[i][0] + c.shiftVelocity(im)[0];
-    const int k = std::clamp(int(r[1] / w), 0, nSlices - 1);
-    p.v1[k] += v1 - mean;
-    ++p.count[k];
-  }
-  for (int k = 0; k < nSlices; ++k) {
-    p.x2[k] = (k + 0.5) * w;
-    if (p.count[k]) p.v1[k] /= p.count[k];
-    p.affine[k] = p.shearRate * (p.x2[k] - 0.5 * L2);
-  }
-  const double jump = c.offsetRate;
-  for (int k = 0; k < nSlices; ++k) {
-    const double up = k + 1 < nSlices ? p.v1[k + 1] : p.v1[0] + jump;
-    const double down = k > 0 ? p.v1[k - 1] : p.v1[nSlices - 1] - jump;
-    const double rate = (up - down) / (2 * w);
-    p.localRate[k] = p.shearRate != 0 ? rate / p.shearRate : 0.0;
-  }
-  return p;
-}
-
 GapNetwork gapNetwork(const Snapshot& snap, const std::vector<double>& gaps) {
   GapNetwork g;
   if (gaps.empty()) return g;

@@ -38,16 +38,29 @@ double Rng::normal() {
 
 // Random sequential addition with a grid of unit bins (bead diameter 1): a candidate is
 // accepted when no bead in the 27 surrounding bins is closer than 1 (periodic images).
-Configuration randomGas(uint32_t n, double phi, uint64_t seed) {
+Configuration randomGas(uint32_t n, double phi, uint64_t seed) { return randomGas(n, phi, seed, {1, 1, 1}); }
+
+Configuration randomGas(uint32_t n, double phi, uint64_t seed, const Vec3& aspect) {
   if (n < 2) throw std::invalid_argument("a gas needs at least 2 beads");
   if (!(phi > 0 && phi <= 0.4)) throw std::invalid_argument("gas packing fraction must be in (0, 0.4] (random sequential addition jams near 0.38)");
+  for (double a : aspect)
+    if (!std::isfinite(a) || !(a > 0)) throw std::invalid_argument("cell aspect ratios must be finite and > 0");
   Configuration cfg;
-  const double L = std::cbrt(n * M_PI / (6.0 * phi));
-  cfg.cell.L = {L, L, L};
-  const int nb = std::max(1, int(std::floor(L)));
-  const double w = L / nb;
-  std::vector<std::vector<uint32_t>> bins(size_t(nb) * nb * nb);
-  auto binOf = [&](double c) { return std::min(nb - 1, std::max(0, int(c / w))); };
+  // Edges proportional to the aspect, volume n π / (6 φ) (the cube: all three the same L).
+  const double scale = std::cbrt(n * M_PI / (6.0 * phi) / (aspect[0] * aspect[1] * aspect[2]));
+  const Vec3 L{scale * aspect[0], scale * aspect[1], scale * aspect[2]};
+  const bool cube = aspect[0] == aspect[1] && aspect[1] == aspect[2];
+  for (double e : L)
+    if (!cube && !(e > 2.0)) throw std::invalid_argument("a cell edge of " + std::to_string(e) + " a is too short (more beads or a milder aspect)");
+  cfg.cell.L = L;
+  int nb[3];
+  double w[3];
+  for (int k = 0; k < 3; ++k) {
+    nb[k] = std::max(1, int(std::floor(L[k])));
+    w[k] = L[k] / nb[k];
+  }
+  std::vector<std::vector<uint32_t>> bins(size_t(nb[0]) * nb[1] * nb[2]);
+  auto binOf = [&](double c, int k) { return std::min(nb[k] - 1, std::max(0, int(c / w[k]))); };
   Rng rng(seed);
   const uint64_t maxTries = uint64_t(n) * 100000;
   uint64_t tries = 0;
@@ -55,23 +68,24 @@ Configuration randomGas(uint32_t n, double phi, uint64_t seed) {
   while (cfg.positions.size() < n) {
     if (++tries > maxTries)
       throw std::runtime_error("could not place " + std::to_string(n) + " beads at phi = " + std::to_string(phi));
-    Vec3 p{rng.uniform() * L, rng.uniform() * L, rng.uniform() * L};
-    const int b[3] = {binOf(p[0]), binOf(p[1]), binOf(p[2])};
+    Vec3 p{rng.uniform() * L[0], rng.uniform() * L[1], rng.uniform() * L[2]};
+    const int b[3] = {binOf(p[0], 0), binOf(p[1], 1), binOf(p[2], 2)};
     bool ok = true;
-    const int span = nb >= 3 ? 1 : nb;  // small cells: scan everything
-    for (int d0 = -span; d0 <= span && ok; ++d0)
-      for (int d1 = -span; d1 <= span && ok; ++d1)
-        for (int d2 = -span; d2 <= span && ok; ++d2) {
-          const int c0 = ((b[0] + d0) % nb + nb) % nb, c1 = ((b[1] + d1) % nb + nb) % nb,
-                    c2 = ((b[2] + d2) % nb + nb) % nb;
-          for (uint32_t j : bins[(size_t(c0) * nb + c1) * nb + c2]) {
+    int span[3];
+    for (int k = 0; k < 3; ++k) span[k] = nb[k] >= 3 ? 1 : nb[k];  // small cells: scan everything
+    for (int d0 = -span[0]; d0 <= span[0] && ok; ++d0)
+      for (int d1 = -span[1]; d1 <= span[1] && ok; ++d1)
+        for (int d2 = -span[2]; d2 <= span[2] && ok; ++d2) {
+          const int c0 = ((b[0] + d0) % nb[0] + nb[0]) % nb[0], c1 = ((b[1] + d1) % nb[1] + nb[1]) % nb[1],
+                    c2 = ((b[2] + d2) % nb[2] + nb[2]) % nb[2];
+          for (uint32_t j : bins[(size_t(c0) * nb[1] + c1) * nb[2] + c2]) {
             Vec3 dr = cfg.positions[j] - p;
             cfg.cell.minimumImage(dr);
             if (dot(dr, dr) < 1.0) { ok = false; break; }
           }
         }
     if (!ok) continue;
-    bins[(size_t(b[0]) * nb + b[1]) * nb + b[2]].push_back(uint32_t(cfg.positions.size()));
+    bins[(size_t(b[0]) * nb[1] + b[1]) * nb[2] + b[2]].push_back(uint32_t(cfg.positions.size()));
     cfg.positions.push_back(p);
   }
   return cfg;

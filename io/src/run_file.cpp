@@ -56,6 +56,7 @@ struct Field {
   void (*get)(const Sample&, double*);
   void (*set)(Sample&, const double*);
   bool tensor;  // SymTensor: carries the components attribute
+  bool optional = false;  // may be absent (files written before it): the Sample default stays
 };
 
 #define BEADPACK_SCALAR(NAME, MEMBER)                              \
@@ -86,6 +87,9 @@ const Field kFields[] = {
     BEADPACK_SCALAR("offset", offset),
     BEADPACK_SCALAR("shear_rate", shearRate),
     BEADPACK_SCALAR("max_net_force", maxNetForce),
+    // Shear localization index (docs/bands.md); absent in older files → NaN.
+    Field{"localization", 1, [](const Sample& s, double* v) { v[0] = s.localization; },
+          [](Sample& s, const double* v) { s.localization = v[0]; }, false, true},
 };
 #undef BEADPACK_SCALAR
 #undef BEADPACK_TENSOR
@@ -415,6 +419,7 @@ std::vector<Sample> readSamples(hid_t group) {
     rows[r].time = clock.time[r];
   }
   for (const Field& f : kFields) {
+    if (f.optional && !h5::exists(group, f.name)) continue;
     std::vector<long long> trailing;
     if (f.width > 1) trailing.push_back(f.width);
     std::vector<double> v = readValue<double>(group, f.name, T, trailing);

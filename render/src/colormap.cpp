@@ -19,6 +19,12 @@ constexpr float kCoolWarm[][3] = {{59, 76, 192},   {98, 130, 234},  {141, 176, 2
                                   {184, 208, 249}, {221, 221, 221}, {245, 196, 173},
                                   {244, 154, 123}, {222, 96, 77},   {180, 4, 38}};
 
+// The band map's signed scale, one stop per unit of local rate / γ̇ from −1 to 4 (so the map
+// is linear in the rate): backward flow purple, rigid (0) blue, affine (1) white, then
+// orange to dark red for the rates of a band.
+constexpr float kLocalRate[][3] = {{0.42f, 0.05f, 0.47f}, {0.13f, 0.32f, 0.74f}, {0.96f, 0.96f, 0.96f},
+                                   {0.98f, 0.70f, 0.48f}, {0.87f, 0.30f, 0.20f}, {0.58f, 0.02f, 0.10f}};
+
 template <size_t N>
 Rgba interpolate(const float (&table)[N][3], double t, float scale) {
   double x = t * double(N - 1);
@@ -36,9 +42,35 @@ Rgba interpolate(const float (&table)[N][3], double t, float scale) {
 Rgba mapColor(ColorMap map, double t) {
   if (!std::isfinite(t)) return {0.5f, 0.5f, 0.5f, 1};
   t = t < 0 ? 0 : (t > 1 ? 1 : t);
-  return map == ColorMap::Viridis ? interpolate(kViridis, t, 1.0f) : interpolate(kCoolWarm, t, 1.0f / 255.0f);
+  switch (map) {
+    case ColorMap::Viridis:
+      return interpolate(kViridis, t, 1.0f);
+    case ColorMap::CoolWarm:
+      return interpolate(kCoolWarm, t, 1.0f / 255.0f);
+    case ColorMap::LocalRate:
+      return interpolate(kLocalRate, t, 1.0f);
+  }
+  return {0.5f, 0.5f, 0.5f, 1};
 }
 
-const char* colorMapName(ColorMap map) { return map == ColorMap::Viridis ? "viridis" : "coolwarm"; }
+double localRateToT(double rate) {
+  if (!std::isfinite(rate)) return rate;
+  const double t = (rate - kLocalRateMin) / (kLocalRateMax - kLocalRateMin);
+  return t < 0 ? 0 : (t > 1 ? 1 : t);
+}
+
+Rgba localRateColor(double rate) { return mapColor(ColorMap::LocalRate, localRateToT(rate)); }
+
+const char* colorMapName(ColorMap map) {
+  switch (map) {
+    case ColorMap::Viridis:
+      return "viridis";
+    case ColorMap::CoolWarm:
+      return "coolwarm";
+    case ColorMap::LocalRate:
+      return "localrate";
+  }
+  return "?";
+}
 
 }  // namespace bp::render

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "beadpack/analysis/localization.h"
 #include "beadpack/render/views.h"
 
 namespace bp::render {
@@ -43,6 +44,10 @@ void Frame::text(P2 pos, std::string s, float size, const Rgba& c, float alignX,
 
 // --- Snapshot analysis ---
 
+int viewSlices(const ViewDef& def, double L2) {
+  return def.slices > 0 ? std::max(3, def.slices) : analysis::sliceCount(L2, def.sliceWidth);
+}
+
 SnapshotView analyseSnapshot(const Snapshot& snap, const ContactLaw& law, int slices, bool withContacts) {
   SnapshotView sv;
   sv.snapshot = snap;
@@ -66,14 +71,19 @@ SnapshotView analyseSnapshot(const Snapshot& snap, const ContactLaw& law, int sl
   for (size_t i = 0; i < n; ++i)
     if (sv.contactCount[i] > 0 && sv.meanForce > 0)
       sv.beadForce[i] = float(sum[i] / sv.contactCount[i] / sv.meanForce);
-  if (n > 0 && slices > 0) sv.profile = velocityProfile(snap, slices);
+  if (n > 0 && !snap.velocities.empty()) {
+    const int k = slices > 0 ? std::max(3, slices) : analysis::sliceCount(snap.cell.L[1], analysis::kDefaultSliceWidth);
+    sv.profile = analysis::velocityField(snap, k);
+    sv.localization = analysis::localization(sv.profile).index;
+  }
   return sv;
 }
 
 BandColumn bandColumn(const SnapshotView& sv) {
   BandColumn col;
   col.strain = sv.snapshot.strain;
-  col.localRate = sv.profile.localRate;
+  col.localRate = sv.profile.rate;
+  col.localization = sv.localization;
   return col;
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "beadpack/analysis/localization.h"
 #include "beadpack/render/plot.h"
 #include "beadpack/render/views.h"
 
@@ -155,61 +156,93 @@ std::string titleLine(const RunInfo& info, double strain) {
 
 // --- Plot panels ---
 
-void addProfilePanel(Frame& f, const Rect& rect, const VelocityProfile& p, float fs) {
+namespace {
+// A field's slice values v1 / (γ̇ L2) against x2 / L2 (v1 / [√(aP/m)] against x2 without shear).
+Curve profileCurve(const analysis::VelocityField& p, bool normalised) {
+  Curve c;
+  const double vs = normalised ? 1.0 / (p.shearRate * p.L2) : 1.0, xs = p.L2 > 0 ? 1.0 / p.L2 : 1.0;
+  for (size_t k = 0; k < p.x2.size(); ++k) {
+    c.y.push_back(p.x2[k] * xs);
+    c.x.push_back(k < p.v1.size() ? p.v1[k] * vs : NAN);
+  }
+  return c;
+}
+}  // namespace
+
+void addProfilePanel(Frame& f, const Rect& rect, const analysis::VelocityField& p, float fs,
+                     std::span<const analysis::VelocityField> windows) {
   PlotDef def;
   def.rect = rect;
   def.fontSize = fs;
-  def.title = "Velocity profile (cf. Fig. 4)";
-  double L2 = 0;
-  if (!p.x2.empty()) L2 = 2 * p.x2.front() * double(p.x2.size());  // slab centres at (k + ½) L2/n
-  bool normalised = std::abs(p.shearRate) > 0 && L2 > 0;
-  double vs = normalised ? 1.0 / (p.shearRate * L2) : 1.0, xs = L2 > 0 ? 1.0 / L2 : 1.0;
-  Curve sim, aff;
+  const double L2 = p.L2;
+  const bool normalised = std::abs(p.shearRate) > 0 && L2 > 0;
+  const analysis::Localization loc = analysis::localization(p);
+  def.title = windows.empty() ? "Velocity profile (cf. Fig. 4)" : "Velocity profile, then averaged (cf. Fig. 5)";
+  if (std::isfinite(loc.index)) def.title += fmt("   L = %.2f", loc.index);
+  Curve sim = profileCurve(p, normalised), aff;
   sim.color = kBlue;
   sim.markers = true;
   sim.width = 2;
-  sim.label = "slab mean ⟨v₁⟩";
+  sim.label = windows.empty() ? "slice mean ⟨v₁⟩ (" + std::to_string(p.slices()) + " × " + fmt("%.2f a)", p.width) : "instantaneous";
   aff.color = kRed;
   aff.dash = 8;
   aff.width = 1.6f;
   aff.label = "affine γ̇ (x₂ − L₂/2)";
-  for (size_t k = 0; k < p.x2.size(); ++k) {
-    sim.y.push_back(p.x2[k] * xs);
-    sim.x.push_back(k < p.v1.size() ? p.v1[k] * vs : NAN);
-    if (k < p.affine.size()) {
-      aff.y.push_back(p.x2[k] * xs);
-      aff.x.push_back(p.affine[k] * vs);
-    }
+  if (normalised) {
+    aff.y = {0.0, 1.0};
+    aff.x = {-0.5, 0.5};
   }
   def.x.label = normalised ? "v₁ / (γ̇ L₂)" : "v₁  [√(aP/m)]";
   def.y.label = L2 > 0 ? "x₂ / L₂" : "x₂";
   def.y.autoRange = false;
   def.y.min = 0;
-  def.y.max = L2 > 0 ? 1 : 1;
+  def.y.max = 1;
   def.x.includeZero = true;
+  def.curves = {aff, sim};
+  // Fig. 5: the profiles averaged over growing strain windows from the same instant.
+  const Rgba windowColors[] = {kRed, kGreen, kInk, kOrange};
+  const float windowDash[] = {3, 7, 0, 11};
+  for (size_t w = 0; w < windows.size(); ++w) {
+    Curve c = profileCurve(windows[w], normalised);
+    c.color = windowColors[w % 4];
+    c.dash = windowDash[w % 4];
+    c.width = 1.8f;
+    c.label = fmt("after Δγ = %.3g", windows[w].window);
+    def.curves.push_back(std::move(c));
+  }
   if (normalised) {
     def.x.autoRange = false;
     double m = 0.6;
-    for (double v : sim.x)
-      if (std::isfinite(v)) m = std::max(m, std::abs(v) * 1.1);
+    for (const Curve& c : def.curves)
+      for (double v : c.x)
+        if (std::isfinite(v)) m = std::max(m, std::abs(v) * 1.1);
     m = std::ceil(m * 10) / 10;
     def.x.min = -m;
     def.x.max = m;
   }
-  def.curves = {aff, sim};
   def.legend = Legend::TopLeft;
-  addPlot(f, def);
+  PlotArea pa = addPlot(f, def);
+  if (loc.band && L2 > 0) {  // the band: its centre (dotted) and its width (shaded)
+    const double y = loc.position / L2, h = 0.5 * loc.width / L2;
+    for (double yy : {y - h, y + h}) {
+      const double yc = yy - std::floor(yy);
+      f.line(pa.map(pa.x0, yc), pa.map(pa.x1, yc), {0.55f, 0.02f, 0.10f, 0.55f}, 1.0f);
+    }
+    f.text(pa.map(pa.x1, y - std::floor(y)), "band ", 0.9f * fs, {0.55f, 0.02f, 0.10f, 1}, 1.0f, 0.5f);
+  }
 }
 
 void addBandsPanel(Frame& f, const Rect& rect, std::span<const BandColumn> bands, double strainEnd,
-                   const ViewDef& vd, float fs) {
+                   const ViewDef&, float fs) {
   PlotDef def;
   def.rect = rect;
   def.fontSize = fs;
-  def.title = "Local shear rate, space-time (cf. Fig. 5)";
+  def.title = "Local shear rate, space-time (cf. Figs. 4-5)";
+  if (!bands.empty() && std::isfinite(bands.back().localization))
+    def.title += fmt("   L = %.2f", bands.back().localization);
   def.grid = false;
   def.legend = Legend::None;
-  def.rightMargin = 6.0f * fs;
+  def.rightMargin = 7.0f * fs;
   def.x.label = "strain γ";
   def.y.label = "x₂ / L₂";
   def.y.autoRange = false;
@@ -222,28 +255,27 @@ void addBandsPanel(Frame& f, const Rect& rect, std::span<const BandColumn> bands
   def.x.min = s0 - ds / 2;
   def.x.max = std::max(s1 + ds / 2, def.x.min + 1e-6);
   PlotArea pa = addPlot(f, def);
-  double logR = std::log(std::max(1.0001, vd.bandRange));
-  auto color = [&](double rate) {
-    double t = rate > 0 ? 0.5 + 0.5 * std::log(rate) / logR : 0.0;
-    return mapColor(ColorMap::CoolWarm, t);
-  };
   for (size_t c = 0; c < bands.size(); ++c) {
     double left = c == 0 ? bands[c].strain - ds / 2 : 0.5 * (bands[c - 1].strain + bands[c].strain);
     double right = c + 1 == bands.size() ? bands[c].strain + ds / 2 : 0.5 * (bands[c].strain + bands[c + 1].strain);
     size_t n = bands[c].localRate.size();
     for (size_t k = 0; k < n; ++k) {
       P2 a = pa.map(left, double(k + 1) / double(n)), b = pa.map(right, double(k) / double(n));
-      f.fillRect({a.x, a.y, b.x - a.x + 0.5f, b.y - a.y + 0.5f}, color(bands[c].localRate[k]));
+      f.fillRect({a.x, a.y, b.x - a.x + 0.5f, b.y - a.y + 0.5f}, localRateColor(bands[c].localRate[k]));
     }
   }
-  // Redraw the frame over the cells (fills are under lines already).
+  // Signed, linear colour bar: negative (backward) rates, 0 (rigid) and 1 (affine) distinct.
   ColorBar bar;
-  bar.map = ColorMap::CoolWarm;
+  bar.map = ColorMap::LocalRate;
   bar.rect = {pa.area.x + pa.area.w + 1.2f * fs, pa.area.y + 0.05f * pa.area.h, 0.9f * fs, 0.9f * pa.area.h};
   bar.fontSize = fs;
   bar.label = "local rate / γ̇";
-  for (double v = 1.0 / vd.bandRange; v <= vd.bandRange * 1.0001; v *= 2)
-    bar.ticks.push_back({0.5 + 0.5 * std::log(v) / logR, formatTick(v, v < 1 ? 0.01 : 1)});
+  for (int v = int(kLocalRateMin); v <= int(kLocalRateMax); ++v) {
+    std::string label = v == int(kLocalRateMin) ? "≤ −1" : v == int(kLocalRateMax) ? "≥ 4" : fmt("%.0f", double(v));
+    if (v == 0) label = "0 rigid";
+    if (v == 1) label = "1 affine";
+    bar.ticks.push_back({localRateToT(v), label});
+  }
   addColorBar(f, bar);
 }
 
@@ -488,7 +520,7 @@ Frame buildFrame(View view, const FrameData& d, const ViewDef& def, int width, i
                     strainCaption(("Force chains, f > " + fmt("%g", def.forceThreshold)).c_str(), d.strain));
       break;
     case View::Profile:
-      addProfilePanel(f, inset, d.snapshot->profile, fs);
+      addProfilePanel(f, inset, d.snapshot->profile, fs, d.windows);
       break;
     case View::Bands:
       addBandsPanel(f, inset, d.bands, d.strainEnd, def, fs);

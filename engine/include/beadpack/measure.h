@@ -1,9 +1,11 @@
 // Measurements of the paper (§III-IV, Appendix B, C): per-state samples, snapshots,
-// contact networks, fabric, force distributions, velocity profiles and order parameters.
+// contact networks, fabric, force distributions and order parameters. (The velocity field
+// and shear localization are in the analysis layer: beadpack/analysis/velocity_field.h.)
 #pragma once
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "beadpack/cell.h"
@@ -32,6 +34,9 @@ struct Sample {
   double shearRate = 0;   ///< γ̇ = Δ̇/L2 at this instant
   double maxNetForce = 0; ///< max_i |F_i| [P a²]
   uint64_t contacts = 0;  ///< force-carrying contacts N_c
+  /// Shear localization index of the instantaneous velocity field (docs/bands.md), filled
+  /// by the analysis layer (beadpack_analysis) where a run is sheared; NaN if not measured.
+  double localization = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Evaluates the System at its current state (forces recomputed there) and measures.
@@ -72,18 +77,6 @@ SymTensor fabricTensor(const std::vector<Contact>& contacts, double minForce = 0
 
 /// Normalised force distribution f = F_N/⟨F_N⟩ over force-carrying contacts.
 std::vector<double> normalisedForces(const std::vector<Contact>& contacts);
-
-/// Velocity profile: nSlices slabs along x2; mean v1 per slab, the affine value γ̇(x2 - L2/2)
-/// at its centre, and the local shear rate (central difference of slab means) / γ̇.
-struct VelocityProfile {
-  std::vector<double> x2;         ///< slab centres [a]
-  std::vector<double> v1;         ///< mean v1 per slab (mean over all beads removed)
-  std::vector<double> affine;     ///< γ̇ (x2 - L2/2)
-  std::vector<double> localRate;  ///< (∂v1/∂x2)/γ̇ per slab (periodic, Lees-Edwards aware)
-  std::vector<int> count;         ///< beads per slab
-  double shearRate = 0;           ///< γ̇ used for normalisation
-};
-VelocityProfile velocityProfile(const Snapshot& snap, int nSlices);
 
 /// Near-neighbour network C_h (paper §IV A): pairs with gap r - a <= h.
 /// z(h) = 2 N(h)/N and the fabric component F12^h, for each h in `gaps`.

@@ -34,6 +34,10 @@ class Rng {
 /// Random non-overlapping "gas" of n beads of diameter 1 in a cubic cell at packing
 /// fraction phi (random sequential addition; phi ≤ 0.35 recommended). Procedure O's start.
 Configuration randomGas(uint32_t n, double phi, uint64_t seed);
+/// The same in a box of edges proportional to `aspect` (L1 : L2 : L3; {1,1,1}: the cube,
+/// bead for bead identical to the three-argument form). Throws std::invalid_argument for a
+/// non-positive or non-finite aspect, or an edge below 2 a.
+Configuration randomGas(uint32_t n, double phi, uint64_t seed, const Vec3& aspect);
 
 /// Face-centred cubic lattice of m³ unit cells (4 m³ beads), nearest-neighbour distance d.
 Configuration fccLattice(int m, double d);

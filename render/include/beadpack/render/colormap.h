@@ -10,7 +10,14 @@ namespace bp::render {
 enum class ColorMap {
   Viridis,   ///< sequential, perceptually uniform
   CoolWarm,  ///< diverging: blue - grey - red, centre at t = 0.5
+  LocalRate, ///< signed local shear rate / γ̇ on [−1, 4], linear: purple (−1) blue (0) white (1, affine) red (4)
 };
+
+/// The LocalRate map's range of local rate / γ̇ and its position t in [0, 1] (clamped).
+inline constexpr double kLocalRateMin = -1, kLocalRateMax = 4;
+double localRateToT(double rate);
+/// Colour of a local rate / γ̇ (LocalRate map; NaN: mid grey).
+Rgba localRateColor(double rate);
 
 /// Colour at t in [0, 1] (clamped; NaN maps to mid grey).
 Rgba mapColor(ColorMap map, double t);

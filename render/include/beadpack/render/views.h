@@ -4,12 +4,14 @@
 // a time, so a live simulation can feed the same builders as a run file.
 #pragma once
 
+#include <limits>
 #include <span>
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "beadpack/analysis/velocity_field.h"
 #include "beadpack/cell.h"
 #include "beadpack/contact.h"
 #include "beadpack/measure.h"
@@ -75,8 +77,9 @@ struct ViewDef {
   double forceColorMax = 4;   ///< f at the top of the chain colour bar [-]
   float chainRadius = 0.07f;  ///< tube radius at f = 1 [a]; grows as √f
   float ghostRadius = 0.18f;  ///< bead radius in the forces view [a]
-  int slices = 20;            ///< x2 slabs of the profile and the band map [-]
-  double bandRange = 4;       ///< band map colours span local rate / γ̇ in [1/r, r] (log scale) [-]
+  double sliceWidth = 1;      ///< slice width of the velocity field [a] (slices = round(L2/width))
+  int slices = 0;             ///< exact slice count instead (0: from sliceWidth) [-]
+  std::vector<double> windows;  ///< profile view: also draw the profiles averaged over these strain windows (Fig. 5)
 };
 
 /// What the title line says about the run.
@@ -95,15 +98,20 @@ struct SnapshotView {
   std::vector<int> contactCount;       ///< force-carrying contacts per bead
   std::vector<float> beadForce;        ///< mean F_N over the bead's contacts / ⟨F_N⟩ (0 if none)
   double meanForce = 0;                ///< ⟨F_N⟩ over force-carrying contacts [P a²]
-  VelocityProfile profile;             ///< velocityProfile(snapshot, slices)
+  analysis::VelocityField profile;     ///< the instantaneous velocity field (docs/bands.md)
+  double localization = std::numeric_limits<double>::quiet_NaN();  ///< its localization index L (NaN without shear)
 };
-/// withContacts = false skips the contact search (profile-only views).
-SnapshotView analyseSnapshot(const Snapshot& snap, const ContactLaw& law, int slices = 20, bool withContacts = true);
+/// withContacts = false skips the contact search (profile-only views). slices: the exact
+/// slice count of the velocity field; <= 0: round(L2 / 1 a) (analysis::kDefaultSliceWidth).
+SnapshotView analyseSnapshot(const Snapshot& snap, const ContactLaw& law, int slices = 0, bool withContacts = true);
+/// The slice count a view definition asks for at edge L2 (def.slices, else from def.sliceWidth).
+int viewSlices(const ViewDef& def, double L2);
 
-/// One column of the space-time band map: the local rate per x2 slab at a strain.
+/// One column of the space-time band map: the local rate per x2 slice at a strain.
 struct BandColumn {
   double strain = 0;               ///< γ
-  std::vector<double> localRate;   ///< (∂v1/∂x2)/γ̇ per slab, bottom (x2 = 0) first
+  std::vector<double> localRate;   ///< (∂v1/∂x2)/γ̇ per slice (slice-centred), bottom (x2 = 0) first
+  double localization = std::numeric_limits<double>::quiet_NaN();  ///< localization index L of the column (NaN: none)
 };
 BandColumn bandColumn(const SnapshotView& sv);
 
@@ -120,6 +128,7 @@ struct FrameData {
   std::span<const BandColumn> bands;       ///< band columns up to now
   double strain = 0;                       ///< current strain γ (title line)
   double strainEnd = 0;                    ///< strain axis end for series/bands (0: fit the data)
+  std::span<const analysis::VelocityField> windows;  ///< profile view: window-averaged fields (Fig. 5)
 #ifdef BEADPACK_RENDER_HAVE_TOYMODEL
   const toy::SliderFrame* slider = nullptr;  ///< the toy model (slider, analogy views)
   const AnalogyData* analogy = nullptr;          ///< the slider side of the analogy view
@@ -174,7 +183,10 @@ struct BeadColoring {
 BeadColoring beadColoring(const SnapshotView& sv, ColorBy by);
 
 /// Plot panels (each fills `rect`, fontSize the tick-label size in px).
-void addProfilePanel(Frame& f, const Rect& rect, const VelocityProfile& profile, float fontSize);
+/// The velocity profile; with `windows`, also the profiles averaged over strain windows from
+/// the same instant (Fig. 5), one curve each.
+void addProfilePanel(Frame& f, const Rect& rect, const analysis::VelocityField& profile, float fontSize,
+                     std::span<const analysis::VelocityField> windows = {});
 void addBandsPanel(Frame& f, const Rect& rect, std::span<const BandColumn> bands, double strainEnd,
                    const ViewDef& def, float fontSize);
 void addSeriesPanel(Frame& f, const Rect& rect, std::span<const Sample> series, double strainEnd, float fontSize);
