@@ -92,8 +92,10 @@ int runDemo(const DemoOptions& o) {
   cli::Progress bar("[2/3] procedure D + movie", o.strain);
   cb.progress = [&](const System& s) {
     bar.update(s.shearStrain());
+    if (o.bands) rec.accumulateField(s);  // band columns averaged over each frame's strain window
     return !stopRequested();
   };
+  if (o.bands) cb.progressEvery = 100;
   std::fprintf(stderr, "[2/3] procedure D: shearing at I = %g to strain %g, rendering %d frames...\n", o.inertia,
                o.strain, o.frames);
   ShearResult sr = runProcedureD(sys, d, cb);

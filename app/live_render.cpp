@@ -1,5 +1,7 @@
 #include "live_render.h"
 
+#include "beadpack/analysis/localization.h"
+
 #include <cstdio>
 
 #include "beadpack/measure.h"
@@ -63,8 +65,20 @@ Frame LiveRecorder::frameOf(const System& sys, View view, int width, int height)
   Snapshot snap = takeSnapshot(sys);
   if (slices_ == 0) slices_ = render::viewSlices(def_, snap.cell.L[1]);
   SnapshotView sv = analyseSnapshot(snap, sys.contactLaw(), slices_, true);
-  if (bands_.empty() || bands_.back().strain != sv.snapshot.strain) bands_.push_back(bandColumn(sv));
   FrameData data;
+  std::vector<analysis::VelocityField> averaged;
+  if (window_.size() > 1) {  // the column and the profile: averaged over the frame's window
+    averaged.push_back(analysis::averageFields(window_));
+    data.windows = averaged;
+  }
+  if (bands_.empty() || bands_.back().strain != sv.snapshot.strain) {
+    render::BandColumn col = bandColumn(sv);
+    if (!averaged.empty()) {
+      col.localRate = averaged[0].rate;
+      col.localization = analysis::localization(averaged[0]).index;
+    }
+    bands_.push_back(std::move(col));
+  }
   data.info = info_;
   data.snapshot = &sv;
   data.series = series_;
@@ -79,9 +93,16 @@ Frame LiveRecorder::frameOf(const System& sys, View view, int width, int height)
   return buildFrame(view, data, def_, width, height);
 }
 
+void LiveRecorder::accumulateField(const System& sys) {
+  Snapshot snap = takeSnapshot(sys);
+  if (slices_ == 0) slices_ = render::viewSlices(def_, snap.cell.L[1]);
+  window_.push_back(analysis::velocityField(snap, slices_));
+}
+
 void LiveRecorder::addFrame(const System& sys) {
   last_ = renderer_->render(frameOf(sys, view_, width_, height_));
   sink_->add(last_);
+  window_.clear();
 }
 
 render::Image LiveRecorder::still(const System& sys, View view, int width, int height) {

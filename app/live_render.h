@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "beadpack/analysis/velocity_field.h"
 #include "beadpack/render/movie.h"
 #include "beadpack/render/offscreen.h"
 #include "beadpack/render/views.h"
@@ -43,6 +44,11 @@ class LiveRecorder {
                const render::RunInfo& info, double strainEnd, int fps = 25);
   /// A time-series row (kept for the series panels).
   void addSample(const Sample& s) { series_.push_back(s); }
+  /// Adds the system's instantaneous velocity field to the current frame's window: the band
+  /// map column and the profile of the next frame are then the average of the fields added
+  /// since the previous frame (a short-time average that removes the vibrational noise of
+  /// instantaneous profiles at low I; docs/bands.md). Without calls: instantaneous.
+  void accumulateField(const System& sys);
   /// Renders a frame of the system's current state.
   void addFrame(const System& sys);
   /// The last frame rendered (for a summary PNG).
@@ -67,6 +73,7 @@ class LiveRecorder {
   std::vector<Sample> series_;
   std::vector<render::BandColumn> bands_;
   int slices_ = 0;  // velocity-field slices, fixed by the first frame
+  std::vector<analysis::VelocityField> window_;  // fields since the last frame (accumulateField)
   render::Image last_;
   std::unique_ptr<AnalogyRig> analogy_;
 };

@@ -7,7 +7,7 @@ namespace bp::app {
 
 /// The default of `shear --start` (and of `demo`): the affine start (docs/validation.md,
 /// "Starting procedure D").
-inline constexpr bool kAffineStartDefault = false;
+inline constexpr bool kAffineStartDefault = true;
 
 /// `shear --start affine`: the system with its beads on the affine flow v1 = γ̇ (x2 − L2/2)
 /// that the Lees-Edwards images move with (as the exported LAMMPS deck starts), instead of

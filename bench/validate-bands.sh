@@ -4,7 +4,7 @@
 # steady shear at I = 3.2e-2, 3.2e-3, 3.2e-4 (snapshots dense enough for Fig. 5's windows).
 #   bench/validate-bands.sh BEADPACK OUTDIR [stage]
 # (run the low stage under `nice -n 5`.)
-# stage: pack | high (the two larger I) | low (I = 3.2e-4, long: resumable with
+# stage: pack | start (I = 3.2e-2 from rest and affine) | mid (I = 3.2e-3) | low (I = 3.2e-4, long: resumable with
 #   `beadpack shear --resume OUTDIR/D-I0.00032.h5 --strain G`) | analyse (profiles, JSON).
 # Each step writes OUTDIR/<name>.json (command --json output + command line + wall time).
 set -euo pipefail
@@ -14,9 +14,9 @@ source "$(dirname "$0")/lib.sh"
 if [ "$stage" = pack ] || [ "$stage" = all ]; then
   run "O-1372-k8400" "$bp" prepare --n 1372 --kappa 8400 --zeta 0.98 --seed 1 --threads 1 -o "$out/pack.h5"
 fi
-if [ "$stage" = high ] || [ "$stage" = all ]; then
-  run "D-I0.032" "$bp" shear "$out/pack.h5" --inertia 0.032 --strain 3 --start affine --snapshot-every-strain 0.002 --threads 1 -o "$out/D-I0.032.h5"
-  run "D-I0.0032" "$bp" shear "$out/pack.h5" --inertia 0.0032 --strain 3 --start affine --snapshot-every-strain 0.002 --threads 1 -o "$out/D-I0.0032.h5"
+# I = 3.2e-2 is the affine-start run of the "start" stage below (strain 2, snapshots every 0.01).
+if [ "$stage" = mid ] || [ "$stage" = all ]; then
+  run "D-I0.0032" "$bp" shear "$out/pack.h5" --inertia 0.0032 --strain 1.5 --start affine --snapshot-every-strain 0.002 --threads 1 -o "$out/D-I0.0032.h5"
 fi
 if [ "$stage" = low ] || [ "$stage" = all ]; then
   run "D-I0.00032" "$bp" shear "$out/pack.h5" --inertia 0.00032 --strain 3 --snapshot-every-strain 0.002 --threads 1 --checkpoint-every 120 -o "$out/D-I0.00032.h5"
@@ -24,6 +24,7 @@ fi
 if [ "$stage" = analyse ] || [ "$stage" = all ]; then
   for I in 0.032 0.0032 0.00032; do
     f="$out/D-I$I.h5"
+    [ "$I" = 0.032 ] && f="$out/D-I0.032-start-affine.h5"
     [ -s "$f" ] || { echo "skip I = $I (no $f)"; continue; }
     run "D-I$I-analysis" "$bp" analyze "$f"
     # Fig. 4: two instantaneous profiles at random times of the steady part (seeded: repeatable).

@@ -207,7 +207,7 @@ void addProfilePanel(Frame& f, const Rect& rect, const analysis::VelocityField& 
     c.color = windowColors[w % 4];
     c.dash = windowDash[w % 4];
     c.width = 1.8f;
-    c.label = fmt("after Δγ = %.3g", windows[w].window);
+    c.label = fmt("mean over Δγ = %.3g", windows[w].window);
     def.curves.push_back(std::move(c));
   }
   if (normalised) {
