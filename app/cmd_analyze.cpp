@@ -16,6 +16,7 @@ struct AnalyzeOptions {
   int forceBins = 20;
   double forceMax = 5.0;
   bool json = false;
+  bool noMicrostructure = false;
 };
 
 int runAnalyze(const AnalyzeOptions& o) {
@@ -24,6 +25,7 @@ int runAnalyze(const AnalyzeOptions& o) {
   ao.fromStrain = o.fromStrain;
   ao.forceBins = o.forceBins;
   ao.forceMax = o.forceMax;
+  ao.microstructure = !o.noMicrostructure;
   nlohmann::json j = analyzeRun(run, o.input, ao);
   if (o.json) {
     cli::printJson(j);
@@ -71,6 +73,8 @@ void addAnalyze(CLI::App& app, cli::CommandBody& body) {
   sub->add_option("--force-bins", o->forceBins, "bins of the force distribution")->check(CLI::Range(2, 10000))->capture_default_str();
   sub->add_option("--force-max", o->forceMax, "upper end of the force histogram, in units of <F_N>")
       ->check(cli::positive())->capture_default_str();
+  sub->add_flag("--no-microstructure", o->noMicrostructure,
+                "skip the per-snapshot analyses (forces, fabric, bond order): fast on runs with many snapshots");
   sub->add_flag("--json", o->json, "print results as JSON on stdout");
   sub->callback([o, &body] { body = [o] { return runAnalyze(*o); }; });
 }

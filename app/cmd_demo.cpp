@@ -36,7 +36,7 @@ struct DemoOptions {
 };
 
 // The --bands regime (docs/validation.md, "Shear bands"): what is used unless given.
-constexpr uint32_t kBandsN = 1500;
+constexpr uint32_t kBandsN = 1000;
 constexpr double kBandsKappa = 1000, kBandsInertia = 1e-3, kBandsStrain = 0.6;
 constexpr int kBandsFrames = 120;
 const Vec3 kBandsAspect{1, 3, 1};
@@ -92,7 +92,7 @@ int runDemo(const DemoOptions& o) {
   cli::Progress bar("[2/3] procedure D + movie", o.strain);
   cb.progress = [&](const System& s) {
     bar.update(s.shearStrain());
-    if (o.bands) rec.accumulateField(s);  // band columns averaged over each frame's strain window
+    if (o.bands) rec.accumulateField(s);  // band columns averaged over the trailing 0.02 of strain
     return !stopRequested();
   };
   if (o.bands) cb.progressEvery = 100;
@@ -150,7 +150,7 @@ int runDemo(const DemoOptions& o) {
 void addDemo(CLI::App& app, cli::CommandBody& body) {
   auto o = std::make_shared<DemoOptions>();
   auto* sub = app.add_subcommand("demo", "Assemble, shear and film a small bead pack (what `make demo` runs)");
-  auto* n = sub->add_option("--n", o->n, "beads (--bands: 1500)")->check(CLI::Range(50u, 5000u))->capture_default_str();
+  auto* n = sub->add_option("--n", o->n, "beads (--bands: 1000)")->check(CLI::Range(50u, 5000u))->capture_default_str();
   auto* kappa = sub->add_option("--kappa", o->kappa, "stiffness number (--bands: 1000)")->check(cli::positive())->capture_default_str();
   auto* inertia = sub->add_option("--inertia", o->inertia, "inertial number I (--bands: 0.001)")
                       ->check(cli::inRange(1e-4, 1.0))->capture_default_str();

@@ -93,16 +93,22 @@ Frame LiveRecorder::frameOf(const System& sys, View view, int width, int height)
   return buildFrame(view, data, def_, width, height);
 }
 
+// The window trails the current state by kFieldWindow of strain: Fig. 5's 0.02, over which
+// the paper's localized profile is still localized while the vibrational noise averages out.
+constexpr double kFieldWindow = 0.02;
+
 void LiveRecorder::accumulateField(const System& sys) {
   Snapshot snap = takeSnapshot(sys);
   if (slices_ == 0) slices_ = render::viewSlices(def_, snap.cell.L[1]);
   window_.push_back(analysis::velocityField(snap, slices_));
+  size_t old = 0;
+  while (old + 1 < window_.size() && window_[old].strain < snap.strain - kFieldWindow) ++old;
+  window_.erase(window_.begin(), window_.begin() + long(old));
 }
 
 void LiveRecorder::addFrame(const System& sys) {
   last_ = renderer_->render(frameOf(sys, view_, width_, height_));
   sink_->add(last_);
-  window_.clear();
 }
 
 render::Image LiveRecorder::still(const System& sys, View view, int width, int height) {

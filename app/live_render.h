@@ -44,9 +44,9 @@ class LiveRecorder {
                const render::RunInfo& info, double strainEnd, int fps = 25);
   /// A time-series row (kept for the series panels).
   void addSample(const Sample& s) { series_.push_back(s); }
-  /// Adds the system's instantaneous velocity field to the current frame's window: the band
-  /// map column and the profile of the next frame are then the average of the fields added
-  /// since the previous frame (a short-time average that removes the vibrational noise of
+  /// Adds the system's instantaneous velocity field to a window trailing the current state
+  /// by 0.02 of strain: the band map column and the profile overlay of the next frame are the
+  /// average of the fields in it (a short-time average that removes the vibrational noise of
   /// instantaneous profiles at low I; docs/bands.md). Without calls: instantaneous.
   void accumulateField(const System& sys);
   /// Renders a frame of the system's current state.

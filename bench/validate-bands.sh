@@ -22,11 +22,12 @@ if [ "$stage" = low ] || [ "$stage" = all ]; then
   run "D-I0.00032" "$bp" shear "$out/pack.h5" --inertia 0.00032 --strain 3 --snapshot-every-strain 0.002 --threads 1 --checkpoint-every 120 -o "$out/D-I0.00032.h5"
 fi
 if [ "$stage" = analyse ] || [ "$stage" = all ]; then
-  for I in 0.032 0.0032 0.00032; do
+  for I in ${BANDS_I:-0.032 0.0032 0.00032}; do
     f="$out/D-I$I.h5"
     [ "$I" = 0.032 ] && f="$out/D-I0.032-start-affine.h5"
+    [ -n "${BANDS_LOW_FILE:-}" ] && [ "$I" = 0.00032 ] && f="$BANDS_LOW_FILE"  # a copy of the run in progress
     [ -s "$f" ] || { echo "skip I = $I (no $f)"; continue; }
-    run "D-I$I-analysis" "$bp" analyze "$f"
+    run "D-I$I-analysis" "$bp" analyze "$f" --no-microstructure
     # Fig. 4: two instantaneous profiles at random times of the steady part (seeded: repeatable).
     read -r g1 g2 < <(python3 - "$out/D-I$I-analysis.json" "$I" <<'PY'
 import json, random, sys
