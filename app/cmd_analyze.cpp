@@ -17,6 +17,7 @@ struct AnalyzeOptions {
   double forceMax = 5.0;
   double dropThreshold = 1e-4;
   bool json = false;
+  bool noMicrostructure = false;
 };
 
 int runAnalyze(const AnalyzeOptions& o) {
@@ -26,6 +27,7 @@ int runAnalyze(const AnalyzeOptions& o) {
   ao.forceBins = o.forceBins;
   ao.forceMax = o.forceMax;
   ao.dropThreshold = o.dropThreshold;
+  ao.microstructure = !o.noMicrostructure;
   nlohmann::json j = analyzeRun(run, o.input, ao);
   if (o.json) {
     cli::printJson(j);
@@ -89,6 +91,8 @@ void addAnalyze(CLI::App& app, cli::CommandBody& body) {
       ->check(cli::physical(cli::Quantity::ForceRatio))->capture_default_str();
   sub->add_option("--drop-threshold", o->dropThreshold, "procedure Q: a fall of mu larger than this is a stress drop")
       ->check(cli::physical(cli::Quantity::Friction))->capture_default_str();
+  sub->add_flag("--no-microstructure", o->noMicrostructure,
+                "skip the per-snapshot analyses (forces, fabric, bond order): fast on runs with many snapshots");
   sub->add_flag("--json", o->json, "print results as JSON on stdout");
   sub->callback([o, &body] { body = [o] { return runAnalyze(*o); }; });
 }

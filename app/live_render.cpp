@@ -1,5 +1,7 @@
 #include "live_render.h"
 
+#include "beadpack/analysis/localization.h"
+
 #include <cstdio>
 
 #include "beadpack/measure.h"
@@ -60,9 +62,23 @@ LiveRecorder::LiveRecorder(View view, const ViewDef& def, int width, int height,
 }
 
 Frame LiveRecorder::frameOf(const System& sys, View view, int width, int height) {
-  SnapshotView sv = analyseSnapshot(takeSnapshot(sys), sys.contactLaw(), def_.slices, true);
-  if (bands_.empty() || bands_.back().strain != sv.snapshot.strain) bands_.push_back(bandColumn(sv));
+  Snapshot snap = takeSnapshot(sys);
+  if (slices_ == 0) slices_ = render::viewSlices(def_, snap.cell.L[1]);
+  SnapshotView sv = analyseSnapshot(snap, sys.contactLaw(), slices_, true);
   FrameData data;
+  std::vector<analysis::VelocityField> averaged;
+  if (window_.size() > 1) {  // the column and the profile: averaged over the frame's window
+    averaged.push_back(analysis::averageFields(window_));
+    data.windows = averaged;
+  }
+  if (bands_.empty() || bands_.back().strain != sv.snapshot.strain) {
+    render::BandColumn col = bandColumn(sv);
+    if (!averaged.empty()) {
+      col.localRate = averaged[0].rate;
+      col.localization = analysis::localization(averaged[0]).index;
+    }
+    bands_.push_back(std::move(col));
+  }
   data.info = info_;
   data.snapshot = &sv;
   data.series = series_;
@@ -75,6 +91,19 @@ Frame LiveRecorder::frameOf(const System& sys, View view, int width, int height)
     analogy_->attach(data);
   }
   return buildFrame(view, data, def_, width, height);
+}
+
+// The window trails the current state by kFieldWindow of strain: Fig. 5's 0.02, over which
+// the paper's localized profile is still localized while the vibrational noise averages out.
+constexpr double kFieldWindow = 0.02;
+
+void LiveRecorder::accumulateField(const System& sys) {
+  Snapshot snap = takeSnapshot(sys);
+  if (slices_ == 0) slices_ = render::viewSlices(def_, snap.cell.L[1]);
+  window_.push_back(analysis::velocityField(snap, slices_));
+  size_t old = 0;
+  while (old + 1 < window_.size() && window_[old].strain < snap.strain - kFieldWindow) ++old;
+  window_.erase(window_.begin(), window_.begin() + long(old));
 }
 
 void LiveRecorder::addFrame(const System& sys) {
