@@ -328,7 +328,7 @@ int runImport(const ImportOptions& o) {
   if (!(dtRun > 0) && frames.size() >= 2 && frames[1].step > frames[0].step && time[1] > time[0])
     dtRun = (time[1] - time[0]) / double(frames[1].step - frames[0].step);
   const bool halfStep = !frames.front().forces.empty() && !frames.front().velocities.empty() && dtRun > 0;
-  if (!halfStep && !frames.front().velocities.empty() && !o.json)
+  if (!halfStep && !frames.front().velocities.empty() && !frames.front().stateDump && !o.json)
     std::fprintf(stderr, "import-lammps: note: the dump has no fx fy fz (or no time step): damping forces are "
                          "evaluated with the full-step velocities (biased for velocity-Verlet runs; docs/lammps.md)\n");
   cli::Progress progress("import-lammps", double(frames.size()));
@@ -339,7 +339,8 @@ int runImport(const ImportOptions& o) {
     // its damping used the half-step velocities. A file's first frame is its run's setup
     // output (forces of the dumped state itself): no correction (docs/lammps.md, Round trip).
     io::DumpFrame atForces = frames[k];
-    const bool setupFrame = frames[k].firstInFile || frames[k].step == 0;
+    // A dump from `beadpack export` holds each snapshot as it was: nothing to correct.
+    const bool setupFrame = frames[k].firstInFile || frames[k].step == 0 || frames[k].stateDump;
     if (!setupFrame && dtRun > 0) atForces.xy -= rate[k] * dtRun;
     Snapshot s = io::frameToSnapshot(atForces, rate[k]);
     s.time = time[k];

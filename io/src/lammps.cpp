@@ -378,6 +378,11 @@ std::vector<DumpFrame> readLammpsDump(const std::string& path, uint32_t expectN)
       fail(path, L.lineNo, "mixed scaled and unscaled coordinate columns");
     const bool haveV = cv[0] >= 0 && cv[1] >= 0 && cv[2] >= 0;
     const bool haveF = cf[0] >= 0 && cf[1] >= 0 && cf[2] >= 0;
+    {  // beadpack export's dump: the "contacts rattler" columns only it writes
+      bool contacts = false, rattler = false;
+      for (const auto& c : cols) contacts = contacts || c == "contacts", rattler = rattler || c == "rattler";
+      fr.stateDump = contacts && rattler;
+    }
     fr.positions.assign(n, Vec3{0, 0, 0});
     if (haveV) fr.velocities.assign(n, Vec3{0, 0, 0});
     if (haveF) fr.forces.assign(n, Vec3{0, 0, 0});

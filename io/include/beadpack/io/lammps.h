@@ -82,6 +82,9 @@ struct DumpFrame {
   uint64_t step = 0;
   double time = -1;             ///< from ITEM: TIME, −1 when absent
   bool firstInFile = false;     ///< the first frame of its file: a run's setup output
+  /// Written by `beadpack export --format lammps-dump` (it has the columns contacts and
+  /// rattler): positions, velocities and box of one instant, not LAMMPS's after-step output.
+  bool stateDump = false;
   double lo[3] = {0, 0, 0};     ///< xlo, ylo, zlo (bounds converted back from *_bound)
   double hi[3] = {0, 0, 0};
   double xy = 0, xz = 0, yz = 0;
