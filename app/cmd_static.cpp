@@ -232,7 +232,7 @@ void addStatic(CLI::App& app, cli::CommandBody& body) {
                   "an increment straining more than this has flowed (recorded; defines mu_first_flow)")
       ->check(cli::physical(cli::Quantity::Strain))->capture_default_str();
   sub->add_option("--crystal-threshold", o->crystalThreshold,
-                  "fcc- or hcp-like bead fraction above which the sample counts as crystallised (Appendix C), in (0, 1)")
+                  "fcc-like plus hcp-like bead fraction above which the sample counts as crystallised (Appendix C), in (0, 1)")
       ->check(cli::positive())->capture_default_str();
   sub->add_option("--threads", o->threads, "OpenMP threads")->check(CLI::Range(1, 256))->capture_default_str();
   sub->add_option("--checkpoint-every", o->checkpointSeconds, "seconds between checkpoints inside an increment")

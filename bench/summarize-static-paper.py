@@ -14,6 +14,21 @@ for f in sorted(glob.glob(os.path.join(res, "S*-k*-s*.json"))):
     n, k, s = name[1:].split("-")
     n, kappa, seed = int(n), int(k[1:]), int(s[1:])
     log = d["increment_log"]
+    # Crystallised = fcc-like + hcp-like fraction above the threshold (engine bondOrder). Runs made
+    # before that rule was fixed (session 3's first binary used max(fcc, hcp)) are re-judged here
+    # from their stored fractions, and mu_stat recomputed as summarizeStatic does.
+    thr = d.get("crystal_threshold", 0.3)
+    for r in log:
+        r["crystallised"] = r["fcc_fraction"] + r["hcp_fraction"] > thr
+    seen = False
+    for r in log:
+        seen = seen or r["crystallised"]
+        if not r["equilibrated"]:
+            break
+        if not seen:
+            d["mu_stat"] = r["tau"]
+    if any(r["crystallised"] for r in log):
+        d["mu_stat_crystal"] = d["tau_max"]
     rejam = [r["tau"] for r in log if r["equilibrated"] and r["flowed"]]
     cryst = next((r["tau"] for r in log if r["crystallised"]), None)
     last = log[-1]

@@ -155,7 +155,7 @@ void StaticDriver::closeIncrement(bool ok, const std::string& failure) {
     const BondOrder bo = bondOrder(takeSnapshot(sys_), 1.4, 0.05, d_.crystalThreshold);
     rec.fccFraction = bo.fccFraction;
     rec.hcpFraction = bo.hcpFraction;
-    rec.crystallised = std::max(bo.fccFraction, bo.hcpFraction) > d_.crystalThreshold;
+    rec.crystallised = bo.crystallised;  // fcc + hcp fraction above the threshold (one definition: bondOrder)
   }
   st_.log.push_back(rec);
   st_.incrementOpen = false;

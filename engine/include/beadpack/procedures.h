@@ -117,7 +117,7 @@ struct StaticDef {
   /// An increment whose strain grows by more than this has *flowed* (recorded; the first
   /// flowing increment defines μ_first_flow). Does not end the increment.
   double flowStrain = 0.5;
-  /// Appendix C: a sample whose fcc- or hcp-like bead fraction exceeds this at the end of an
+  /// Appendix C: a sample whose fcc-like plus hcp-like bead fraction exceeds this at the end of an
   /// increment is flagged as crystallised (random packings: ≈ 12 % hcp-like, no fcc-like).
   double crystalThreshold = 0.3;
   EquilibriumCriteria criteria;
@@ -138,7 +138,7 @@ struct StaticIncrementRecord {
   bool equilibrated = false;    ///< met procedure O's tolerances within the budget
   bool flowed = false;          ///< strain grew by more than StaticDef::flowStrain
   double fccFraction = 0, hcpFraction = 0;  ///< bond order at the end (Appendix C windows)
-  bool crystallised = false;    ///< fcc or hcp fraction above StaticDef::crystalThreshold
+  bool crystallised = false;    ///< fcc + hcp fraction above StaticDef::crystalThreshold
   std::string failure;          ///< why it did not equilibrate ("" if it did)
 };
 
