@@ -1,4 +1,4 @@
-// beadpack slider: the bumpy slider toy model (paper §III E 3, Fig. 12; SPEC §4) —
+// beadpack slider: the bumpy slider toy model (paper §III E 3, Fig. 12) —
 // a frictionless slider on a bumpy surface has friction (μ_S, μ_D) but no dilatancy.
 #include <cmath>
 #include <cstdio>

@@ -54,7 +54,7 @@ TEST(Contact, TensileForceKeptUnlessClamped) {
 }
 
 // The paper's quoted coefficients (0.87, 0.49, 0.17, 3.3e-3) come out with the secant
-// stiffness in Eq. 3 (SPEC §1), to the printed digits, at impact speeds two decades apart.
+// stiffness in Eq. 3 (docs/validation.md, restitution table), to the printed digits, at impact speeds two decades apart.
 TEST(Collision, SecantRestitutionMatchesPaperAtAllSpeeds) {
   const double zeta[4] = {0.05, 0.25, 0.55, 0.98};
   const double paper[4] = {0.87, 0.49, 0.17, 3.3e-3};

@@ -1,6 +1,8 @@
 // The damaged run files of the bad-input corpus (tests/badinput/cases.txt), made from a good
 // packing: each one breaks one number the readers must refuse (NaN, inf, 1e308, a negative
 // parameter, a zero time step or cell edge). Usage: badinput_fixtures GOOD.h5 OUTDIR
+// Not a test: a fixture generator run by tests/badinput/make_fixtures.sh before the corpus; the assertions
+// are the corpus cases (exit code, one-line message) that read these files.
 #include <cmath>
 #include <cstdio>
 #include <functional>

@@ -1,6 +1,6 @@
 // Profiles for the slider toy model: analytic sine and sawtooth, Fourier series, and a periodic
 // cubic spline through a table. Statistics (H, max slope, total rise) are what the analytic
-// friction coefficients are made of (SPEC §4): μ_S = max h′, μ_D = total rise / λ.
+// friction coefficients are made of (paper §III E 3): μ_S = max h′, μ_D = total rise / λ.
 #include "beadpack/toymodel/profile.h"
 
 #include <algorithm>

@@ -15,7 +15,7 @@
 
 namespace bp {
 
-/// One row of the time series (SPEC §3), measured at the current state of a System.
+/// One row of the time series (paper §III–IV, Appendix B), measured at the current state of a System.
 struct Sample {
   uint64_t step = 0;      ///< time-step count
   double time = 0;        ///< t [√(m/(aP))]

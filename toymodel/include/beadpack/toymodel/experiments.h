@@ -1,4 +1,4 @@
-// The two experiments of the toy model (SPEC §4): the quasi-static force ramp (μ_S) and the
+// The two experiments of the toy model (paper §III E 3, Fig. 12): the quasi-static force ramp (μ_S) and the
 // piston at constant velocity (μ_D), with the analytic expectations beside them.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The bumpy slider (paper §III E 3, Fig. 12; SPEC §4): a point of mass M and weight W on a
+// The bumpy slider (paper §III E 3, Fig. 12): a point of mass M and weight W on a
 // periodic profile x2 = h(x1), unilateral contact (it can take off, fly and land inelastically),
 // a viscous force against the tangential motion, optional Coulomb friction μ0, driven by a
 // horizontal force F or by a unilateral piston at velocity V.
