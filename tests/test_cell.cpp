@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 #include "beadpack/cell.h"
 #include "beadpack/scene.h"
@@ -86,12 +87,16 @@ TEST(PeriodicCell, ImageVelocityJumpHasShearSign) {
 }
 
 TEST(PeriodicCell, ImageCodesRoundTrip) {
-  for (int a = -1; a <= 1; ++a)
+  std::set<int> codes;
+  for (int a = -2; a <= 2; ++a)
     for (int b = -1; b <= 1; ++b)
       for (int d = -1; d <= 1; ++d) {
         Image im{{a, b, d}};
         Image back = Image::fromCode(im.code());
         EXPECT_EQ(back.k, im.k);
+        EXPECT_LT(im.code(), kImageCodes);
+        codes.insert(im.code());
       }
-  EXPECT_EQ(Image{}.code(), 13);
+  EXPECT_EQ(int(codes.size()), kImageCodes);
+  EXPECT_EQ(Image{}.code(), 22);
 }

@@ -33,8 +33,8 @@ Image PeriodicCell::wrap(Vec3& r) const {
   return im;
 }
 
-void PeriodicCell::shiftTables(std::array<Vec3, 27>& shift, std::array<Vec3, 27>& velocity) const {
-  for (uint8_t c = 0; c < 27; ++c) {
+void PeriodicCell::shiftTables(ImageTable& shift, ImageTable& velocity) const {
+  for (uint8_t c = 0; c < kImageCodes; ++c) {
     Image im = Image::fromCode(c);
     shift[c] = shiftVector(im);
     velocity[c] = shiftVelocity(im);

@@ -15,8 +15,8 @@ struct ContactArgs {
   const uint8_t* img = nullptr;     ///< image code of each pair
   const double* pt = nullptr;       ///< evaluation points, 8 doubles per bead
   double* f = nullptr;              ///< this part's force buffer, 4 doubles per bead
-  const double (*S)[4] = nullptr;   ///< 27 image shifts (x, y, z, 0)
-  const double (*V)[4] = nullptr;   ///< 27 image velocities (x, y, z, 0)
+  const double (*S)[4] = nullptr;   ///< image shifts by code (x, y, z, 0)
+  const double (*V)[4] = nullptr;   ///< image velocities by code (x, y, z, 0)
   uint32_t rowBegin = 0, rowEnd = 0;
   double elastic = 0, viscous = 0;  ///< ContactLaw coefficients
   bool clamp = false;               ///< ContactLaw::clampTensile

@@ -152,10 +152,14 @@ void StaticDriver::closeIncrement(bool ok, const std::string& failure) {
   rec.flowed = std::abs(rec.strainEnd - rec.strainStart) > d_.flowStrain;
   rec.failure = failure;
   if (failure.find("neighbour") == std::string::npos && std::isfinite(rec.strainEnd)) {
-    const BondOrder bo = bondOrder(takeSnapshot(sys_), 1.4, 0.05, d_.crystalThreshold);
-    rec.fccFraction = bo.fccFraction;
-    rec.hcpFraction = bo.hcpFraction;
-    rec.crystallised = bo.crystallised;  // fcc + hcp fraction above the threshold (one definition: bondOrder)
+    // Bonds < 1.4 a need every edge > 1.4 a; a thinner flowed cell keeps the fractions at 0.
+    const Vec3 L = sys_.cell().L;
+    if (std::min({L[0], L[1], L[2]}) > 1.4) {
+      const BondOrder bo = bondOrder(takeSnapshot(sys_), 1.4, 0.05, d_.crystalThreshold);
+      rec.fccFraction = bo.fccFraction;
+      rec.hcpFraction = bo.hcpFraction;
+      rec.crystallised = bo.crystallised;  // fcc + hcp fraction above the threshold (one definition: bondOrder)
+    }
   }
   st_.log.push_back(rec);
   st_.incrementOpen = false;

@@ -233,7 +233,7 @@ void System::kinematicsRange(const PeriodicCell& c, uint32_t b, uint32_t e, Kine
 // +F_N n. Stress: F_ij ⊗ r_ij = (F_N / r) r_ij ⊗ r_ij. No pow(): h^{3/2} = h√h,
 // h^{1/4} = √√h. Part q of the rows accumulates into its own buffer fbuf_[q] (no atomics);
 // the buffers are summed in part order by reduceRange: bit-identical for a given thread count.
-void System::forceRows(const std::array<Vec3, 27>& S, const std::array<Vec3, 27>& V, int q, ContactSums& acc) {
+void System::forceRows(const ImageTable& S, const ImageTable& V, int q, ContactSums& acc) {
   if (contactFn_) {
     forceRowsSimd(S, V, q, acc);
     return;
@@ -297,9 +297,9 @@ void System::forceRows(const std::array<Vec3, 27>& S, const std::array<Vec3, 27>
 }
 
 // The same sums through the dispatched kernel (contact_kernel.cpp; bit-identical results).
-void System::forceRowsSimd(const std::array<Vec3, 27>& S, const std::array<Vec3, 27>& V, int q, ContactSums& acc) {
-  alignas(32) double S4[27][4], V4[27][4];
-  for (int k = 0; k < 27; ++k)
+void System::forceRowsSimd(const ImageTable& S, const ImageTable& V, int q, ContactSums& acc) {
+  alignas(32) double S4[kImageCodes][4], V4[kImageCodes][4];
+  for (int k = 0; k < kImageCodes; ++k)
     for (int a = 0; a < 4; ++a) {
       S4[k][a] = a < 3 ? S[k][a] : 0.0;
       V4[k][a] = a < 3 ? V[k][a] : 0.0;
@@ -425,7 +425,7 @@ inline void beadRange(uint32_t n, int q, int P, uint32_t& b, uint32_t& e) {
 // given, receive the times at the two barriers (thread 0's view).
 template <bool Integrate>
 void System::beadPasses(const PeriodicCell& c, std::chrono::steady_clock::time_point* marks) {
-  std::array<Vec3, 27> S, V;
+  ImageTable S, V;
   c.shiftTables(S, V);
 #pragma omp parallel num_threads(threads_) if (threads_ > 1)
   {
@@ -682,7 +682,7 @@ std::vector<Vec3> System::forces() const {
 
 std::vector<Contact> System::contacts() const {
   PeriodicCell c = cell();
-  std::array<Vec3, 27> S, V;
+  ImageTable S, V;
   c.shiftTables(S, V);
   std::vector<Contact> out;
   out.reserve(list_.pairCount() / 2);

@@ -64,8 +64,8 @@ struct PeriodicCell {
     return c;
   }
 
-  /// Table of shiftVector / shiftVelocity for the 27 image codes (see Image::code()).
-  void shiftTables(std::array<Vec3, 27>& shift, std::array<Vec3, 27>& velocity) const;
+  /// Table of shiftVector / shiftVelocity for the image codes (see Image::code()).
+  void shiftTables(ImageTable& shift, ImageTable& velocity) const;
 };
 
 }  // namespace bp

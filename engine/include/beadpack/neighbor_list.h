@@ -13,18 +13,19 @@ namespace bp {
 
 class NeighborList {
  public:
-  /// Pairs (i, j) within `cutoff` (centre distance, nearest image), positions given in
-  /// real coordinates inside the primary cell. Uses bins of size >= cutoff when every edge
-  /// holds at least 3 of them, a brute-force O(N²) search otherwise.
-  /// Requires min(L) > 2 cutoff (one image per pair) and |Δ| <= L1/2 (see
+  /// Pairs (i, j, image k) within `cutoff` (centre distance), positions given in real
+  /// coordinates inside the primary cell, from bins of width >= cutoff. When every edge
+  /// exceeds 2 cutoff each pair has one image, the nearest; in a thinner cell a pair is
+  /// listed once per image within the cut-off. Requires min(L) > cutoff and |Δ| <= L1/2 (see
   /// PeriodicCell::withCanonicalOffset); throws std::invalid_argument otherwise.
   void build(const double* x, const double* y, const double* z, uint32_t n, const PeriodicCell& cell,
              double cutoff);
 
   uint32_t size() const { return n_; }
   uint64_t pairCount() const { return neighbor.size(); }
-  /// true if the last build used bins (false: brute force).
-  bool usedBins() const { return usedBins_; }
+  /// true if the last build had fewer than 3 bins along some axis (a thin cell: a pair may
+  /// then be listed with several images).
+  bool thinCell() const { return thinCell_; }
   /// Heap bytes held (list and bin scratch).
   size_t memoryBytes() const {
     return start.capacity() * 4 + neighbor.capacity() * 4 + image.capacity() +
@@ -37,7 +38,7 @@ class NeighborList {
 
  private:
   uint32_t n_ = 0;
-  bool usedBins_ = false;
+  bool thinCell_ = false;
   std::vector<uint32_t> binStart_, binBeads_;  // scratch for the cell list
 };
 

@@ -183,8 +183,8 @@ class System {
   // The per-thread pieces of a step; [b, e) is the thread's bead range.
   template <bool Predict>
   void kinematicsRange(const PeriodicCell& c, uint32_t b, uint32_t e, KinematicSums& acc);
-  void forceRows(const std::array<Vec3, 27>& S, const std::array<Vec3, 27>& V, int part, ContactSums& acc);
-  void forceRowsSimd(const std::array<Vec3, 27>& S, const std::array<Vec3, 27>& V, int part, ContactSums& acc);
+  void forceRows(const ImageTable& S, const ImageTable& V, int part, ContactSums& acc);
+  void forceRowsSimd(const ImageTable& S, const ImageTable& V, int part, ContactSums& acc);
   template <bool Correct>
   void reduceRange(const PeriodicCell& c, uint32_t b, uint32_t e, CorrectorMax& acc);
   template <bool Integrate>

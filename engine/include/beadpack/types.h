@@ -34,13 +34,19 @@ struct SymTensor {
   double trace() const { return xx + yy + zz; }
 };
 
-/// A periodic image: integer shifts (k1, k2, k3), each in {-1, 0, 1} for neighbour pairs.
-/// Shift k2 crosses the Lees-Edwards boundary (normal to axis 2).
+/// A periodic image: integer shifts (k1, k2, k3). Shift k2 crosses the Lees-Edwards boundary
+/// (normal to axis 2). Neighbour pairs have k1 in {-2, ..., 2} (the offset k2·Δ can add half
+/// an edge along 1 in a thin cell) and k2, k3 in {-1, 0, 1}.
 struct Image {
   std::array<int, 3> k{0, 0, 0};
-  /// Compact code 0..26 for |k_a| <= 1 (13 is the primary cell).
-  uint8_t code() const { return uint8_t((k[0] + 1) * 9 + (k[1] + 1) * 3 + (k[2] + 1)); }
-  static Image fromCode(uint8_t c) { return Image{{c / 9 - 1, (c / 3) % 3 - 1, c % 3 - 1}}; }
+  /// Compact code 0..44 for |k1| <= 2, |k2|, |k3| <= 1 (22 is the primary cell).
+  uint8_t code() const { return uint8_t((k[0] + 2) * 9 + (k[1] + 1) * 3 + (k[2] + 1)); }
+  static Image fromCode(uint8_t c) { return Image{{c / 9 - 2, (c / 3) % 3 - 1, c % 3 - 1}}; }
 };
+
+/// Number of image codes (see Image::code()).
+inline constexpr int kImageCodes = 45;
+/// A value per image code (shifts, image velocities).
+using ImageTable = std::array<Vec3, kImageCodes>;
 
 }  // namespace bp
