@@ -72,7 +72,8 @@ QuantityRange rangeOf(Quantity q) {
     case Quantity::Strain: return {1e-6, 1e4, false, "strain"};
     case Quantity::StrainStep: return {0, 1e4, false, "strain interval"};
     case Quantity::Stress: return {1e-3, 1e3, false, "stress [P]"};
-    case Quantity::StressStep: return {1e-6, 1, false, "stress increment [P]"};
+    case Quantity::StressStep: return {1e-6, 1, false, "stress increment [P]", true};
+    case Quantity::Fraction: return {0, 1, true, "bead fraction", true};
     case Quantity::ImpactVelocity: return {1e-6, 100, false, "impact velocity"};
     case Quantity::TimeStep: return {1e-12, 1, false, "time step"};
     case Quantity::CellMass: return {1e-3, 1e3, false, "cell mass [N m]"};
@@ -89,12 +90,12 @@ QuantityRange rangeOf(Quantity q) {
 CLI::Validator physical(Quantity q) {
   const QuantityRange r = rangeOf(q);
   const std::string desc = std::string(r.lowOpen ? "(" : "[") + CLI::detail::to_string(r.lo) + ", " +
-                           CLI::detail::to_string(r.hi) + "]";
+                           CLI::detail::to_string(r.hi) + (r.highOpen ? ")" : "]");
   return CLI::Validator(
       [r, desc](std::string& s) -> std::string {
         double v; std::string why;
         if (!parseFinite(s, v, why)) return why;
-        const bool ok = (r.lowOpen ? v > r.lo : v >= r.lo) && v <= r.hi;
+        const bool ok = (r.lowOpen ? v > r.lo : v >= r.lo) && (r.highOpen ? v < r.hi : v <= r.hi);
         return ok ? std::string() : "'" + s + "' is outside the meaningful range of a " + r.what + ", " + desc;
       },
       desc);

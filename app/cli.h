@@ -43,7 +43,8 @@ enum class Quantity {
   Strain,         ///< a total shear strain: [1e-6, 1e4]
   StrainStep,     ///< a strain interval (dumps, snapshots, discards): [0, 1e4]
   Stress,         ///< an imposed stress in units of P (σ22, P): [1e-3, 1e3]
-  StressStep,     ///< a stress increment δτ [P]: [1e-6, 1]
+  StressStep,     ///< a stress increment δτ [P]: [1e-6, 1)
+  Fraction,       ///< a fraction of the beads (e.g. a crystallisation threshold): (0, 1)
   ImpactVelocity, ///< collide: relative normal velocity: [1e-6, 100]
   TimeStep,       ///< an explicit Δt: [1e-12, 1]
   CellMass,       ///< cell mass in units of N m: [1e-3, 1e3]
@@ -57,7 +58,7 @@ enum class Quantity {
 /// The validator of a Quantity: finite, within its range, the message names the range.
 CLI::Validator physical(Quantity q);
 /// [lo, hi] of a Quantity (lo excluded when lowOpen).
-struct QuantityRange { double lo, hi; bool lowOpen; const char* what; };
+struct QuantityRange { double lo, hi; bool lowOpen; const char* what; bool highOpen = false; };
 QuantityRange rangeOf(Quantity q);
 /// A whole number in [lo, hi] written as plain digits: refuses "-1" (which would wrap to
 /// 2^64 - 1 in an unsigned option), "2.5", "1e3", "0x10".

@@ -25,7 +25,7 @@ struct PrepareOptions {
   std::string aspect = "1,1,1";
 };
 
-// --aspect A1,A2,A3: relative edge lengths of the cell (three finite numbers > 0).
+// --aspect A1,A2,A3: relative edge lengths of the cell (three numbers in [1e-3, 1e3]).
 Vec3 parseAspect(const std::string& text) {
   Vec3 a{};
   size_t pos = 0;
@@ -34,10 +34,10 @@ Vec3 parseAspect(const std::string& text) {
     const std::string part = text.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
     char* end = nullptr;
     a[k] = std::strtod(part.c_str(), &end);
-    if (part.empty() || end != part.c_str() + part.size() || !std::isfinite(a[k]) || !(a[k] > 0))
-      throw cli::InputError("--aspect must be three finite numbers > 0 (A1,A2,A3), got '" + text + "'");
+    if (part.empty() || end != part.c_str() + part.size() || !(a[k] >= 1e-3 && a[k] <= 1e3))
+      throw cli::InputError("--aspect must be three numbers in [0.001, 1000] (A1,A2,A3), got '" + text + "'");
     if ((k < 2) != (comma != std::string::npos))
-      throw cli::InputError("--aspect must be three finite numbers > 0 (A1,A2,A3), got '" + text + "'");
+      throw cli::InputError("--aspect must be three numbers in [0.001, 1000] (A1,A2,A3), got '" + text + "'");
     pos = comma + 1;
   }
   return a;

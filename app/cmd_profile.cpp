@@ -156,9 +156,9 @@ void addProfile(CLI::App& app, cli::CommandBody& body) {
   sub->add_flag("--most-localized", o->mostLocalized,
                 "start at the snapshot of largest instantaneous localization, after strain 0.2 and >= 0.1 before the end (Fig. 5)");
   sub->add_option("--window", o->window, "average over this strain window after the start (0: instantaneous)")
-      ->capture_default_str();
+      ->check(cli::physical(cli::Quantity::StrainStep))->capture_default_str();
   sub->add_option("--slice-width", o->sliceWidth, "slice width in units of a (slices = round(L2/width))")
-      ->capture_default_str();
+      ->check(cli::inRange(0.01, 1e3))->capture_default_str();
   sub->add_flag("--json", o->json, "print the profile as JSON on stdout");
   sub->add_flag("--csv", o->csv, "print the profile as CSV on stdout");
   sub->callback([o, &body] { body = [o] { return runProfile(*o); }; });

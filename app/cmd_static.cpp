@@ -126,8 +126,6 @@ void printIncrement(const StaticIncrementRecord& r, const Sample& s) {
 }
 
 int runStatic(const StaticOptions& o, const CLI::App& sub) {
-  if (!(o.dtau < 1)) throw cli::InputError("--dtau must be < 1 (in units of P)");
-  if (!(o.crystalThreshold < 1)) throw cli::InputError("--crystal-threshold must be < 1 (a bead fraction)");
   StaticDef d;
   io::OutputLock lock;
   io::RunData run = o.resume.empty() ? startRun(o, d, lock) : resumeRun(o, d, sub, lock);
@@ -233,7 +231,7 @@ void addStatic(CLI::App& app, cli::CommandBody& body) {
       ->check(cli::physical(cli::Quantity::Strain))->capture_default_str();
   sub->add_option("--crystal-threshold", o->crystalThreshold,
                   "fcc-like plus hcp-like bead fraction above which the sample counts as crystallised (Appendix C), in (0, 1)")
-      ->check(cli::positive())->capture_default_str();
+      ->check(cli::physical(cli::Quantity::Fraction))->capture_default_str();
   sub->add_option("--threads", o->threads, "OpenMP threads")->check(CLI::Range(1, 256))->capture_default_str();
   sub->add_option("--checkpoint-every", o->checkpointSeconds, "seconds between checkpoints inside an increment")
       ->check(cli::physical(cli::Quantity::Seconds))->capture_default_str();

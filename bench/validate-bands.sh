@@ -19,7 +19,7 @@ if [ "$stage" = mid ] || [ "$stage" = all ]; then
   run "D-I0.0032" "$bp" shear "$out/pack.h5" --inertia 0.0032 --strain 1.5 --start affine --snapshot-every-strain 0.002 --threads 1 -o "$out/D-I0.0032.h5"
 fi
 if [ "$stage" = low ] || [ "$stage" = all ]; then
-  run "D-I0.00032" "$bp" shear "$out/pack.h5" --inertia 0.00032 --strain 3 --snapshot-every-strain 0.002 --threads 1 --checkpoint-every 120 -o "$out/D-I0.00032.h5"
+  run "D-I0.00032" "$bp" shear "$out/pack.h5" --inertia 0.00032 --strain 3 --snapshot-every-strain 0.002 --start rest --threads 1 --checkpoint-every 120 -o "$out/D-I0.00032.h5"
 fi
 if [ "$stage" = analyse ] || [ "$stage" = all ]; then
   for I in ${BANDS_I:-0.032 0.0032 0.00032}; do

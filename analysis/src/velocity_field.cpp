@@ -22,6 +22,9 @@ int sliceCount(double L2, double width) {
   if (!(L2 > 0) || width > L2)
     throw std::invalid_argument("slice width " + std::to_string(width) + " exceeds the cell edge L2 = " +
                                 std::to_string(L2));
+  if (L2 / width > kMaxSlices)
+    throw std::invalid_argument("slice width " + std::to_string(width) + " gives more than " +
+                                std::to_string(kMaxSlices) + " slices across L2 = " + std::to_string(L2));
   return std::max(3, int(std::lround(L2 / width)));
 }
 

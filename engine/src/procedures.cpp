@@ -142,7 +142,7 @@ void StaticDriver::openIncrement() {
   st_.incrementStartStrain = sys_.shearStrain();
 }
 
-void StaticDriver::closeIncrement(bool ok, const std::string& failure) {
+void StaticDriver::closeIncrement(bool ok, const std::string& failure, bool stateMeasurable) {
   StaticIncrementRecord rec;
   rec.tau = tau();
   rec.steps = sys_.stepCount() - st_.incrementStartStep;
@@ -151,7 +151,7 @@ void StaticDriver::closeIncrement(bool ok, const std::string& failure) {
   rec.equilibrated = ok;
   rec.flowed = std::abs(rec.strainEnd - rec.strainStart) > d_.flowStrain;
   rec.failure = failure;
-  if (failure.find("neighbour") == std::string::npos && std::isfinite(rec.strainEnd)) {
+  if (stateMeasurable && std::isfinite(rec.strainEnd)) {
     // Bonds < 1.4 a need every edge > 1.4 a; a thinner flowed cell keeps the fractions at 0.
     const Vec3 L = sys_.cell().L;
     if (std::min({L[0], L[1], L[2]}) > 1.4) {
@@ -198,7 +198,7 @@ StaticDriver::Event StaticDriver::advance(uint64_t maxSteps) {
     // Above τ_max the sample flows; with all three edges stress-controlled the cell can
     // then change shape until an edge is too short for the neighbour search. That is a
     // failure to equilibrate at this τ, reported as such.
-    closeIncrement(false, std::string("the cell deformed too far for the neighbour search: ") + e.what());
+    closeIncrement(false, std::string("the cell deformed too far for the neighbour search: ") + e.what(), false);
     return Event::Finished;
   }
 }
@@ -220,13 +220,13 @@ StaticDriver::Event StaticDriver::test() {
     return Event::Finished;
   }
   if (!std::isfinite(sys_.shearStrain()) || !std::isfinite(status_.maxForce)) {
-    closeIncrement(false, "the state became non-finite");
+    closeIncrement(false, "the state became non-finite", false);
     return Event::Finished;
   }
   return Event::Running;
 }
 
-StaticSummary summarizeStatic(const std::vector<StaticIncrementRecord>& log) {
+StaticSummary summarizeStatic(const std::vector<StaticIncrementRecord>& log, double pressure) {
   StaticSummary s;
   bool flowSeen = false, crystalSeen = false;
   for (const auto& r : log) {
@@ -240,18 +240,13 @@ StaticSummary summarizeStatic(const std::vector<StaticIncrementRecord>& log) {
   }
   s.crystallised = crystalSeen;
   if (crystalSeen) s.muStatCrystal = s.tauMax;
+  s.muStat /= pressure;
+  s.muFirstFlow /= pressure;
+  s.muStatCrystal /= pressure;
   return s;
 }
 
-StaticSummary StaticDriver::summary() const {
-  StaticSummary s = summarizeStatic(st_.log);
-  s.tauMax /= 1.0;  // τ in units of P (P = 1 in reduced units): μ = τ / P below
-  const double P = d_.pressure;
-  s.muStat /= P;
-  s.muFirstFlow /= P;
-  s.muStatCrystal /= P;
-  return s;
-}
+StaticSummary StaticDriver::summary() const { return summarizeStatic(st_.log, d_.pressure); }
 
 StaticRunResult runProcedureS(System& sys, const StaticDef& d, const DriverCallbacks& cb,
                            const std::function<void(const StaticIncrement&, const System&)>& onIncrement) {

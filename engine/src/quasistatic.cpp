@@ -136,7 +136,7 @@ MinimizeResult minimizeEnthalpy(System& sys, StaticConfiguration& q, double sigm
       return r;
     }
     applyStatic(sys, q);
-    F = sys.forces();
+    sys.forces(F);
     Fc = cellForce(sys, sigma22);
     r.iterations = it;
     if (!std::isfinite(sys.observables().maxNetForce)) {

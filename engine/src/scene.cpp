@@ -44,7 +44,7 @@ Configuration randomGas(uint32_t n, double phi, uint64_t seed, const Vec3& aspec
   if (n < 2) throw std::invalid_argument("a gas needs at least 2 beads");
   if (!(phi > 0 && phi <= 0.4)) throw std::invalid_argument("gas packing fraction must be in (0, 0.4] (random sequential addition jams near 0.38)");
   for (double a : aspect)
-    if (!std::isfinite(a) || !(a > 0)) throw std::invalid_argument("cell aspect ratios must be finite and > 0");
+    if (!(a >= 1e-3 && a <= 1e3)) throw std::invalid_argument("cell aspect ratios must be in [1e-3, 1e3]");
   Configuration cfg;
   // Edges proportional to the aspect, volume n π / (6 φ) (the cube: all three the same L).
   const double scale = std::cbrt(n * M_PI / (6.0 * phi) / (aspect[0] * aspect[1] * aspect[2]));

@@ -235,7 +235,7 @@ void System::kinematicsRange(const PeriodicCell& c, uint32_t b, uint32_t e, Kine
 // the buffers are summed in part order by reduceRange: bit-identical for a given thread count.
 void System::forceRows(const ImageTable& S, const ImageTable& V, int q, ContactSums& acc) {
   if (contactFn_) {
-    forceRowsSimd(S, V, q, acc);
+    forceRowsSimd(q, acc);
     return;
   }
   const double el = law_.elastic, vi = law_.viscous;
@@ -297,21 +297,16 @@ void System::forceRows(const ImageTable& S, const ImageTable& V, int q, ContactS
 }
 
 // The same sums through the dispatched kernel (contact_kernel.cpp; bit-identical results).
-void System::forceRowsSimd(const ImageTable& S, const ImageTable& V, int q, ContactSums& acc) {
-  alignas(32) double S4[kImageCodes][4], V4[kImageCodes][4];
-  for (int k = 0; k < kImageCodes; ++k)
-    for (int a = 0; a < 4; ++a) {
-      S4[k][a] = a < 3 ? S[k][a] : 0.0;
-      V4[k][a] = a < 3 ? V[k][a] : 0.0;
-    }
+// The padded (x, y, z, 0) image tables it reads are filled once per evaluation (beadPasses).
+void System::forceRowsSimd(int q, ContactSums& acc) {
   kernel::ContactArgs args;
   args.start = list_.start.data();
   args.nbr = list_.neighbor.data();
   args.img = list_.image.data();
   args.pt = &point_.data()->x;
   args.f = &fbuf_[q].data()->x;
-  args.S = S4;
-  args.V = V4;
+  args.S = shift4_;
+  args.V = velocity4_;
   args.rowBegin = rowBegin_[q];
   args.rowEnd = rowBegin_[q + 1];
   args.elastic = law_.elastic;
@@ -427,6 +422,12 @@ template <bool Integrate>
 void System::beadPasses(const PeriodicCell& c, std::chrono::steady_clock::time_point* marks) {
   ImageTable S, V;
   c.shiftTables(S, V);
+  if (contactFn_)
+    for (int k = 0; k < kImageCodes; ++k)
+      for (int a = 0; a < 4; ++a) {
+        shift4_[k][a] = a < 3 ? S[k][a] : 0.0;
+        velocity4_[k][a] = a < 3 ? V[k][a] : 0.0;
+      }
 #pragma omp parallel num_threads(threads_) if (threads_ > 1)
   {
     const int t = omp_get_thread_num(), T = omp_get_num_threads();
@@ -675,9 +676,14 @@ std::vector<Vec3> System::velocities() const {
 }
 
 std::vector<Vec3> System::forces() const {
-  std::vector<Vec3> out(n_);
-  for (uint32_t i = 0; i < n_; ++i) out[id_[i]] = {force_[i].x, force_[i].y, force_[i].z};
+  std::vector<Vec3> out;
+  forces(out);
   return out;
+}
+
+void System::forces(std::vector<Vec3>& out) const {
+  out.resize(n_);
+  for (uint32_t i = 0; i < n_; ++i) out[id_[i]] = {force_[i].x, force_[i].y, force_[i].z};
 }
 
 std::vector<Contact> System::contacts() const {

@@ -154,12 +154,12 @@ struct StaticDriverState {
 
 /// The numbers a procedure-S run reports (see StaticDriver::summary).
 struct StaticSummary {
-  double tauMax = 0;          ///< the largest equilibrated τ of the whole run [P]
+  double tauMax = 0;          ///< the largest equilibrated τ of the whole run (a stress) [P]
   double muStat = 0;          ///< μ_stat of the random packing: τ_max, or the largest τ held
-                              ///< before the sample crystallised [P → /P]
-  double muFirstFlow = 0;     ///< the largest τ held before the first increment that flowed (or failed)
+                              ///< before the sample crystallised, over P [-]
+  double muFirstFlow = 0;     ///< the largest τ held before the first increment that flowed (or failed), over P [-]
   bool crystallised = false;  ///< some increment ended crystallised
-  double muStatCrystal = 0;   ///< τ_max of the crystallised sample (when crystallised)
+  double muStatCrystal = 0;   ///< τ_max of the crystallised sample over P (when crystallised) [-]
   size_t equilibrated = 0;    ///< equilibrated increments
 };
 
@@ -195,7 +195,9 @@ class StaticDriver {
  private:
   void openIncrement();
   Event test();  ///< the equilibrium test and the stop rules, at a grid step
-  void closeIncrement(bool ok, const std::string& failure);
+  /// Logs the open increment. `stateMeasurable` false: the state cannot be measured (a cell
+  /// too thin for the neighbour search, a non-finite state); the bond-order fractions stay 0.
+  void closeIncrement(bool ok, const std::string& failure, bool stateMeasurable = true);
   System& sys_;
   StaticDef d_;
   StaticDriverState st_;
@@ -204,8 +206,8 @@ class StaticDriver {
 };
 
 /// The summary of a finished increment log (one definition, used by the driver and by
-/// readers of run files).
-StaticSummary summarizeStatic(const std::vector<StaticIncrementRecord>& log);
+/// readers of run files): τ_max stays a stress, the μ fields are τ / `pressure`.
+StaticSummary summarizeStatic(const std::vector<StaticIncrementRecord>& log, double pressure = 1.0);
 
 struct StaticRunResult {
   double tauMax = 0;     ///< the largest τ with an equilibrium [P]; μ_stat = τ_max / P

@@ -154,6 +154,8 @@ class System {
   std::vector<Vec3> velocities() const;
   /// Net force on each bead from the last evaluation, indexed by bead id.
   std::vector<Vec3> forces() const;
+  /// The same into `out` (resized to N): no allocation when called in a loop.
+  void forces(std::vector<Vec3>& out) const;
   /// All contacts (h > 0) at the current state, forces evaluated there.
   std::vector<Contact> contacts() const;
 
@@ -184,7 +186,7 @@ class System {
   template <bool Predict>
   void kinematicsRange(const PeriodicCell& c, uint32_t b, uint32_t e, KinematicSums& acc);
   void forceRows(const ImageTable& S, const ImageTable& V, int part, ContactSums& acc);
-  void forceRowsSimd(const ImageTable& S, const ImageTable& V, int part, ContactSums& acc);
+  void forceRowsSimd(int part, ContactSums& acc);
   template <bool Correct>
   void reduceRange(const PeriodicCell& c, uint32_t b, uint32_t e, CorrectorMax& acc);
   template <bool Integrate>
@@ -201,6 +203,8 @@ class System {
   ContactLaw law_;
   std::string simdPath_ = "scalar";
   void (*contactFn_)(const kernel::ContactArgs&, kernel::ContactOut&) = nullptr;  ///< nullptr: scalar
+  alignas(64) double shift4_[kImageCodes][4] = {};     ///< padded image shifts for contactFn_
+  alignas(64) double velocity4_[kImageCodes][4] = {};  ///< padded image velocities for contactFn_
   ControlDef control_;
   uint32_t n_ = 0;
   int threads_ = 1;

@@ -30,9 +30,12 @@ double sphereSliceVolume(double z, double R, double lo, double hi);
 /// Default slice width [a]: one bead diameter.
 inline constexpr double kDefaultSliceWidth = 1.0;
 
+/// The most slices a field may have (a slice far thinner than a bead holds no information).
+inline constexpr int kMaxSlices = 10000;
+
 /// Number of slices for an edge L2 and a requested width: round(L2 / width), at least 3
 /// (the central difference needs three). Throws std::invalid_argument if width <= 0,
-/// is not finite or exceeds L2.
+/// is not finite, exceeds L2 or gives more than kMaxSlices slices.
 int sliceCount(double L2, double width);
 
 /// v1(x2) on slices and its local rate, instantaneous or averaged over a strain window.
