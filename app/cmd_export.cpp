@@ -12,6 +12,7 @@
 
 #include "beadpack/force_network.h"
 #include "beadpack/io/export.h"
+#include "beadpack/io/output_guard.h"
 #include "beadpack/io/run_file.h"
 #include "cli.h"
 #include "run_common.h"
@@ -34,21 +35,14 @@ void writeFile(const fs::path& path, const std::function<void(std::ostream&)>& f
   if (!out) throw cli::InputError("cannot write '" + path.string() + "'");
 }
 
-// The output folder: checked before any work (a file there, or no parent to create it in).
-fs::path checkOutputFolder(const std::string& output) {
+// The output folder, normalised ("dir/" → "dir"), after io::checkOutputFolder's checks (not a
+// file, not an input, a parent that accepts a new entry) and under its lock for the whole run.
+fs::path outputFolder(const std::string& output, const std::string& input, io::OutputLock& lock) {
+  io::checkOutputFolder(output, false, {input});
   fs::path out = fs::path(output).lexically_normal();
-  if (!out.has_filename()) out = out.parent_path();  // "dir/" → "dir"
+  if (!out.has_filename()) out = out.parent_path();
   if (out.empty()) out = ".";
-  std::error_code ec;
-  const fs::file_status st = fs::status(out, ec);
-  if (fs::exists(st) && !fs::is_directory(st))
-    throw cli::InputError("output '" + output + "' exists and is not a folder");
-  if (!fs::exists(st)) {
-    fs::path parent = out.parent_path();
-    if (parent.empty()) parent = ".";
-    if (!fs::is_directory(parent, ec))
-      throw cli::InputError("cannot create output folder '" + output + "': '" + parent.string() + "' is not a folder");
-  }
+  lock = io::OutputLock(out.string());
   return out;
 }
 
@@ -74,7 +68,8 @@ void publish(const fs::path& tmp, const fs::path& out) {
 }
 
 int runExportRun(const ExportRunOptions& o) {
-  const fs::path out = checkOutputFolder(o.output);
+  io::OutputLock lock;
+  const fs::path out = outputFolder(o.output, o.input, lock);
   const io::RunData run = readRunOrFail(o.input);
   const std::vector<Snapshot> snaps = runSnapshots(run, o.input);
   const std::vector<size_t> frames = cli::parseFrames(o.frames, snaps.size());

@@ -45,7 +45,7 @@ nlohmann::json staticResults(const io::RunData& run, const StaticDriver& drv, bo
   nlohmann::json j{{"mu_stat", s.muStat},
                    {"mu_first_flow", s.muFirstFlow},
                    {"crystallised", s.crystallised},
-                   {"mu_stat_crystal", s.crystallised ? nlohmann::json(s.muStatCrystal) : nlohmann::json()},
+                   {"mu_stat_crystal", s.muStatCrystal > 0 ? nlohmann::json(s.muStatCrystal) : nlohmann::json()},
                    {"tau_max", s.tauMax},
                    {"increments", s.equilibrated},
                    {"phi_curve", curve},

@@ -86,8 +86,9 @@ for f in sorted(glob.glob(os.path.join(res, "S*-k*-s*.json"))):
             break
         if not seen:
             d["mu_stat"] = r["tau"]
-    if any(r["crystallised"] for r in log):
-        d["mu_stat_crystal"] = d["tau_max"]
+    # A crystal "held" τ only if an equilibrated increment was crystallised (summarizeStatic).
+    held = [r for r in log if r["crystallised"] and r["equilibrated"]]
+    d["mu_stat_crystal"] = d["tau_max"] if held else None
     rejam = [r["tau"] for r in log if r["equilibrated"] and r["flowed"]]
     cryst = next((r["tau"] for r in log if r["crystallised"]), None)
     last = log[-1]
@@ -106,7 +107,8 @@ for f in sorted(glob.glob(os.path.join(res, "S*-k*-s*.json"))):
     fail = "τ = %.3f: %s (%d steps, strain %.1f)" % (last["tau"], last["failure"].split(":")[0] or "—", last["steps"],
                                                       last["strain"])
     rows.append((n, kappa, seed, d["mu_stat"], d["mu_first_flow"], ", ".join("%.3f" % t for t in rejam) or "none",
-                 "at τ = %.3f, held to %.3f" % (cryst, d["mu_stat_crystal"]) if cryst is not None else "no", fail,
+                 ("at τ = %.3f, held to %.3f" % (cryst, d["mu_stat_crystal"]) if d["mu_stat_crystal"] is not None
+                  else "in the failing flow at τ = %.3f" % cryst) if cryst is not None else "no", fail,
                  "%.5f–%.5f" % phi_rng if phi_rng else "—", d["_wall_seconds_last_leg"] / 60))
 
 print("| N | κ | seed | μ_stat | μ_first_flow | re-jammed at τ | crystallised | failing increment | Φ over the random increments | wall (last leg) |")

@@ -253,6 +253,17 @@ TEST(ProcedureS, SummaryDistinguishesFirstFlowReJammingAndCrystal) {
   EXPECT_DOUBLE_EQ(s.muStat, 0.1);
   EXPECT_DOUBLE_EQ(s.muStatCrystal, 0.3);
   EXPECT_DOUBLE_EQ(s.muFirstFlow, 0.1);
+  // Crystallised only in the failing flow (N = 500, κ1, seed 1 of docs/validation.md): flagged,
+  // but no crystal held any τ.
+  s = summarizeStatic({rec(0, 1, 0, 0), rec(0.19, 1, 0, 0), rec(0.195, 0, 1, 1)});
+  EXPECT_TRUE(s.crystallised);
+  EXPECT_DOUBLE_EQ(s.muStat, 0.19);
+  EXPECT_DOUBLE_EQ(s.muStatCrystal, 0.0);
+  // μ over P.
+  s = summarizeStatic({rec(0, 1, 0, 0), rec(0.2, 1, 0, 0), rec(0.4, 0, 1, 0)}, 2.0);
+  EXPECT_DOUBLE_EQ(s.tauMax, 0.2);
+  EXPECT_DOUBLE_EQ(s.muStat, 0.1);
+  EXPECT_DOUBLE_EQ(s.muFirstFlow, 0.1);
   // No flow at all: all three agree.
   s = summarizeStatic({rec(0, 1, 0, 0), rec(0.05, 1, 0, 0), rec(0.1, 0, 0, 0)});
   EXPECT_DOUBLE_EQ(s.muStat, 0.05);

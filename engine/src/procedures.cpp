@@ -228,18 +228,19 @@ StaticDriver::Event StaticDriver::test() {
 
 StaticSummary summarizeStatic(const std::vector<StaticIncrementRecord>& log, double pressure) {
   StaticSummary s;
-  bool flowSeen = false, crystalSeen = false;
+  bool flowSeen = false, crystalSeen = false, crystalHeld = false;
   for (const auto& r : log) {
     if (!r.equilibrated || r.flowed) flowSeen = true;
     if (r.crystallised) crystalSeen = true;
     if (!r.equilibrated) break;
+    if (r.crystallised) crystalHeld = true;
     ++s.equilibrated;
     s.tauMax = r.tau;
     if (!flowSeen) s.muFirstFlow = r.tau;
     if (!crystalSeen) s.muStat = r.tau;
   }
   s.crystallised = crystalSeen;
-  if (crystalSeen) s.muStatCrystal = s.tauMax;
+  if (crystalHeld) s.muStatCrystal = s.tauMax;
   s.muStat /= pressure;
   s.muFirstFlow /= pressure;
   s.muStatCrystal /= pressure;

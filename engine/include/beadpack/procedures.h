@@ -159,7 +159,8 @@ struct StaticSummary {
                               ///< before the sample crystallised, over P [-]
   double muFirstFlow = 0;     ///< the largest τ held before the first increment that flowed (or failed), over P [-]
   bool crystallised = false;  ///< some increment ended crystallised
-  double muStatCrystal = 0;   ///< τ_max of the crystallised sample over P (when crystallised) [-]
+  double muStatCrystal = 0;   ///< τ_max of the crystal over P when an equilibrated increment was
+                              ///< crystallised; 0 when the sample crystallised only in its failing flow [-]
   size_t equilibrated = 0;    ///< equilibrated increments
 };
 
