@@ -32,6 +32,13 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 find_package(OpenMP REQUIRED)
 find_package(Threads REQUIRED)
 
+# One version string: project(... VERSION) configured into beadpack/version.h (bp::kVersion).
+configure_file(cmake/version.h.in ${CMAKE_BINARY_DIR}/generated/beadpack/version.h @ONLY)
+add_library(beadpack_version INTERFACE)
+target_include_directories(beadpack_version INTERFACE ${CMAKE_BINARY_DIR}/generated)
+
+# The paper's tables and fit laws, and the reduced units (header-only, no dependencies).
+add_subdirectory(reference)
 add_subdirectory(engine)
 # The analysis layer (engine only, no GL/HDF5): velocity field, localization.
 add_subdirectory(analysis)

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "beadpack/io/output_guard.h"
+#include "beadpack/version.h"
 #include "cli.h"
 #include "exit_codes.h"
 
@@ -15,7 +16,7 @@ int main(int argc, char** argv) {
       "(Peyneau & Roux 2008, 'Frictionless bead packs have macroscopic friction, but no dilatancy')",
       "beadpack"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "beadpack 0.1.0");
+  app.set_version_flag("--version", std::string("beadpack ") + bp::kVersion);
   bp::cli::CommandBody body;
   bp::app::addCollide(app, body);
   bp::app::addSweep(app, body);

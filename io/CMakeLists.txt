@@ -13,7 +13,8 @@ target_include_directories(beadpack_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/includ
 # The io headers include no HDF5 header; the HDF5 include path is public only so that
 # tests/test_run_file.cpp can craft foreign HDF5 files with the C API.
 target_include_directories(beadpack_io SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
-target_compile_definitions(beadpack_io PUBLIC ${HDF5_DEFINITIONS}
-                                       PRIVATE BEADPACK_VERSION="${PROJECT_VERSION}")
-target_link_libraries(beadpack_io PUBLIC beadpack_engine ${HDF5_C_LIBRARIES}
-                                  PRIVATE nlohmann_json::nlohmann_json beadpack_warnings)
+target_compile_definitions(beadpack_io PUBLIC ${HDF5_DEFINITIONS})
+# beadpack_version is public so that every front end over io (the CLI, the GUI) reads the one
+# version string (beadpack/version.h, configured by the top-level CMakeLists.txt).
+target_link_libraries(beadpack_io PUBLIC beadpack_engine beadpack_version ${HDF5_C_LIBRARIES}
+                                  PRIVATE beadpack_reference nlohmann_json::nlohmann_json beadpack_warnings)

@@ -23,7 +23,7 @@ add_library(beadpack_render STATIC
   src/osmesa_context.cpp
 )
 target_include_directories(beadpack_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(beadpack_render PUBLIC beadpack_engine beadpack_io beadpack_analysis PRIVATE PNG::PNG Freetype::Freetype beadpack_warnings)
+target_link_libraries(beadpack_render PUBLIC beadpack_engine beadpack_io beadpack_analysis PRIVATE beadpack_reference PNG::PNG Freetype::Freetype beadpack_warnings)
 if(TARGET PkgConfig::OSMESA)
   target_link_libraries(beadpack_render PRIVATE PkgConfig::OSMESA)
 else()

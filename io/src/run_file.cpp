@@ -14,11 +14,8 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "beadpack/version.h"
 #include "hdf5_util.h"
-
-#ifndef BEADPACK_VERSION
-#define BEADPACK_VERSION "unknown"
-#endif
 
 namespace bp::io {
 
@@ -391,7 +388,7 @@ void writeContents(hid_t file, const RunData& run) {
   {
     Handle root = h5::openGroup(file, "/");
     h5::writeAttr<int32_t>(root, "schema_version", kSchemaVersion);
-    h5::writeStringAttr(root, "beadpack_version", BEADPACK_VERSION);
+    h5::writeStringAttr(root, "beadpack_version", kVersion);
     h5::writeStringAttr(root, "kind", kKind);
   }
   {
@@ -402,7 +399,7 @@ void writeContents(hid_t file, const RunData& run) {
     h5::writeStringAttr(author, "name", userName());
     Handle creator = h5::createGroup(h5md, "creator");
     h5::writeStringAttr(creator, "name", "beadpack");
-    h5::writeStringAttr(creator, "version", BEADPACK_VERSION);
+    h5::writeStringAttr(creator, "version", kVersion);
   }
   writeParticles(file, run);
   writeObservables(file, run);

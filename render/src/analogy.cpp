@@ -6,6 +6,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "beadpack/reference/paper.h"
+
 namespace bp::render {
 
 std::vector<StressDrop> detectStressDrops(std::span<const double> mu, const StressDropDef& def) {
@@ -67,8 +69,10 @@ StrainToTravel chooseStrainToTravel(std::span<const double> drops, double firstS
   return m;
 }
 
-double paperDynamicFriction(double inertia) { return 0.101 + 0.40 * std::pow(std::max(0.0, inertia), 0.38); }
-double paperStaticFriction(unsigned n) { return 0.091 + 2.87 / std::sqrt(double(std::max(1u, n))); }
+double paperDynamicFriction(double inertia) {
+  return reference::eq12Mu(std::max(0.0, inertia), reference::kTable5[0]);  // Eq. 12, Table V, κ1
+}
+double paperStaticFriction(unsigned n) { return reference::eq20StaticFriction(double(std::max(1u, n))); }  // Eq. 20
 
 #ifdef BEADPACK_RENDER_HAVE_TOYMODEL
 double crestPosition(const toy::Profile& p) {

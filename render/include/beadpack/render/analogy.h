@@ -112,8 +112,8 @@ class AnalogySlider {
 #endif
 
 /// The paper's fits, for a lesson that varies N and I before any run has measured them:
-/// μ* = μ0 + c I^α (Eq. 12, Table V, κ1: μ0 = 0.101, c = 0.40, α = 0.38) and
-/// μ_stat = 0.091 + 2.87/√N (Eqs. 20–21). The paper warns that Eq. 12 is not accurate above
+/// μ* = μ0 + c I^α (Eq. 12 with Table V's κ1 row) and μ_stat = μ∞ + d/√N (Eq. 20), both
+/// from beadpack/reference/paper.h. The paper warns that Eq. 12 is not accurate above
 /// I = 0.01; both are estimates for a classroom, not measurements.
 double paperDynamicFriction(double inertia);
 double paperStaticFriction(unsigned n);
