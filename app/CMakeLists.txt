@@ -11,10 +11,12 @@ if(NOT TARGET beadpack_render)
     list(REMOVE_ITEM BEADPACK_CMD_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${f})
   endforeach()
 endif()
-add_executable(beadpack main.cpp cli.cpp run_common.cpp presets.cpp analysis.cpp report_figures.cpp ${BEADPACK_CMD_SOURCES})
+# sweep_*.cpp: the folder, report tables and figures of `sweep`/`report` (cmd_sweep.cpp).
+add_executable(beadpack main.cpp cli.cpp run_common.cpp presets.cpp analysis.cpp report_figures.cpp
+               sweep_folder.cpp sweep_report.cpp sweep_figures.cpp ${BEADPACK_CMD_SOURCES})
 target_include_directories(beadpack PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(beadpack PRIVATE beadpack_engine beadpack_analysis beadpack_io beadpack_toymodel
-                      nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus beadpack_warnings)
+                      beadpack_reference beadpack_version nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus beadpack_warnings)
 target_compile_definitions(beadpack PRIVATE BEADPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(TARGET beadpack_render)
   target_link_libraries(beadpack PRIVATE beadpack_render)

@@ -86,6 +86,14 @@ QuantityRange rangeOf(Quantity q) {
   return {0, 0, false, "?"};
 }
 
+CLI::Option* addThreads(CLI::App* sub, int& threads, const std::string& help) {
+  return sub->add_option("--threads", threads, help)->check(CLI::Range(1, 256))->capture_default_str();
+}
+
+CLI::Option* addJson(CLI::App* sub, bool& json, const std::string& help) {
+  return sub->add_flag("--json", json, help);
+}
+
 CLI::Validator physical(Quantity q) {
   const QuantityRange r = rangeOf(q);
   const std::string desc = std::string(r.lowOpen ? "(" : "[") + CLI::detail::to_string(r.lo) + ", " +

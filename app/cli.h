@@ -66,6 +66,12 @@ CLI::Validator count(unsigned long long lo, unsigned long long hi);
 /// A non-empty string (a list flag given as '' is a mistake, not "no list").
 CLI::Validator nonEmpty();
 
+/// The options every command declares the same way:
+/// --threads N, the OpenMP threads of a command that runs the engine (1..256, default shown);
+CLI::Option* addThreads(CLI::App* sub, int& threads, const std::string& help = "OpenMP threads");
+/// --json, print the command's results as JSON on stdout (`help` says which).
+CLI::Option* addJson(CLI::App* sub, bool& json, const std::string& help = "print results as JSON on stdout");
+
 /// Refuses a run whose estimated step count is not finite or above `limit` (default 1e11:
 /// about a year at 3000 steps/s), before it starts: InputError naming the estimate.
 void requireStepEstimate(double steps, const std::string& what, double limit = 1e11);

@@ -1,0 +1,68 @@
+// The sweep folder of `beadpack sweep` / `beadpack report`: its layout, its points and the
+// cached analysis of each finished point. Shared by the sweep runner (cmd_sweep.cpp), the
+// report tables (cmd_sweep_report.cpp) and the figures (cmd_sweep_figures.cpp).
+//
+// Folder layout (all under -o DIR):
+//   sweep.json                      the sweep's parameters (κ, ζ, ...) and its points
+//   packings/N<n>-s<seed>.h5        procedure O packings (reused when present)
+//   runs/N<n>-s<seed>-I<I>.h5       procedure D runs (checkpointed; resumed when partial)
+//   analysis/N<n>-s<seed>-I<I>.json the analysis of a finished run (cache)
+//   static/N<n>-s<seed>.h5          procedure S runs (--static), if any
+//   report.md, fig*.png             the report (`beadpack report DIR` rebuilds it)
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "beadpack/io/run_file.h"
+
+namespace bp::app::sweep {
+
+namespace fs = std::filesystem;
+
+/// I (or any number) as "%g": the form used in file names and tables.
+std::string fmtI(double I);
+/// "N<n>-s<seed>": a packing's name.
+std::string packName(unsigned n, unsigned long long seed);
+/// Equal to a relative 1e-9.
+bool near(double a, double b);
+
+/// One (N, seed, I) point of a sweep and the strain it is sheared to.
+struct Point {
+  unsigned n = 0;
+  unsigned long long seed = 1;
+  double inertia = 0, strain = 0;
+  std::string name() const { return packName(n, seed) + "-I" + fmtI(inertia); }
+};
+
+struct Folder {
+  fs::path dir;
+  fs::path manifest() const { return dir / "sweep.json"; }
+  fs::path packing(unsigned n, unsigned long long s) const { return dir / "packings" / (packName(n, s) + ".h5"); }
+  fs::path run(const Point& p) const { return dir / "runs" / (p.name() + ".h5"); }
+  fs::path analysis(const Point& p) const { return dir / "analysis" / (p.name() + ".json"); }
+  fs::path statics(unsigned n, unsigned long long s) const { return dir / "static" / (packName(n, s) + ".h5"); }
+};
+
+void writeTextAtomic(const fs::path& path, const std::string& text);
+/// A JSON file, or cli::InputError.
+nlohmann::json readJsonFile(const fs::path& p);
+
+/// Checks that an existing run or packing file belongs to this sweep (same N, κ, ζ, seed
+/// and, for a run (inertia > 0), I). Throws InputError (exit 2) otherwise: nothing is overwritten.
+void checkBelongs(const io::RunData& d, const fs::path& path, unsigned n, unsigned long long seed, double kappa,
+                  double zeta, double inertia);
+
+/// The points of a manifest, by N, then seed, then I descending.
+std::vector<Point> manifestPoints(const nlohmann::json& manifest);
+
+/// Analysis of a finished run, cached in analysis/NAME.json (recomputed when the run moved on).
+nlohmann::json pointAnalysis(const Folder& F, const Point& p, const io::RunData& run, double discard);
+
+/// Writes DIR/report.md (with its figures) and DIR/report.json from the finished runs;
+/// returns report.json's content. `command` is quoted in the report.
+nlohmann::json writeReport(const Folder& F, const std::string& command, double discard);
+
+}  // namespace bp::app::sweep

@@ -1,0 +1,95 @@
+// The sweep folder (app/sweep.h): names, the files' checks, the cached analysis of a point.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "analysis.h"
+#include "run_common.h"
+#include "sweep.h"
+
+namespace bp::app::sweep {
+
+std::string fmtI(double I) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", I);
+  return b;
+}
+std::string packName(unsigned n, unsigned long long seed) { return "N" + std::to_string(n) + "-s" + std::to_string(seed); }
+
+bool near(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); }
+
+void writeTextAtomic(const fs::path& path, const std::string& text) { io::writeTextAtomically(path.string(), text); }
+
+nlohmann::json readJsonFile(const fs::path& p) {
+  std::ifstream f(p);
+  if (!f) throw cli::InputError("cannot read " + p.string());
+  auto j = nlohmann::json::parse(f, nullptr, false);
+  if (j.is_discarded()) throw cli::InputError(p.string() + " is not valid JSON");
+  return j;
+}
+
+/// Checks that an existing run or packing file belongs to this sweep (same N, κ, ζ, seed
+/// and, for a run, I). Throws InputError (exit 2) otherwise: nothing is overwritten.
+void checkBelongs(const io::RunData& d, const fs::path& path, unsigned n, unsigned long long seed, double kappa,
+                  double zeta, double inertia) {
+  std::string why;
+  if (d.params.n != n) why = "N = " + std::to_string(d.params.n);
+  else if (!near(d.params.kappa, kappa)) why = "kappa = " + fmtI(d.params.kappa);
+  else if (!near(d.params.zeta, zeta)) why = "zeta = " + fmtI(d.params.zeta);
+  else if (d.params.seed != seed) why = "seed = " + std::to_string(d.params.seed);
+  else if (inertia > 0 && (d.params.procedure != "D" || !near(d.params.inertia, inertia)))
+    why = "procedure " + d.params.procedure + ", I = " + fmtI(d.params.inertia);
+  if (!why.empty())
+    throw cli::InputError(path.string() + " belongs to another sweep (" + why +
+                          "): use another output folder; nothing was overwritten");
+}
+
+std::vector<Point> manifestPoints(const nlohmann::json& m) {
+  std::vector<Point> pts;
+  for (const auto& q : m["points"])
+    pts.push_back({q["n"].get<unsigned>(), q["seed"].get<unsigned long long>(), q["inertia"].get<double>(),
+                   q["strain"].get<double>()});
+  std::sort(pts.begin(), pts.end(), [](const Point& a, const Point& b) {
+    if (a.n != b.n) return a.n < b.n;
+    if (a.seed != b.seed) return a.seed < b.seed;
+    return a.inertia > b.inertia;
+  });
+  return pts;
+}
+
+/// Analysis of a finished run, cached in analysis/NAME.json (recomputed when the run moved on).
+/// The steady part starts where `analyze` detects it, but never before `discard` (the start-up
+/// transient, γ ≲ 0.2–0.5, is shorter than the detector's 5 % step in long runs).
+nlohmann::json pointAnalysis(const Folder& F, const Point& p, const io::RunData& run, double discard) {
+  const fs::path cache = F.analysis(p);
+  const double strain = run.checkpoint ? run.checkpoint->strain : 0.0;
+  if (fs::exists(cache)) {
+    auto j = readJsonFile(cache);
+    if (j.contains("_strain_reached") && near(j["_strain_reached"].get<double>(), strain) &&
+        j.contains("_discard") && near(j["_discard"].get<double>(), discard))
+      return j;
+  }
+  nlohmann::json j = analyzeRun(run, F.run(p).string());
+  if (j["steady_from_strain"].get<double>() < discard && discard < 0.8 * strain) {
+    AnalysisOptions ao;
+    ao.fromStrain = discard;
+    const bool detected = j["steady_detected"].get<bool>();
+    j = analyzeRun(run, F.run(p).string(), ao);
+    j["steady_detected"] = detected;
+  }
+  j["_strain_reached"] = strain;
+  j["_discard"] = discard;
+  if (!run.resultsJson.empty()) {
+    auto r = nlohmann::json::parse(run.resultsJson, nullptr, false);
+    if (!r.is_discarded()) {
+      j["_wall_seconds"] = r.value("wall_seconds_total", r.value("wall_seconds", 0.0));
+      j["_steps"] = r.value("steps_total", r.value("steps", uint64_t(0)));
+    }
+  }
+  writeTextAtomic(cache, j.dump(1));
+  return j;
+}
+
+
+}  // namespace bp::app::sweep
