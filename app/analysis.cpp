@@ -149,6 +149,161 @@ nlohmann::json quasistaticAnalysis(const io::RunData& run, size_t start, double 
   return q;
 }
 
+// Procedure S: the state at every equilibrated τ (Φ(τ) of Fig. 11, connectivity of §IV A:
+// p1 = p2 = p3 = 0 in equilibrium) and, from the driver's increment log, μ_stat.
+void staticAnalysis(const io::RunData& run, nlohmann::json& j) {
+  nlohmann::json inc = nlohmann::json::array();
+  bool p123 = true;
+  double phiMin = run.increments[0].phi, phiMax = phiMin;
+  for (size_t k = 0; k < run.increments.size(); ++k) {
+    const Sample& s = run.increments[k];
+    const double tau = k < run.incrementTau.size() ? run.incrementTau[k] : NAN;
+    inc.push_back({{"tau", tau}, {"phi", s.phi}, {"z", s.z}, {"z_backbone", s.zBackbone}, {"strain", s.strain},
+                   {"p_0", s.pn[0]}, {"p_1", s.pn[1]}, {"p_2", s.pn[2]}, {"p_3", s.pn[3]}});
+    p123 = p123 && s.pn[1] == 0 && s.pn[2] == 0 && s.pn[3] == 0;
+    phiMin = std::min(phiMin, s.phi);
+    phiMax = std::max(phiMax, s.phi);
+  }
+  j["increments"] = inc;
+  j["p123_zero_at_every_increment"] = p123;
+  j["phi_increment_range"] = {phiMin, phiMax};
+  if (!run.staticProgress) return;  // files from before the driver have no log
+  const auto& log = run.staticProgress->state.log;
+  const StaticSummary ss = summarizeStatic(log);
+  const double P = run.staticProgress->def.pressure;
+  j["mu_stat"] = ss.muStat / P;
+  j["mu_first_flow"] = ss.muFirstFlow / P;
+  j["crystallised"] = ss.crystallised;
+  j["mu_stat_crystal"] = ss.crystallised ? nlohmann::json(ss.muStatCrystal / P) : nlohmann::json();
+  size_t rejams = 0;
+  double phiMinR = phiMax, phiMaxR = phiMin;  // Φ over the random-packing increments only
+  for (size_t k = 0; k < log.size() && k < run.increments.size(); ++k) {
+    if (log[k].flowed && log[k].equilibrated) ++rejams;
+    if (log[k].tau <= ss.muStat + 1e-12 && !log[k].crystallised) {
+      phiMinR = std::min(phiMinR, run.increments[k].phi);
+      phiMaxR = std::max(phiMaxR, run.increments[k].phi);
+    }
+    inc[k]["steps"] = log[k].steps;
+    inc[k]["increment_strain"] = log[k].strainEnd - log[k].strainStart;
+    inc[k]["flowed"] = log[k].flowed;
+    inc[k]["hcp_fraction"] = log[k].hcpFraction;
+    inc[k]["fcc_fraction"] = log[k].fccFraction;
+    inc[k]["crystallised"] = log[k].crystallised;
+  }
+  j["increments"] = inc;
+  j["rejammed_increments"] = rejams;
+  j["phi_random_increment_range"] = {phiMinR, phiMaxR};
+  j["run_finished"] = run.staticProgress->state.finished;
+}
+
+// Shear localization (docs/bands.md) over the steady part from row `start`: the stored
+// series, or — files written before it — the snapshots (blocking over snapshots then).
+void localizationAnalysis(const io::RunData& run, size_t start, nlohmann::json& j) {
+  const auto& S = run.series;
+  std::vector<double> loc;
+  for (size_t k = start; k < S.size(); ++k)
+    if (std::isfinite(S[k].localization)) loc.push_back(S[k].localization);
+  std::string from = "series";
+  if (loc.size() < 16) {
+    loc.clear();
+    for (const Snapshot& sn : run.snapshots)
+      if (sn.strain >= S[start].strain && !sn.velocities.empty() && sn.cell.offsetRate != 0) {
+        const double l = analysis::localizationIndex(sn);
+        if (std::isfinite(l)) loc.push_back(l);
+      }
+    from = "snapshots";
+  }
+  if (loc.empty()) return;
+  Averaged al = averaged(loc);
+  j["localization"] = al.mean;
+  j["localization_err"] = al.error;
+  j["localization_from"] = from;
+  j["localization_samples"] = loc.size();
+}
+
+// The time series of a sheared run (procedure D, Q or imported) as columns.
+struct SeriesColumns {
+  std::vector<double> strain, mu, phi, z, dec, s12, s11, s33, f12, f1122, f33;
+};
+SeriesColumns seriesColumns(const io::RunData& run) {
+  SeriesColumns c;
+  for (const Sample& s : run.series) {
+    c.strain.push_back(s.strain);
+    c.mu.push_back(s.mu);
+    c.phi.push_back(s.phi);
+    c.z.push_back(s.z);
+    const double gd = run.params.inertia > 0 ? run.params.inertia : s.shearRate;
+    c.dec.push_back(gd != 0 ? s.fluctEnergy / (gd * gd) : 0.0);
+    c.s12.push_back(-s.stress.xy);
+    c.s11.push_back(s.stress.xx / run.params.pressure);
+    c.s33.push_back(s.stress.zz / run.params.pressure);
+    c.f12.push_back(s.fabric.xy);
+    c.f1122.push_back(s.fabric.xx - s.fabric.yy);
+    c.f33.push_back(s.fabric.zz - 1.0 / 3.0);
+  }
+  return c;
+}
+
+// A sheared run (procedure D, Q or imported): the steady part (from o.fromStrain, or
+// detected), its averages with blocking errors, connectivity, fabric, localization and
+// microstructure; for procedure Q also the minimiser's cost and the stress drops.
+void steadyStateAnalysis(const io::RunData& run, const std::string& file, const AnalysisOptions& o,
+                         const ContactLaw& law, nlohmann::json& j) {
+  const auto& S = run.series;
+  if (S.size() < 16) throw cli::InputError("'" + file + "' has only " + std::to_string(S.size()) +
+                                           " time-series rows: too few to analyse (shear longer)");
+  const SeriesColumns c = seriesColumns(run);
+  size_t start = 0;
+  bool found = true;
+  if (o.fromStrain >= 0) {
+    while (start < S.size() && c.strain[start] < o.fromStrain) ++start;
+    if (S.size() - start < 16) throw cli::InputError("fewer than 16 samples after --from-strain");
+  } else {
+    start = stats::steadyStart({c.s12, c.phi, c.z, c.dec}, 2.5, found);
+  }
+  auto tail = [&](const std::vector<double>& x) { return std::vector<double>(x.begin() + start, x.end()); };
+  auto put = [&](const char* key, const char* errKey, const std::vector<double>& x) {
+    Averaged a = averaged(tail(x));
+    j[key] = a.mean;
+    if (errKey) j[errKey] = a.error;
+    return a;
+  };
+  Averaged amu = put("mu", "mu_err", c.mu);
+  put("phi", "phi_err", c.phi);
+  put("z", "z_err", c.z);
+  put("fluct_energy", "fluct_energy_err", c.dec);
+  put("sigma11", "sigma11_err", c.s11);
+  put("sigma33", "sigma33_err", c.s33);
+  auto mt = tail(c.mu);
+  j["dmu_over_mu"] = stats::standardDeviation(mt) / amu.mean;
+  j["mu_top_percentile"] = stats::topFractionMean(mt, 0.01);
+  auto pt = tail(c.phi);
+  j["dphi_over_phi"] = stats::standardDeviation(pt) / stats::mean(pt);
+  std::vector<double> pn(13, 0.0);
+  for (size_t k = start; k < S.size(); ++k)
+    for (int n = 0; n < 13; ++n) pn[n] += S[k].pn[n] / double(S.size() - start);
+  j["p_n"] = pn;
+  Averaged a12 = averaged(tail(c.f12)), a1122 = averaged(tail(c.f1122)), a33 = averaged(tail(c.f33));
+  j["fabric"] = {{"F12", a12.mean}, {"F12_err", a12.error}, {"F11_F22", a1122.mean}, {"F11_F22_err", a1122.error},
+                 {"F33", a33.mean}, {"F33_err", a33.error}};
+  localizationAnalysis(run, start, j);
+  j["steady_from_strain"] = c.strain[start];
+  j["steady_detected"] = found;
+  j["samples_used"] = S.size() - start;
+  j["strain_range"] = {c.strain.front(), c.strain.back()};
+  j["inertia"] = run.params.inertia;
+  std::vector<const Snapshot*> snaps;
+  for (const Snapshot& s : run.snapshots)
+    if (s.strain >= c.strain[start]) snaps.push_back(&s);
+  if (!snaps.empty() && o.microstructure) j["microstructure"] = microstructure(snaps, law, o.forceBins, o.forceMax);
+  if (run.params.procedure == "Q") {
+    nlohmann::json q = quasistaticAnalysis(run, start, o.dropThreshold);
+    j["stress_drops"] = q["stress_drops"];
+    q.erase("stress_drops");
+    j["quasistatic"] = q;
+  }
+}
+
 }  // namespace
 
 nlohmann::json analyzeRun(const io::RunData& run, const std::string& file, const AnalysisOptions& o) {
@@ -158,147 +313,11 @@ nlohmann::json analyzeRun(const io::RunData& run, const std::string& file, const
   j["file"] = file;
   j["procedure"] = run.params.procedure;
   j["n"] = run.params.n;
-
-  // Procedure S: the state at every equilibrated τ (Φ(τ) of Fig. 11, connectivity of §IV A:
-  // p1 = p2 = p3 = 0 in equilibrium).
-  if (run.params.procedure == "S" && !run.increments.empty()) {
-    nlohmann::json inc = nlohmann::json::array();
-    bool p123 = true;
-    double phiMin = run.increments[0].phi, phiMax = phiMin;
-    for (size_t k = 0; k < run.increments.size(); ++k) {
-      const Sample& s = run.increments[k];
-      const double tau = k < run.incrementTau.size() ? run.incrementTau[k] : NAN;
-      inc.push_back({{"tau", tau}, {"phi", s.phi}, {"z", s.z}, {"z_backbone", s.zBackbone}, {"strain", s.strain},
-                     {"p_0", s.pn[0]}, {"p_1", s.pn[1]}, {"p_2", s.pn[2]}, {"p_3", s.pn[3]}});
-      p123 = p123 && s.pn[1] == 0 && s.pn[2] == 0 && s.pn[3] == 0;
-      phiMin = std::min(phiMin, s.phi);
-      phiMax = std::max(phiMax, s.phi);
-    }
-    j["increments"] = inc;
-    j["p123_zero_at_every_increment"] = p123;
-    j["phi_increment_range"] = {phiMin, phiMax};
-    if (run.staticProgress) {  // files from before the driver have no log
-      const auto& log = run.staticProgress->state.log;
-      const StaticSummary ss = summarizeStatic(log);
-      const double P = run.staticProgress->def.pressure;
-      j["mu_stat"] = ss.muStat / P;
-      j["mu_first_flow"] = ss.muFirstFlow / P;
-      j["crystallised"] = ss.crystallised;
-      j["mu_stat_crystal"] = ss.crystallised ? nlohmann::json(ss.muStatCrystal / P) : nlohmann::json();
-      size_t rejams = 0;
-      double phiMinR = phiMax, phiMaxR = phiMin;  // Φ over the random-packing increments only
-      for (size_t k = 0; k < log.size() && k < run.increments.size(); ++k) {
-        if (log[k].flowed && log[k].equilibrated) ++rejams;
-        if (log[k].tau <= ss.muStat + 1e-12 && !log[k].crystallised) {
-          phiMinR = std::min(phiMinR, run.increments[k].phi);
-          phiMaxR = std::max(phiMaxR, run.increments[k].phi);
-        }
-        inc[k]["steps"] = log[k].steps;
-        inc[k]["increment_strain"] = log[k].strainEnd - log[k].strainStart;
-        inc[k]["flowed"] = log[k].flowed;
-        inc[k]["hcp_fraction"] = log[k].hcpFraction;
-        inc[k]["fcc_fraction"] = log[k].fccFraction;
-        inc[k]["crystallised"] = log[k].crystallised;
-      }
-      j["increments"] = inc;
-      j["rejammed_increments"] = rejams;
-      j["phi_random_increment_range"] = {phiMinR, phiMaxR};
-      j["run_finished"] = run.staticProgress->state.finished;
-    }
-  }
-
+  if (run.params.procedure == "S" && !run.increments.empty()) staticAnalysis(run, j);
   if (run.params.procedure == "D" || run.params.procedure == "Q" || run.params.procedure == "imported") {
-    const auto& S = run.series;
-    if (S.size() < 16) throw cli::InputError("'" + file + "' has only " + std::to_string(S.size()) +
-                                             " time-series rows: too few to analyse (shear longer)");
-    std::vector<double> strain, mu, phi, z, dec, s12, s11, s33, f12, f1122, f33;
-    for (const Sample& s : S) {
-      strain.push_back(s.strain);
-      mu.push_back(s.mu);
-      phi.push_back(s.phi);
-      z.push_back(s.z);
-      const double gd = run.params.inertia > 0 ? run.params.inertia : s.shearRate;
-      dec.push_back(gd != 0 ? s.fluctEnergy / (gd * gd) : 0.0);
-      s12.push_back(-s.stress.xy);
-      s11.push_back(s.stress.xx / run.params.pressure);
-      s33.push_back(s.stress.zz / run.params.pressure);
-      f12.push_back(s.fabric.xy);
-      f1122.push_back(s.fabric.xx - s.fabric.yy);
-      f33.push_back(s.fabric.zz - 1.0 / 3.0);
-    }
-    size_t start = 0;
-    bool found = true;
-    if (o.fromStrain >= 0) {
-      while (start < S.size() && strain[start] < o.fromStrain) ++start;
-      if (S.size() - start < 16) throw cli::InputError("fewer than 16 samples after --from-strain");
-    } else {
-      start = stats::steadyStart({s12, phi, z, dec}, 2.5, found);
-    }
-    auto tail = [&](const std::vector<double>& x) { return std::vector<double>(x.begin() + start, x.end()); };
-    auto put = [&](const char* key, const char* errKey, const std::vector<double>& x) {
-      Averaged a = averaged(tail(x));
-      j[key] = a.mean;
-      if (errKey) j[errKey] = a.error;
-      return a;
-    };
-    Averaged amu = put("mu", "mu_err", mu);
-    put("phi", "phi_err", phi);
-    put("z", "z_err", z);
-    put("fluct_energy", "fluct_energy_err", dec);
-    put("sigma11", "sigma11_err", s11);
-    put("sigma33", "sigma33_err", s33);
-    auto mt = tail(mu);
-    j["dmu_over_mu"] = stats::standardDeviation(mt) / amu.mean;
-    j["mu_top_percentile"] = stats::topFractionMean(mt, 0.01);
-    auto pt = tail(phi);
-    j["dphi_over_phi"] = stats::standardDeviation(pt) / stats::mean(pt);
-    std::vector<double> pn(13, 0.0);
-    for (size_t k = start; k < S.size(); ++k)
-      for (int n = 0; n < 13; ++n) pn[n] += S[k].pn[n] / double(S.size() - start);
-    j["p_n"] = pn;
-    Averaged a12 = averaged(tail(f12)), a1122 = averaged(tail(f1122)), a33 = averaged(tail(f33));
-    j["fabric"] = {{"F12", a12.mean}, {"F12_err", a12.error}, {"F11_F22", a1122.mean}, {"F11_F22_err", a1122.error},
-                   {"F33", a33.mean}, {"F33_err", a33.error}};
-    // Shear localization (docs/bands.md): the stored series, or — files written before it —
-    // the snapshots of the steady part (blocking over snapshots then).
-    {
-      std::vector<double> loc;
-      for (size_t k = start; k < S.size(); ++k)
-        if (std::isfinite(S[k].localization)) loc.push_back(S[k].localization);
-      std::string from = "series";
-      if (loc.size() < 16) {
-        loc.clear();
-        for (const Snapshot& sn : run.snapshots)
-          if (sn.strain >= strain[start] && !sn.velocities.empty() && sn.cell.offsetRate != 0) {
-            const double l = analysis::localizationIndex(sn);
-            if (std::isfinite(l)) loc.push_back(l);
-          }
-        from = "snapshots";
-      }
-      if (!loc.empty()) {
-        Averaged al = averaged(loc);
-        j["localization"] = al.mean;
-        j["localization_err"] = al.error;
-        j["localization_from"] = from;
-        j["localization_samples"] = loc.size();
-      }
-    }
-    j["steady_from_strain"] = strain[start];
-    j["steady_detected"] = found;
-    j["samples_used"] = S.size() - start;
-    j["strain_range"] = {strain.front(), strain.back()};
-    j["inertia"] = run.params.inertia;
-    std::vector<const Snapshot*> snaps;
-    for (const Snapshot& s : run.snapshots)
-      if (s.strain >= strain[start]) snaps.push_back(&s);
-    if (!snaps.empty() && o.microstructure) j["microstructure"] = microstructure(snaps, law, o.forceBins, o.forceMax);
-    if (run.params.procedure == "Q") {
-      nlohmann::json q = quasistaticAnalysis(run, start, o.dropThreshold);
-      j["stress_drops"] = q["stress_drops"];
-      q.erase("stress_drops");
-      j["quasistatic"] = q;
-    }
+    steadyStateAnalysis(run, file, o, law, j);
   } else {
+    // A packing (procedure O) or a static run: the last state.
     if (run.series.empty() && run.snapshots.empty())
       throw cli::InputError("'" + file + "' holds no state to analyse");
     const Sample& s = !run.increments.empty() ? run.increments.back() : run.series.back();

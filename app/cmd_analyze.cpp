@@ -93,7 +93,7 @@ void addAnalyze(CLI::App& app, cli::CommandBody& body) {
       ->check(cli::physical(cli::Quantity::Friction))->capture_default_str();
   sub->add_flag("--no-microstructure", o->noMicrostructure,
                 "skip the per-snapshot analyses (forces, fabric, bond order): fast on runs with many snapshots");
-  sub->add_flag("--json", o->json, "print results as JSON on stdout");
+  cli::addJson(sub, o->json);
   sub->callback([o, &body] { body = [o] { return runAnalyze(*o); }; });
 }
 

@@ -178,7 +178,7 @@ void addBench(CLI::App& app, cli::CommandBody& body) {
   sub->add_option("--n", o->n, "beads in the standard packing")->check(CLI::Range(2u, 10000000u))->capture_default_str();
   sub->add_option("--steps", o->steps, "time steps to time")->check(CLI::Range(uint64_t(1), uint64_t(1) << 40))->capture_default_str();
   sub->add_option("--repeat", o->repeat, "time this many times, report the fastest")->check(CLI::Range(1, 1000))->capture_default_str();
-  sub->add_option("--threads", o->threads, "OpenMP threads")->check(CLI::Range(1, 256))->capture_default_str();
+  cli::addThreads(sub, o->threads);
   sub->add_option("--kappa", o->kappa, "stiffness number of the standard packing")->check(cli::physical(cli::Quantity::Kappa))->capture_default_str();
   sub->add_option("--dt", o->dt, "time step (default: δ rule of Eq. 4)")->check(cli::physical(cli::Quantity::TimeStep));
   sub->add_option("--skin", o->skin, "Verlet skin [a] (default: the packing's)")->check(cli::inRange(0.01, 1.0));
@@ -188,7 +188,7 @@ void addBench(CLI::App& app, cli::CommandBody& body) {
   sub->add_option("--simd", o->simd, "contact-kernel instruction set: auto, scalar (the reference), avx512, avx2, sse4")
       ->check(CLI::IsMember(simd::knownNames()))->capture_default_str();
   sub->add_option("--packing", o->packing, "use this packing (run file) instead of the cached standard one");
-  sub->add_flag("--json", o->json, "print results as JSON on stdout");
+  cli::addJson(sub, o->json);
   sub->callback([o, &body] { body = [o] { return runBench(*o); }; });
 }
 

@@ -4,6 +4,7 @@
 
 #include "beadpack/collision.h"
 #include "cli.h"
+#include "run_common.h"
 
 namespace bp::app {
 
@@ -20,10 +21,7 @@ struct CollideOptions {
 
 int runCollide(const CollideOptions& o) {
   CollisionDef def;
-  def.material.stiffnessNumber = o.kappa;
-  def.material.viscousDamping = o.zeta;
-  def.material.dampingForm = o.damping == "tangent" ? DampingForm::Tangent : DampingForm::Secant;
-  def.material.clampTensile = o.clamp;
+  def.material = materialDefFrom(o.kappa, o.zeta, o.damping, o.clamp);
   def.impactVelocity = o.velocity;
   def.timeStepFactor = o.delta;
   CollisionResult r = simulateCollision(def);
@@ -72,7 +70,7 @@ void addCollide(CLI::App& app, cli::CommandBody& body) {
   sub->add_option("--damping", opts->damping, "stiffness in Eq. 3: secant (paper's quoted e_N) or tangent (as printed)")
       ->check(CLI::IsMember({"secant", "tangent"}))->capture_default_str();
   sub->add_flag("--clamp-tensile", opts->clamp, "clamp tensile end-of-contact forces to zero");
-  sub->add_flag("--json", opts->json, "print results as JSON on stdout");
+  cli::addJson(sub, opts->json);
   sub->callback([opts, &body] { body = [opts] { return runCollide(*opts); }; });
 }
 

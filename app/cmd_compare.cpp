@@ -70,7 +70,7 @@ void addCompare(CLI::App& app, cli::CommandBody& body) {
   sub->add_option("b", o->b, "second run or packing file")->required();
   sub->add_option("--from-strain", o->fromStrain, "procedure D: use snapshots from this strain on")
       ->check(cli::physical(cli::Quantity::StrainStep))->capture_default_str();
-  sub->add_flag("--json", o->json, "print results as JSON on stdout");
+  cli::addJson(sub, o->json);
   sub->callback([o, &body] { body = [o] { return runCompare(*o); }; });
 }
 

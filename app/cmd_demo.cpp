@@ -160,11 +160,11 @@ void addDemo(CLI::App& app, cli::CommandBody& body) {
   auto* strain = sub->add_option("--strain", o->strain, "shear strain (--bands: 0.6)")->check(cli::inRange(0.01, 100))->capture_default_str();
   auto* frames = sub->add_option("--frames", o->frames, "movie frames")->check(CLI::Range(1, 10000))->capture_default_str();
   sub->add_option("--size", o->size, "frame size WxH (even)")->capture_default_str();
-  sub->add_option("--threads", o->threads, "OpenMP threads")->check(CLI::Range(1, 256))->capture_default_str();
+  cli::addThreads(sub, o->threads);
   sub->add_option("-o,--out", o->out, "output folder")->capture_default_str();
   sub->add_flag("--bands", o->bands,
                 "the shear-band regime: low I, soft beads, a 1:3:1 cell; writes shear-bands.mp4 and shear-bands.png");
-  sub->add_flag("--json", o->json, "print results as JSON on stdout");
+  cli::addJson(sub, o->json);
   sub->callback([o, n, kappa, inertia, strain, frames, &body] {
     if (o->bands) {  // the regime's values, unless given
       if (!n->count()) o->n = kBandsN;

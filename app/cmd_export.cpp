@@ -186,7 +186,7 @@ void addExport(CLI::App& app, cli::CommandBody& body) {
                   "vtk data arrays: raw (appended binary, compact) or ascii (inline text, plain XML)")
       ->check(CLI::IsMember({"raw", "ascii"}))
       ->capture_default_str();
-  sub->add_flag("--json", o->json, "print what was written (files, per-frame contacts) as JSON on stdout");
+  cli::addJson(sub, o->json, "print what was written (files, per-frame contacts) as JSON on stdout");
   sub->callback([o, &body] { body = [o] { return runExportRun(*o); }; });
 }
 

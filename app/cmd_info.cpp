@@ -92,7 +92,7 @@ void addInfo(CLI::App& app, cli::CommandBody& body) {
   // No CLI::ExistingFile check: the io layer gives the one-line reason (missing,
   // not HDF5, truncated, not a beadpack run file, other schema version).
   sub->add_option("FILE", opts->file, "a beadpack run file (.h5)")->required();
-  sub->add_flag("--json", opts->json, "print a JSON object on stdout");
+  cli::addJson(sub, opts->json, "print a JSON object on stdout");
   sub->callback([opts, &body] { body = [opts] { return runInfo(*opts); }; });
 }
 

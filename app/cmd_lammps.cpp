@@ -409,7 +409,7 @@ void addExportLammps(CLI::App& app, cli::CommandBody& body) {
   sub->add_option("--cell-mass", o->cellMass, "barostat mass M in units of N m (default: the run's)")
       ->check(cli::physical(cli::Quantity::CellMass));
   sub->add_flag("--zero-velocities", o->zeroVelocities, "export the configuration at rest (no Velocities section)");
-  sub->add_flag("--json", o->json, "print what was written as JSON on stdout");
+  cli::addJson(sub, o->json, "print what was written as JSON on stdout");
   sub->callback([o, &body] { body = [o] { return runExport(*o); }; });
 }
 
@@ -431,7 +431,7 @@ void addImportLammps(CLI::App& app, cli::CommandBody& body) {
   sub->add_option("--dt", o->dt, "time step, when the dumps have no ITEM: TIME")->check(cli::physical(cli::Quantity::TimeStep));
   sub->add_option("--snapshot-every", o->snapshotEvery, "keep every k-th frame as a snapshot (all go to the series)")
       ->check(CLI::Range(1, 1 << 30))->capture_default_str();
-  sub->add_flag("--json", o->json, "print a summary as JSON on stdout");
+  cli::addJson(sub, o->json, "print a summary as JSON on stdout");
   sub->callback([o, &body] { body = [o] { return runImport(*o); }; });
 }
 

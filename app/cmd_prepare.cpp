@@ -171,13 +171,13 @@ void addPrepare(CLI::App& app, cli::CommandBody& body) {
   sub->add_option("--skin", o->skin, "Verlet skin [a]")->check(cli::inRange(0.01, 1.0))->capture_default_str();
   sub->add_option("--max-steps", o->maxSteps, "step budget; not equilibrated by then → exit code 3")
       ->check(CLI::Range(uint64_t(1), uint64_t(1) << 60))->capture_default_str();
-  sub->add_option("--threads", o->threads, "OpenMP threads")->check(CLI::Range(1, 256))->capture_default_str();
+  cli::addThreads(sub, o->threads);
   sub->add_option("--checkpoint-every", o->checkpointSeconds, "seconds between checkpoints")
       ->check(cli::physical(cli::Quantity::Seconds))->capture_default_str();
   sub->add_option("--aspect", o->aspect, "relative cell edge lengths A1,A2,A3 (e.g. 1,3,1: tall along x2, the gradient direction)")
       ->capture_default_str();
   sub->add_option("-o,--output", o->output, "output packing file (HDF5)")->required();
-  sub->add_flag("--json", o->json, "print results as JSON on stdout");
+  cli::addJson(sub, o->json);
   sub->callback([o, &body] { body = [o] { return runPrepare(*o); }; });
 }
 

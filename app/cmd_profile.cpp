@@ -159,7 +159,7 @@ void addProfile(CLI::App& app, cli::CommandBody& body) {
       ->capture_default_str();
   sub->add_option("--slice-width", o->sliceWidth, "slice width in units of a (slices = round(L2/width))")
       ->capture_default_str();
-  sub->add_flag("--json", o->json, "print the profile as JSON on stdout");
+  cli::addJson(sub, o->json, "print the profile as JSON on stdout");
   sub->add_flag("--csv", o->csv, "print the profile as CSV on stdout");
   sub->callback([o, &body] { body = [o] { return runProfile(*o); }; });
 }

@@ -55,19 +55,12 @@ Snapshot snapshotOf(const System& sys, const QuasistaticStep& s) {
 
 // A new run's RunData from the packing, after every check on the input.
 io::RunData newRun(const QuasistaticOptions& o) {
-  if (o.input.empty()) throw cli::InputError("give a packing file (from 'beadpack prepare') or --resume RUN");
-  if (o.output.empty()) throw cli::InputError("give an output file with -o");
+  requirePackingAndOutput(o.input, o.output);
   if (!(o.strain > 0)) throw cli::InputError("--strain is required and must be > 0");
   if (!(o.dgamma > 0)) throw cli::InputError("--dgamma is required and must be > 0");
   requireOutputFolder(o.output);
   if (o.output == o.input) throw cli::InputError("the output file is the input packing");
-  io::RunData pack = readRunOrFail(o.input);
-  if (!pack.checkpoint) throw cli::InputError("'" + o.input + "' holds no checkpoint (state) to shear");
-  if (!isEquilibratedPacking(pack) && !o.force)
-    throw cli::InputError("'" + o.input + "' is not an equilibrated packing from procedure O (--force to shear it anyway)");
-  io::RunData run;
-  run.params = pack.params;
-  run.params.procedure = "Q";
+  io::RunData run = runFromPacking(o.input, "Q", o.threads, o.force, true);
   run.params.targetStrain = o.strain;
   run.params.pressure = o.sigma22;
   run.params.strainStep = o.dgamma;
@@ -76,10 +69,6 @@ io::RunData newRun(const QuasistaticOptions& o) {
   run.params.maxStepsPerIncrement = o.maxIterations;
   run.params.snapshotEveryStrain = o.snapshotEvery;
   run.params.inertia = 0;
-  run.params.threads = o.threads;
-  run.params.source = o.input;
-  run.params.version = kVersion;
-  run.checkpoint = pack.checkpoint;
   run.checkpoint->strain = 0;
   run.checkpoint->steps = 0;
   return run;
@@ -245,12 +234,12 @@ void addQuasistatic(CLI::App& app, cli::CommandBody& body) {
       ->check(cli::nonNegative())->capture_default_str();
   sub->add_option("--move-threshold", o->moveThreshold, "non-affine displacement that counts a bead as moved [a]")
       ->check(cli::positive())->capture_default_str();
-  sub->add_option("--threads", o->threads, "OpenMP threads")->check(CLI::Range(1, 256))->capture_default_str();
+  cli::addThreads(sub, o->threads);
   sub->add_option("--checkpoint-every", o->checkpointSeconds, "seconds between checkpoints")
       ->check(cli::positive())->capture_default_str();
   sub->add_flag("--force", o->force, "shear a packing that is not an equilibrated procedure-O packing");
   sub->add_option("-o,--output", o->output, "output run file (HDF5)");
-  sub->add_flag("--json", o->json, "print results as JSON on stdout");
+  cli::addJson(sub, o->json);
   sub->callback([o, &body] { body = [o] { return runQuasistatic(*o); }; });
 }
 

@@ -288,11 +288,17 @@ int runSliderMovie(const RenderOptions& o, int width, int height, OutputKind kin
   return 0;
 }
 
-int runRender(const RenderOptions& o) {
-  // Validate everything cheap before reading the file.
+// The cheap options of every render, checked before any file is read.
+struct RenderSetup {
   View view;
-  if (!parseView(o.view, view)) throw cli::InputError("unknown view '" + o.view + "' (choose " + viewNames() + ")");
   ViewDef def;
+  int width = 0, height = 0;
+  OutputKind kind = OutputKind::Png;
+};
+RenderSetup parseRenderSetup(const RenderOptions& o) {
+  RenderSetup r;
+  if (!parseView(o.view, r.view)) throw cli::InputError("unknown view '" + o.view + "' (choose " + viewNames() + ")");
+  ViewDef& def = r.def;
   if (!parseColorBy(o.colorBy, def.colorBy)) throw cli::InputError("unknown --color-by '" + o.colorBy + "'");
   if (!parseCameraPreset(o.camera, def.camera)) throw cli::InputError("unknown --camera '" + o.camera + "'");
   def.forceThreshold = o.threshold;
@@ -301,28 +307,124 @@ int runRender(const RenderOptions& o) {
   def.sliceWidth = o.sliceWidth;
   def.windows = o.windows;
   def.hideRattlers = o.hideRattlers;
-  if (!o.windows.empty() && view != View::Profile) throw cli::InputError("--windows belongs to --view profile");
+  if (!o.windows.empty() && r.view != View::Profile) throw cli::InputError("--windows belongs to --view profile");
   if (!o.windows.empty() && o.live) throw cli::InputError("--windows needs a run file (not --live)");
-  int width = 0, height = 0;
-  parseSize(o.size, width, height);
-  OutputKind kind = outputKind(o.output);
-  checkParent(o.output, kind, {o.input, o.staticFile});
-  if (kind == OutputKind::Movie && (width % 2 || height % 2))
+  parseSize(o.size, r.width, r.height);
+  r.kind = outputKind(o.output);
+  checkParent(o.output, r.kind, {o.input, o.staticFile});
+  if (r.kind == OutputKind::Movie && (r.width % 2 || r.height % 2))
     throw cli::InputError("an .mp4 needs an even width and height (H.264 yuv420p), got " + o.size);
   if (o.live && o.slider) throw cli::InputError("--live and --slider exclude each other");
-  if (o.hold > 0 && kind != OutputKind::Movie) throw cli::InputError("--hold sets how long each frame stays in an .mp4; the output is not one");
+  if (o.hold > 0 && r.kind != OutputKind::Movie) throw cli::InputError("--hold sets how long each frame stays in an .mp4; the output is not one");
   if (o.hold > 0 && o.live) throw cli::InputError("--hold is for movies of a run file or --slider, not --live (use --live-frames and --fps)");
-  if (o.slider) {
-    if (!o.input.empty()) throw cli::InputError("--slider simulates the toy model: give no run file");
-    return runSliderMovie(o, width, height, kind);
-  }
-  if (o.input.empty()) throw cli::InputError("give a run file (or --slider)");
-  if (o.live) return runLive(o, view, def, width, height, kind);
-  if (view == View::Slider)
-    throw cli::InputError("the slider view draws the toy model, not a run file (use --slider)");
-  if (view != View::Analogy && (!o.staticFile.empty() || o.muStatic > 0 || o.muDynamic > 0 || o.strainPeriod > 0))
-    throw cli::InputError("--static, --mu-static, --mu-dynamic and --strain-period belong to --view analogy");
+  return r;
+}
 
+// The analogy view's slider for a run file: its μ* (unless given) and the strain → travel map
+// from the stress drops of the whole series, phased so the first fall meets the first drop.
+std::unique_ptr<AnalogyRig> runAnalogyRig(const RenderOptions& o, const io::RunData& run) {
+  AnalogyChoice c = chooseAnalogySlider(o, [&] {
+    AnalysisOptions ao;
+    ao.microstructure = false;
+    nlohmann::json j = analyzeRun(run, o.input, ao);
+    if (!j.value("steady_detected", false))
+      throw cli::InputError("'" + o.input + "' has no steady part for μ* (shear it longer, or give --mu-dynamic)");
+    return j["mu"].get<double>();
+  });
+  std::vector<double> mu, drops;
+  for (const Sample& s : run.series) mu.push_back(shearStressRatio(s));
+  for (const StressDrop& k : detectStressDrops(mu)) drops.push_back(run.series[k.peak].strain);
+  const double L = c.profile->wavelength();
+  render::StrainToTravel map = chooseStrainToTravel(drops, run.series.front().strain, o.strainPeriod,
+                                                    kDefaultStrainPeriod, L, c.profile->stats().lowestX,
+                                                    crestPosition(*c.profile));
+  return makeAnalogyRig(c, map);
+}
+
+// Frames: one per selected snapshot (the series view without snapshots: one frame).
+std::vector<size_t> selectFrames(const RenderOptions& o, OutputKind kind, size_t nSnap) {
+  std::vector<size_t> frames;
+  if (nSnap > 0)
+    frames = parseFrames(o.frames.empty() ? (kind == OutputKind::Png ? "last" : "all") : o.frames, nSnap);
+  else if (!o.frames.empty() && o.frames != "all" && o.frames != "last" && o.frames != "0")
+    throw cli::InputError("--frames " + o.frames + " is outside the file (no snapshots: one frame)");
+  else
+    frames = {0};
+  if (kind == OutputKind::Png && frames.size() != 1)
+    throw cli::InputError("a .png output holds one frame but --frames selects " + std::to_string(frames.size()) +
+                          " (write to a folder/ or an .mp4)");
+  return frames;
+}
+
+// A run file being rendered: what every frame reads.
+struct RunScene {
+  const io::RunData& run;
+  ContactLaw law;
+  bool needContacts = false, needBands = false;
+  int slices = 0;                  // one slice count for the whole movie
+  std::vector<BandColumn> bands;   // the band map: every snapshot's field
+  std::vector<analysis::VelocityField> windowFields;  // the current frame's Fig. 5 windows
+  std::optional<SnapshotView> sv;  // the current frame's snapshot
+  RunScene(const io::RunData& r, const ContactLaw& l) : run(r), law(l) {}
+};
+
+RunScene prepareScene(const RenderOptions& o, const RenderSetup& r, const io::RunData& run,
+                      const std::vector<size_t>& frames) {
+  const View view = r.view;
+  RunScene sc(run, ContactLaw(systemDefFrom(run.params).material));
+  sc.needContacts = view == View::Packing || view == View::Forces || view == View::Dashboard || view == View::Analogy;
+  sc.needBands = view == View::Bands || view == View::Dashboard;
+  // One slice count for the whole movie (from the first snapshot's L2), so that the band
+  // map's rows stay put.
+  if (!run.snapshots.empty()) {
+    try {
+      sc.slices = viewSlices(r.def, run.snapshots.front().cell.L[1]);
+    } catch (const std::invalid_argument& e) {
+      throw cli::InputError(std::string("--slice-width: ") + e.what());
+    }
+  }
+  // Fig. 5 windows: each must fit between every selected frame and the last snapshot.
+  for (double w : o.windows)
+    for (size_t k : frames)
+      if (run.snapshots[k].strain + w > run.snapshots.back().strain + 1e-9)
+        throw cli::InputError("--windows " + std::to_string(w) + " from snapshot " + std::to_string(k) + " (strain " +
+                              std::to_string(run.snapshots[k].strain) + ") runs past the last snapshot");
+  // The band map reads every snapshot's field (cheap: no contacts).
+  if (sc.needBands)
+    for (const Snapshot& s : run.snapshots) sc.bands.push_back(bandColumn(analyseSnapshot(s, sc.law, sc.slices, false)));
+  return sc;
+}
+
+// The frame data of snapshot k (or of the whole series without snapshots).
+void snapshotFrameData(const RenderOptions& o, RunScene& sc, size_t k, FrameData& data) {
+  const io::RunData& run = sc.run;
+  if (run.snapshots.empty()) {
+    data.series = run.series;
+    data.strain = run.series.empty() ? 0 : run.series.back().strain;
+    return;
+  }
+  sc.sv = analyseSnapshot(run.snapshots[k], sc.law, sc.slices, sc.needContacts);
+  data.snapshot = &*sc.sv;
+  sc.windowFields.clear();
+  for (double w : o.windows) {
+    const analysis::SnapshotRange r = analysis::windowRange(run.snapshots, run.snapshots[k].strain, w);
+    std::vector<analysis::VelocityField> fs;
+    for (size_t i = r.first; i <= r.last; ++i) fs.push_back(analysis::velocityField(run.snapshots[i], sc.slices));
+    sc.windowFields.push_back(analysis::averageFields(fs));
+    sc.windowFields.back().window = run.snapshots[r.last].strain - run.snapshots[r.first].strain;
+  }
+  data.windows = sc.windowFields;
+  data.strain = run.snapshots[k].strain;
+  uint64_t step = run.snapshots[k].step;
+  size_t rows = 0;
+  while (rows < run.series.size() && run.series[rows].step <= step) ++rows;
+  data.series = std::span<const Sample>(run.series.data(), rows);
+  data.bands = std::span<const BandColumn>(sc.bands.data(), sc.needBands ? k + 1 : 0);
+}
+
+// The frames of a run file to a PNG, a folder of PNGs or an MP4.
+int renderRunFile(const RenderOptions& o, RenderSetup& r) {
+  const View view = r.view;
   io::RunData run;
   try {
     run = io::readUsableRunFile(o.input);
@@ -335,65 +437,9 @@ int runRender(const RenderOptions& o) {
   if ((view == View::Series || view == View::Analogy) && run.series.empty())
     throw cli::InputError("the " + o.view + " view needs a time series and " + o.input + " has none");
   std::unique_ptr<AnalogyRig> analogy;
-  if (view == View::Analogy) {
-    AnalogyChoice c = chooseAnalogySlider(o, [&] {
-      AnalysisOptions ao;
-      ao.microstructure = false;
-      nlohmann::json j = analyzeRun(run, o.input, ao);
-      if (!j.value("steady_detected", false))
-        throw cli::InputError("'" + o.input + "' has no steady part for μ* (shear it longer, or give --mu-dynamic)");
-      return j["mu"].get<double>();
-    });
-    // γ_period from the stress drops of the whole series, phase so the first fall meets the first drop.
-    std::vector<double> mu, drops;
-    for (const Sample& s : run.series) mu.push_back(shearStressRatio(s));
-    for (const StressDrop& k : detectStressDrops(mu)) drops.push_back(run.series[k.peak].strain);
-    const double L = c.profile->wavelength();
-    render::StrainToTravel map = chooseStrainToTravel(drops, run.series.front().strain, o.strainPeriod,
-                                                      kDefaultStrainPeriod, L, c.profile->stats().lowestX,
-                                                      crestPosition(*c.profile));
-    analogy = makeAnalogyRig(c, map);
-  }
-
-  // Frames: one per selected snapshot (the series view without snapshots: one frame).
-  std::vector<size_t> frames;
-  if (nSnap > 0)
-    frames = parseFrames(o.frames.empty() ? (kind == OutputKind::Png ? "last" : "all") : o.frames, nSnap);
-  else if (!o.frames.empty() && o.frames != "all" && o.frames != "last" && o.frames != "0")
-    throw cli::InputError("--frames " + o.frames + " is outside the file (no snapshots: one frame)");
-  else
-    frames = {0};
-  if (kind == OutputKind::Png && frames.size() != 1)
-    throw cli::InputError("a .png output holds one frame but --frames selects " + std::to_string(frames.size()) +
-                          " (write to a folder/ or an .mp4)");
-
-  ContactLaw law(systemDefFrom(run.params).material);
-  bool needContacts = view == View::Packing || view == View::Forces || view == View::Dashboard || view == View::Analogy;
-  bool needBands = view == View::Bands || view == View::Dashboard;
-
-  // One slice count for the whole movie (from the first snapshot's L2), so that the band
-  // map's rows stay put.
-  int slices = 0;
-  if (nSnap) {
-    try {
-      slices = viewSlices(def, run.snapshots.front().cell.L[1]);
-    } catch (const std::invalid_argument& e) {
-      throw cli::InputError(std::string("--slice-width: ") + e.what());
-    }
-  }
-  // Fig. 5 windows: each must fit between every selected frame and the last snapshot.
-  for (double w : o.windows)
-    for (size_t k : frames)
-      if (run.snapshots[k].strain + w > run.snapshots.back().strain + 1e-9)
-        throw cli::InputError("--windows " + std::to_string(w) + " from snapshot " + std::to_string(k) + " (strain " +
-                              std::to_string(run.snapshots[k].strain) + ") runs past the last snapshot");
-  // The band map reads every snapshot's field (cheap: no contacts).
-  std::vector<BandColumn> bands;
-  if (needBands)
-    for (const Snapshot& s : run.snapshots) bands.push_back(bandColumn(analyseSnapshot(s, law, slices, false)));
-  double strainEnd = 0;
-  if (nSnap) strainEnd = run.snapshots.back().strain;
-  if (!run.series.empty()) strainEnd = std::max(strainEnd, run.series.back().strain);
+  if (view == View::Analogy) analogy = runAnalogyRig(o, run);
+  const std::vector<size_t> frames = selectFrames(o, r.kind, nSnap);
+  RunScene sc = prepareScene(o, r, run, frames);
 
   FrameData data;
   data.info.n = run.params.n;
@@ -401,54 +447,27 @@ int runRender(const RenderOptions& o) {
   data.info.kappa = run.params.kappa;
   data.info.zeta = run.params.zeta;
   data.info.procedure = run.params.procedure;
-  data.strainEnd = strainEnd;
+  data.strainEnd = nSnap ? run.snapshots.back().strain : 0.0;
+  if (!run.series.empty()) data.strainEnd = std::max(data.strainEnd, run.series.back().strain);
 
   OffscreenRenderer renderer;
   std::unique_ptr<FrameSink> sink;
-  std::string pngTarget;
-  if (kind == OutputKind::Movie) {
-    sink = movieSink(o, width, height);
-  } else if (kind == OutputKind::Folder) {
-    sink = std::make_unique<PngSequenceWriter>(o.output);
-  }
+  if (r.kind == OutputKind::Movie) sink = movieSink(o, r.width, r.height);
+  else if (r.kind == OutputKind::Folder) sink = std::make_unique<PngSequenceWriter>(o.output);
 
   cli::Progress progress("rendering " + o.view, double(frames.size()));
   double buildMs = 0, drawMs = 0;
-  std::optional<SnapshotView> sv;
-  std::vector<analysis::VelocityField> windowFields;
   for (size_t f = 0; f < frames.size(); ++f) {
     auto t0 = std::chrono::steady_clock::now();
-    size_t k = frames[f];
-    if (nSnap) {
-      sv = analyseSnapshot(run.snapshots[k], law, slices, needContacts);
-      data.snapshot = &*sv;
-      windowFields.clear();
-      for (double w : o.windows) {
-        const analysis::SnapshotRange r = analysis::windowRange(run.snapshots, run.snapshots[k].strain, w);
-        std::vector<analysis::VelocityField> fs;
-        for (size_t i = r.first; i <= r.last; ++i) fs.push_back(analysis::velocityField(run.snapshots[i], slices));
-        windowFields.push_back(analysis::averageFields(fs));
-        windowFields.back().window = run.snapshots[r.last].strain - run.snapshots[r.first].strain;
-      }
-      data.windows = windowFields;
-      data.strain = run.snapshots[k].strain;
-      uint64_t step = run.snapshots[k].step;
-      size_t rows = 0;
-      while (rows < run.series.size() && run.series[rows].step <= step) ++rows;
-      data.series = std::span<const Sample>(run.series.data(), rows);
-      data.bands = std::span<const BandColumn>(bands.data(), needBands ? k + 1 : 0);
-    } else {
-      data.series = run.series;
-      data.strain = run.series.empty() ? 0 : run.series.back().strain;
-    }
-    def.orbit = float(o.orbit * double(f));
+    snapshotFrameData(o, sc, frames[f], data);
+    r.def.orbit = float(o.orbit * double(f));
     if (analogy) {
       analogy->follow(data.strain);
       analogy->attach(data);
     }
     Frame frame;
     try {
-      frame = buildFrame(view, data, def, width, height);
+      frame = buildFrame(view, data, r.def, r.width, r.height);
     } catch (const ViewError& e) {
       throw cli::InputError(e.what());
     }
@@ -465,9 +484,25 @@ int runRender(const RenderOptions& o) {
   progress.finish();
   if (o.bench)
     std::fprintf(stderr, "beadpack render: %zu frames, %dx%d, build %.2f ms/frame, render %.2f ms/frame (%s)\n",
-                 frames.size(), width, height, buildMs / double(frames.size()), drawMs / double(frames.size()),
+                 frames.size(), r.width, r.height, buildMs / double(frames.size()), drawMs / double(frames.size()),
                  renderer.renderer().glInfo().c_str());
   return 0;
+}
+
+int runRender(const RenderOptions& o) {
+  // Validate everything cheap before reading the file.
+  RenderSetup r = parseRenderSetup(o);
+  if (o.slider) {
+    if (!o.input.empty()) throw cli::InputError("--slider simulates the toy model: give no run file");
+    return runSliderMovie(o, r.width, r.height, r.kind);
+  }
+  if (o.input.empty()) throw cli::InputError("give a run file (or --slider)");
+  if (o.live) return runLive(o, r.view, r.def, r.width, r.height, r.kind);
+  if (r.view == View::Slider)
+    throw cli::InputError("the slider view draws the toy model, not a run file (use --slider)");
+  if (r.view != View::Analogy && (!o.staticFile.empty() || o.muStatic > 0 || o.muDynamic > 0 || o.strainPeriod > 0))
+    throw cli::InputError("--static, --mu-static, --mu-dynamic and --strain-period belong to --view analogy");
+  return renderRunFile(o, r);
 }
 }  // namespace
 
@@ -501,7 +536,7 @@ void addRender(CLI::App& app, cli::CommandBody& body) {
   sub->add_option("--inertia", o->inertia, "--live: inertial number I")->check(cli::physical(cli::Quantity::Inertia));
   sub->add_option("--strain", o->strain, "--live: shear strain to reach")->check(cli::physical(cli::Quantity::Strain));
   sub->add_option("--live-frames", o->liveFrames, "--live / --slider: frames to render")->check(CLI::Range(1, 100000))->capture_default_str();
-  sub->add_option("--threads", o->threads, "--live: OpenMP threads")->check(CLI::Range(1, 256))->capture_default_str();
+  cli::addThreads(sub, o->threads, "--live: OpenMP threads");
   sub->add_flag("--slider", o->slider, "render the bumpy slider pushed by a piston (toy model) instead of a run");
   auto* profile = sub->add_option("--profile", o->profile,
                                   "--slider / --view analogy: sine, sawtooth, fourier:a1,b1,..., equivalent:muS,muD, table:FILE.csv")

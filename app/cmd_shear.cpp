@@ -51,27 +51,18 @@ int runShear(const ShearOptions& o) {
     if (target == 0) target = run.params.targetStrain;
     run.params.targetStrain = target;
   } else {
-    if (o.input.empty()) throw cli::InputError("give a packing file (from 'beadpack prepare') or --resume RUN");
-    if (o.output.empty()) throw cli::InputError("give an output file with -o");
+    requirePackingAndOutput(o.input, o.output);
     if (!(o.inertia > 0)) throw cli::InputError("--inertia is required and must be > 0");
     if (!(o.strain > 0)) throw cli::InputError("--strain is required and must be > 0");
     lock = guardOutput(o.output, {o.input});
-    io::RunData pack = readRunOrFail(o.input);
-    if (!isEquilibratedPacking(pack))
-      throw cli::InputError("'" + o.input + "' is not an equilibrated packing from procedure O");
-    run.params = pack.params;
-    run.params.procedure = "D";
+    run = runFromPacking(o.input, "D", o.threads);
     run.params.inertia = o.inertia;
     run.params.targetStrain = o.strain;
     run.params.pressure = o.sigma22;
     run.params.sampleEvery = o.sampleEvery;
     run.params.snapshotEveryStrain = o.snapshotEvery;
-    run.params.threads = o.threads;
     if (o.delta > 0) run.params.timeStepFactor = o.delta;
     if (o.cellMass > 0) run.params.cellMassFactor = o.cellMass;
-    run.params.source = o.input;
-    run.params.version = kVersion;
-    run.checkpoint = pack.checkpoint;
     outPath = o.output;
   }
   SystemDef def = systemDefFrom(run.params);
@@ -167,7 +158,7 @@ void addShear(CLI::App& app, cli::CommandBody& body) {
       ->capture_default_str();
   sub->add_option("--snapshot-every-strain", o->snapshotEvery, "strain between snapshots (0: start and end only)")
       ->check(cli::physical(cli::Quantity::StrainStep))->capture_default_str();
-  sub->add_option("--threads", o->threads, "OpenMP threads")->check(CLI::Range(1, 256))->capture_default_str();
+  cli::addThreads(sub, o->threads);
   sub->add_option("--delta", o->delta, "time-step factor δ (default: the packing's)")->check(cli::inRange(1e-4, 0.2));
   sub->add_option("--cell-mass", o->cellMass, "cell mass M in units of N m (default: the packing's)")->check(cli::physical(cli::Quantity::CellMass));
   sub->add_option("--checkpoint-every", o->checkpointSeconds, "seconds between checkpoints")
@@ -176,7 +167,7 @@ void addShear(CLI::App& app, cli::CommandBody& body) {
                                 "initial bead velocities: affine (v1 = shear rate (x2 - L2/2), the images' flow) or rest")
                     ->check(CLI::IsMember({"affine", "rest"}))->capture_default_str();
   sub->add_option("-o,--output", o->output, "output run file (HDF5)");
-  sub->add_flag("--json", o->json, "print results as JSON on stdout");
+  cli::addJson(sub, o->json);
   sub->callback([o, start, &body] {
     o->startGiven = start->count() > 0;
     body = [o] { return runShear(*o); };

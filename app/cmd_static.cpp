@@ -76,21 +76,11 @@ nlohmann::json staticResults(const io::RunData& run, const StaticDriver& drv, bo
 
 /// A fresh run: the packing, its parameters and the driver settings.
 io::RunData startRun(const StaticOptions& o, StaticDef& d, io::OutputLock& lock) {
-  if (o.input.empty()) throw cli::InputError("give a packing file (from 'beadpack prepare') or --resume RUN");
-  if (o.output.empty()) throw cli::InputError("give an output file with -o");
+  requirePackingAndOutput(o.input, o.output);
   lock = guardOutput(o.output, {o.input});  // not a device/folder/the input; a second writer is refused
-  io::RunData pack = readRunOrFail(o.input);
-  if (!isEquilibratedPacking(pack))
-    throw cli::InputError("'" + o.input + "' is not an equilibrated packing from procedure O");
-  io::RunData run;
-  run.params = pack.params;
-  run.params.procedure = "S";
+  io::RunData run = runFromPacking(o.input, "S", o.threads);
   run.params.tauStep = o.dtau;
   run.params.maxStepsPerIncrement = o.budget;
-  run.params.threads = o.threads;
-  run.params.source = o.input;
-  run.params.version = kVersion;
-  run.checkpoint = pack.checkpoint;
   d.pressure = run.params.pressure;
   d.tauStep = o.dtau;
   d.maxStepsPerIncrement = o.budget;

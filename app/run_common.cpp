@@ -12,12 +12,18 @@ volatile std::sig_atomic_t gStop = 0;
 void onSignal(int) { gStop = 1; }
 }  // namespace
 
+MaterialDef materialDefFrom(double kappa, double zeta, const std::string& damping, bool clampTensile) {
+  MaterialDef m;
+  m.stiffnessNumber = kappa;
+  m.viscousDamping = zeta;
+  m.dampingForm = damping == "tangent" ? DampingForm::Tangent : DampingForm::Secant;
+  m.clampTensile = clampTensile;
+  return m;
+}
+
 SystemDef systemDefFrom(const io::RunParameters& p) {
   SystemDef d;
-  d.material.stiffnessNumber = p.kappa;
-  d.material.viscousDamping = p.zeta;
-  d.material.dampingForm = p.damping == "tangent" ? DampingForm::Tangent : DampingForm::Secant;
-  d.material.clampTensile = p.clampTensile;
+  d.material = materialDefFrom(p.kappa, p.zeta, p.damping, p.clampTensile);
   d.timeStepFactor = p.timeStepFactor;
   d.cellMassFactor = p.cellMassFactor;
   d.skin = p.skin;
@@ -91,6 +97,28 @@ bool isEquilibratedPacking(const io::RunData& d) {
   if (d.params.procedure != "O" || !d.checkpoint || d.resultsJson.empty()) return false;
   auto j = nlohmann::json::parse(d.resultsJson, nullptr, false);
   return !j.is_discarded() && j.value("equilibrated", false);
+}
+
+void requirePackingAndOutput(const std::string& input, const std::string& output) {
+  if (input.empty()) throw cli::InputError("give a packing file (from 'beadpack prepare') or --resume RUN");
+  if (output.empty()) throw cli::InputError("give an output file with -o");
+}
+
+io::RunData runFromPacking(const std::string& input, const std::string& procedure, int threads, bool force,
+                           bool canForce) {
+  io::RunData pack = readRunOrFail(input);
+  if (!force && !isEquilibratedPacking(pack))
+    throw cli::InputError("'" + input + "' is not an equilibrated packing from procedure O" +
+                          (canForce ? " (--force to shear it anyway)" : ""));
+  if (!pack.checkpoint) throw cli::InputError("'" + input + "' holds no checkpoint (state) to shear");
+  io::RunData run;
+  run.params = pack.params;
+  run.params.procedure = procedure;
+  run.params.threads = threads;
+  run.params.source = input;
+  run.params.version = kVersion;
+  run.checkpoint = pack.checkpoint;
+  return run;
 }
 
 double staticFrictionOf(const std::string& path) {

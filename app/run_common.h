@@ -10,11 +10,16 @@
 #include "beadpack/io/output_guard.h"
 #include "beadpack/io/run_file.h"
 #include "beadpack/system.h"
+#include "beadpack/version.h"
 #include "cli.h"
 
 namespace bp::app {
 
-inline constexpr const char* kVersion = "0.1.0";
+using bp::kVersion;  // beadpack/version.h: the one version string, from CMake
+
+/// The contact law's definition (Eqs. 1-3) from κ, ζ, the damping form ("secant" or
+/// "tangent") and whether tensile forces are clamped.
+MaterialDef materialDefFrom(double kappa, double zeta, const std::string& damping, bool clampTensile);
 
 /// The engine definition a run's parameters describe.
 SystemDef systemDefFrom(const io::RunParameters& p);
@@ -58,6 +63,17 @@ class Checkpointer {
 
 /// True for a procedure-O file with a checkpoint whose results say it equilibrated.
 bool isEquilibratedPacking(const io::RunData& d);
+
+/// The first checks of a command that starts a run from a packing (shear, quasistatic,
+/// static): a packing file (or --resume) and -o are given.
+void requirePackingAndOutput(const std::string& input, const std::string& output);
+
+/// A new run of `procedure` from the packing file `input`: the packing's parameters and state,
+/// with the procedure, threads, source and version set. The packing must be an equilibrated
+/// procedure-O state (cli::InputError otherwise), unless `force` (any state with a
+/// checkpoint); `canForce`: the message names --force.
+io::RunData runFromPacking(const std::string& input, const std::string& procedure, int threads, bool force = false,
+                           bool canForce = false);
 
 /// μ_stat of a finished procedure-S run file; cli::InputError if the file is not an S run
 /// or did not reach τ_max.

@@ -1,6 +1,7 @@
 // LAMMPS data files and custom dumps (see beadpack/io/lammps.h for the mapping).
 #include "beadpack/io/lammps.h"
 #include "beadpack/io/output_guard.h"
+#include "beadpack/reference/units.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -11,6 +12,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <type_traits>
 
 namespace bp::io {
 
@@ -68,29 +70,26 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
-bool toDouble(std::string_view f, double& out) {
+// A field as a floating-point number (strtod / strtold on a NUL-terminated copy): false when
+// it is empty, too long, not entirely a number or not finite.
+template <class T>
+bool toFloating(std::string_view f, T& out) {
   char buf[64];
   if (f.empty() || f.size() >= sizeof buf) return false;
   std::memcpy(buf, f.data(), f.size());
   buf[f.size()] = '\0';
   char* end = nullptr;
   errno = 0;
-  out = std::strtod(buf, &end);
-  return end == buf + f.size() && std::isfinite(out);
+  if constexpr (std::is_same_v<T, long double>) out = std::strtold(buf, &end);
+  else out = std::strtod(buf, &end);
+  return end == buf + f.size() && std::isfinite(double(out));
 }
+
+bool toDouble(std::string_view f, double& out) { return toFloating(f, out); }
 
 // Box bounds are parsed and combined with the tilt in long double: a bound written as the
 // 21-digit long-double sum L + xy (io/export.h) then gives back the edge L bit-exactly.
-bool toLongDouble(std::string_view f, long double& out) {
-  char buf[64];
-  if (f.empty() || f.size() >= sizeof buf) return false;
-  std::memcpy(buf, f.data(), f.size());
-  buf[f.size()] = '\0';
-  char* end = nullptr;
-  errno = 0;
-  out = std::strtold(buf, &end);
-  return end == buf + f.size() && std::isfinite(double(out));
-}
+bool toLongDouble(std::string_view f, long double& out) { return toFloating(f, out); }
 
 bool toUint(std::string_view f, uint64_t& out) {
   if (f.empty() || f.size() > 19) return false;
@@ -158,7 +157,7 @@ std::string lammpsDataText(const Snapshot& snap, const std::string& title) {
   s += "0 " + exactNumber(c.L[2]) + " zlo zhi\n";
   s += exactNumber(c.offset) + " 0 0 xy xz yz\n\n";
   s += "Atoms # sphere\n\n";
-  const std::string dens = exactNumber(6.0 / M_PI);
+  const std::string dens = exactNumber(units::kDensity);
   for (size_t i = 0; i < n; ++i) {
     const Vec3& r = snap.positions[i];
     s += std::to_string(i + 1) + " 1 1 " + dens + " " + exactNumber(r[0]) + " " + exactNumber(r[1]) + " " + exactNumber(r[2]) + "\n";
@@ -270,169 +269,212 @@ LammpsData readLammpsData(const std::string& path) {
 
 // ---------------------------------------------------------------- dumps
 
+namespace {
+
+// A dump being read: the text, the line cursor and the current line.
+struct DumpReader {
+  const std::string& path;
+  const std::string& text;
+  Lines L;
+  std::string_view line;
+  DumpReader(const std::string& p, const std::string& t) : path(p), text(t), L(t) {}
+  void need(const char* what) {
+    if (!L.next(line)) throw LammpsError("'" + path + "' is truncated (expected " + what + ")");
+  }
+  bool item(std::string_view expect) const {
+    return line.rfind("ITEM: ", 0) == 0 && line.substr(6, expect.size()) == expect;
+  }
+  [[noreturn]] void fail(const std::string& what) const { bp::io::fail(path, L.lineNo, what); }
+};
+
+// A frame's header: TIMESTEP, and optionally TIME and UNITS (LAMMPS writes them before
+// TIMESTEP with dump_modify time/units yes), in any order, then NUMBER OF ATOMS and the count.
+uint64_t readFrameHeader(DumpReader& R, DumpFrame& fr, bool firstFrame) {
+  bool haveStep = false;
+  for (;;) {
+    if (R.item("TIMESTEP")) {
+      R.need("a timestep");
+      auto f = fields(R.line);
+      if (f.size() != 1 || !toUint(f[0], fr.step)) R.fail("bad timestep");
+      haveStep = true;
+    } else if (R.item("TIME")) {
+      R.need("a time");
+      auto f = fields(R.line);
+      if (f.size() != 1 || !toDouble(f[0], fr.time)) R.fail("bad time");
+    } else if (R.item("UNITS")) {
+      R.need("a unit style");
+    } else if (R.item("NUMBER OF ATOMS") && haveStep) {
+      break;
+    } else if (firstFrame && !haveStep && fr.time < 0) {
+      throw LammpsError("'" + R.path + "' is not a LAMMPS dump (no 'ITEM: TIMESTEP' at line " +
+                        std::to_string(R.L.lineNo) + ")");
+    } else {
+      R.fail(haveStep ? "expected 'ITEM: NUMBER OF ATOMS'" : "expected 'ITEM: TIMESTEP'");
+    }
+    R.need("ITEM: NUMBER OF ATOMS");
+  }
+  if (!R.item("NUMBER OF ATOMS")) R.fail("expected 'ITEM: NUMBER OF ATOMS'");
+  R.need("an atom count");
+  uint64_t n = 0;
+  auto f = fields(R.line);
+  if (f.size() != 1 || !toUint(f[0], n) || n == 0 || n > 0xffffffffull) R.fail("bad atom count");
+  return n;
+}
+
+// ITEM: BOX BOUNDS (orthogonal, or triclinic with an xy tilt only), converted back from the
+// *_bound form to xlo..xhi.
+void readBoxBounds(DumpReader& R, DumpFrame& fr) {
+  R.need("ITEM: BOX BOUNDS");
+  if (!R.item("BOX BOUNDS")) R.fail("expected 'ITEM: BOX BOUNDS'");
+  const bool tri = R.line.find("xy") != std::string_view::npos;
+  long double bound[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+  for (int a = 0; a < 3; ++a) {
+    R.need("box bounds");
+    auto f = fields(R.line);
+    if (f.size() != size_t(tri ? 3 : 2)) R.fail("bad box bounds line");
+    for (size_t k = 0; k < f.size(); ++k)
+      if (!toLongDouble(f[k], bound[a][k])) R.fail("non-numeric box bound '" + std::string(f[k]) + "'");
+  }
+  if (tri) {
+    fr.xy = double(bound[0][2]); fr.xz = double(bound[1][2]); fr.yz = double(bound[2][2]);
+    if (fr.xz != 0 || fr.yz != 0) R.fail("xz or yz tilt: not a Lees-Edwards cell");
+    const long double xy = bound[0][2], xz = bound[1][2], yz = bound[2][2], zero = 0;
+    fr.lo[0] = double(bound[0][0] - std::min({zero, xy, xz, xy + xz}));
+    fr.hi[0] = double(bound[0][1] - std::max({zero, xy, xz, xy + xz}));
+    fr.lo[1] = double(bound[1][0] - std::min(zero, yz));
+    fr.hi[1] = double(bound[1][1] - std::max(zero, yz));
+    fr.lo[2] = double(bound[2][0]);
+    fr.hi[2] = double(bound[2][1]);
+  } else {
+    for (int a = 0; a < 3; ++a) { fr.lo[a] = double(bound[a][0]); fr.hi[a] = double(bound[a][1]); }
+  }
+  for (int a = 0; a < 3; ++a)
+    if (!(fr.hi[a] > fr.lo[a]) || fr.hi[a] - fr.lo[a] > 1e12 || std::abs(fr.lo[a]) > 1e12)
+      R.fail("empty or absurd box");
+}
+
+// The columns of ITEM: ATOMS: id, the position (x over xu over xs over xsu), velocity and
+// force columns.
+struct DumpColumns {
+  size_t count = 0;
+  int id = -1, x[3] = {-1, -1, -1}, v[3] = {-1, -1, -1}, f[3] = {-1, -1, -1};
+  int rank[3] = {9, 9, 9};  // 0 x, 1 xu, 2 xs, 3 xsu
+  bool scaled = false, haveV = false, haveF = false;
+};
+DumpColumns readColumns(DumpReader& R, DumpFrame& fr) {
+  R.need("ITEM: ATOMS");
+  if (!R.item("ATOMS")) R.fail("expected 'ITEM: ATOMS'");
+  auto cols = fields(R.line.substr(12));
+  DumpColumns C;
+  C.count = cols.size();
+  for (size_t k = 0; k < cols.size(); ++k) {
+    const std::string_view c = cols[k];
+    const int kk = int(k);
+    if (c == "id") C.id = kk;
+    for (int a = 0; a < 3; ++a) {
+      const char ax = "xyz"[a];
+      if (c.size() >= 1 && c[0] == ax) {
+        std::string_view rest = c.substr(1);
+        // Preference: x over xu over xs over xsu.
+        const int rank = rest.empty() ? 0 : rest == "u" ? 1 : rest == "s" ? 2 : rest == "su" ? 3 : -1;
+        if (rank >= 0 && (C.x[a] < 0 || rank < C.rank[a])) { C.x[a] = kk; C.rank[a] = rank; }
+      }
+      if (c.size() == 2 && c[0] == 'v' && c[1] == ax) C.v[a] = kk;
+      if (c.size() == 2 && c[0] == 'f' && c[1] == ax) C.f[a] = kk;
+    }
+  }
+  if (C.id < 0 || C.x[0] < 0 || C.x[1] < 0 || C.x[2] < 0)
+    R.fail("dump lacks the columns id x y z (has: " + std::string(trim(R.line.substr(12))) + ")");
+  // Mixed scaled / unscaled coordinates are not supported.
+  C.scaled = C.rank[0] >= 2;
+  if ((C.rank[1] >= 2) != C.scaled || (C.rank[2] >= 2) != C.scaled)
+    R.fail("mixed scaled and unscaled coordinate columns");
+  C.haveV = C.v[0] >= 0 && C.v[1] >= 0 && C.v[2] >= 0;
+  C.haveF = C.f[0] >= 0 && C.f[1] >= 0 && C.f[2] >= 0;
+  {  // beadpack export's dump: the "contacts rattler" columns only it writes
+    bool contacts = false, rattler = false;
+    for (const auto& c : cols) contacts = contacts || c == "contacts", rattler = rattler || c == "rattler";
+    fr.stateDump = contacts && rattler;
+  }
+  return C;
+}
+
+// Three numeric fields (the columns idx) of an atom line.
+void readTriple(const DumpReader& R, const std::vector<std::string_view>& f, const int (&idx)[3], double (&x)[3]) {
+  for (int k = 0; k < 3; ++k)
+    if (!toDouble(f[size_t(idx[k])], x[k])) R.fail("non-numeric field '" + std::string(f[size_t(idx[k])]) + "'");
+}
+
+// The n atom lines of a frame.
+void readAtoms(DumpReader& R, const DumpColumns& C, uint64_t n, DumpFrame& fr) {
+  fr.positions.assign(n, Vec3{0, 0, 0});
+  if (C.haveV) fr.velocities.assign(n, Vec3{0, 0, 0});
+  if (C.haveF) fr.forces.assign(n, Vec3{0, 0, 0});
+  std::vector<bool> seen(n, false);
+  const Vec3 len = fr.length();
+  for (uint64_t a = 0; a < n; ++a) {
+    if (!R.L.next(R.line))
+      throw LammpsError("'" + R.path + "' is truncated: frame at step " + std::to_string(fr.step) + " has " +
+                        std::to_string(a) + " of " + std::to_string(n) + " atoms");
+    auto f = fields(R.line);
+    if (f.size() != C.count && R.L.pos >= R.text.size() && R.text.back() != '\n')
+      throw LammpsError("'" + R.path + "' is truncated: frame at step " + std::to_string(fr.step) +
+                        " ends in the middle of an atom line");
+    if (f.size() != C.count)
+      R.fail("expected " + std::to_string(C.count) + " fields, found " + std::to_string(f.size()));
+    uint64_t id;
+    if (!toUint(f[size_t(C.id)], id)) R.fail("bad atom id '" + std::string(f[size_t(C.id)]) + "'");
+    if (id < 1 || id > n) R.fail("atom id " + std::to_string(id) + " outside 1.." + std::to_string(n));
+    const size_t i = size_t(id - 1);
+    if (seen[i]) R.fail("duplicate atom id " + std::to_string(id));
+    seen[i] = true;
+    double x[3];
+    readTriple(R, f, C.x, x);
+    if (C.scaled)
+      fr.positions[i] = {fr.lo[0] + x[0] * len[0] + x[1] * fr.xy + x[2] * fr.xz,
+                         fr.lo[1] + x[1] * len[1] + x[2] * fr.yz, fr.lo[2] + x[2] * len[2]};
+    else
+      fr.positions[i] = {x[0], x[1], x[2]};
+    // Wrapped coordinates lie in the box, give or take the neighbour skin; unwrapped ones
+    // (xu) may be a few boxes out. Anything farther is damage (x = 1e308).
+    for (int k = 0; k < 3; ++k) {
+      const double margin = (C.rank[k] == 1 || C.rank[k] == 3 ? 1e6 : 1.0) * (len[k] + std::abs(fr.xy));
+      if (!(fr.positions[i][k] >= fr.lo[k] - margin && fr.positions[i][k] <= fr.hi[k] + margin))
+        R.fail(std::string("atom ") + std::to_string(id) + ": coordinate " + "xyz"[k] + " = " +
+               exactNumber(fr.positions[i][k]) + " is far outside the box");
+    }
+    if (C.haveV) {
+      readTriple(R, f, C.v, x);
+      fr.velocities[i] = {x[0], x[1], x[2]};
+      for (int k = 0; k < 3; ++k)
+        if (std::abs(x[k]) > 1e6) R.fail("atom " + std::to_string(id) + ": velocity " + exactNumber(x[k]) + " is out of range (|v| <= 1e6)");
+    }
+    if (C.haveF) {
+      readTriple(R, f, C.f, x);
+      fr.forces[i] = {x[0], x[1], x[2]};
+    }
+  }
+}
+
+}  // namespace
+
 std::vector<DumpFrame> readLammpsDump(const std::string& path, uint32_t expectN) {
   const std::string text = slurp(path);
   if (text.empty()) throw LammpsError("'" + path + "' is empty, not a LAMMPS dump");
-  Lines L(text);
-  std::string_view line;
+  DumpReader R(path, text);
   std::vector<DumpFrame> frames;
-  auto need = [&](const char* what) {
-    if (!L.next(line)) throw LammpsError("'" + path + "' is truncated (expected " + what + ")");
-  };
-  auto item = [&](std::string_view expect) {
-    return line.rfind("ITEM: ", 0) == 0 && line.substr(6, expect.size()) == expect;
-  };
-  while (L.next(line)) {
-    if (trim(line).empty()) continue;
-    // A frame's header: TIMESTEP, and optionally TIME and UNITS (LAMMPS writes them before
-    // TIMESTEP with dump_modify time/units yes), in any order, then NUMBER OF ATOMS.
+  while (R.L.next(R.line)) {
+    if (trim(R.line).empty()) continue;
     DumpFrame fr;
-    bool haveStep = false;
-    for (;;) {
-      if (item("TIMESTEP")) {
-        need("a timestep");
-        auto f = fields(line);
-        if (f.size() != 1 || !toUint(f[0], fr.step)) fail(path, L.lineNo, "bad timestep");
-        haveStep = true;
-      } else if (item("TIME")) {
-        need("a time");
-        auto f = fields(line);
-        if (f.size() != 1 || !toDouble(f[0], fr.time)) fail(path, L.lineNo, "bad time");
-      } else if (item("UNITS")) {
-        need("a unit style");
-      } else if (item("NUMBER OF ATOMS") && haveStep) {
-        break;
-      } else if (frames.empty() && !haveStep && fr.time < 0) {
-        throw LammpsError("'" + path + "' is not a LAMMPS dump (no 'ITEM: TIMESTEP' at line " +
-                          std::to_string(L.lineNo) + ")");
-      } else {
-        fail(path, L.lineNo, haveStep ? "expected 'ITEM: NUMBER OF ATOMS'" : "expected 'ITEM: TIMESTEP'");
-      }
-      need("ITEM: NUMBER OF ATOMS");
-    }
-    if (!item("NUMBER OF ATOMS")) fail(path, L.lineNo, "expected 'ITEM: NUMBER OF ATOMS'");
-    need("an atom count");
-    uint64_t n = 0;
-    {
-      auto f = fields(line);
-      if (f.size() != 1 || !toUint(f[0], n) || n == 0 || n > 0xffffffffull) fail(path, L.lineNo, "bad atom count");
-    }
+    const uint64_t n = readFrameHeader(R, fr, frames.empty());
     if (expectN > 0 && n != expectN)
-      fail(path, L.lineNo, "dump has " + std::to_string(n) + " atoms, expected " + std::to_string(expectN));
+      R.fail("dump has " + std::to_string(n) + " atoms, expected " + std::to_string(expectN));
     if (!frames.empty() && n != frames.front().positions.size())
-      fail(path, L.lineNo, "atom count changes between frames (" + std::to_string(frames.front().positions.size()) +
-                               " then " + std::to_string(n) + ")");
-    need("ITEM: BOX BOUNDS");
-    if (!item("BOX BOUNDS")) fail(path, L.lineNo, "expected 'ITEM: BOX BOUNDS'");
-    const bool tri = line.find("xy") != std::string_view::npos;
-    long double bound[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
-    for (int a = 0; a < 3; ++a) {
-      need("box bounds");
-      auto f = fields(line);
-      if (f.size() != size_t(tri ? 3 : 2)) fail(path, L.lineNo, "bad box bounds line");
-      for (size_t k = 0; k < f.size(); ++k)
-        if (!toLongDouble(f[k], bound[a][k])) fail(path, L.lineNo, "non-numeric box bound '" + std::string(f[k]) + "'");
-    }
-    if (tri) {
-      fr.xy = double(bound[0][2]); fr.xz = double(bound[1][2]); fr.yz = double(bound[2][2]);
-      if (fr.xz != 0 || fr.yz != 0) fail(path, L.lineNo, "xz or yz tilt: not a Lees-Edwards cell");
-      const long double xy = bound[0][2], xz = bound[1][2], yz = bound[2][2], zero = 0;
-      fr.lo[0] = double(bound[0][0] - std::min({zero, xy, xz, xy + xz}));
-      fr.hi[0] = double(bound[0][1] - std::max({zero, xy, xz, xy + xz}));
-      fr.lo[1] = double(bound[1][0] - std::min(zero, yz));
-      fr.hi[1] = double(bound[1][1] - std::max(zero, yz));
-      fr.lo[2] = double(bound[2][0]);
-      fr.hi[2] = double(bound[2][1]);
-    } else {
-      for (int a = 0; a < 3; ++a) { fr.lo[a] = double(bound[a][0]); fr.hi[a] = double(bound[a][1]); }
-    }
-    for (int a = 0; a < 3; ++a)
-      if (!(fr.hi[a] > fr.lo[a]) || fr.hi[a] - fr.lo[a] > 1e12 || std::abs(fr.lo[a]) > 1e12)
-        fail(path, L.lineNo, "empty or absurd box");
-    need("ITEM: ATOMS");
-    if (!item("ATOMS")) fail(path, L.lineNo, "expected 'ITEM: ATOMS'");
-    auto cols = fields(line.substr(12));
-    int ci = -1, cx[3] = {-1, -1, -1}, cv[3] = {-1, -1, -1}, cf[3] = {-1, -1, -1};
-    int rankx[3] = {9, 9, 9};
-    for (size_t k = 0; k < cols.size(); ++k) {
-      const std::string_view c = cols[k];
-      const int kk = int(k);
-      if (c == "id") ci = kk;
-      for (int a = 0; a < 3; ++a) {
-        const char ax = "xyz"[a];
-        if (c.size() >= 1 && c[0] == ax) {
-          std::string_view rest = c.substr(1);
-          // Preference: x over xu over xs over xsu.
-          const int rank = rest.empty() ? 0 : rest == "u" ? 1 : rest == "s" ? 2 : rest == "su" ? 3 : -1;
-          if (rank >= 0 && (cx[a] < 0 || rank < rankx[a])) { cx[a] = kk; rankx[a] = rank; }
-        }
-        if (c.size() == 2 && c[0] == 'v' && c[1] == ax) cv[a] = kk;
-        if (c.size() == 2 && c[0] == 'f' && c[1] == ax) cf[a] = kk;
-      }
-    }
-    if (ci < 0 || cx[0] < 0 || cx[1] < 0 || cx[2] < 0)
-      fail(path, L.lineNo, "dump lacks the columns id x y z (has: " + std::string(trim(line.substr(12))) + ")");
-    // Mixed scaled / unscaled coordinates are not supported.
-    const bool scaled = rankx[0] >= 2;
-    if ((rankx[1] >= 2) != scaled || (rankx[2] >= 2) != scaled)
-      fail(path, L.lineNo, "mixed scaled and unscaled coordinate columns");
-    const bool haveV = cv[0] >= 0 && cv[1] >= 0 && cv[2] >= 0;
-    const bool haveF = cf[0] >= 0 && cf[1] >= 0 && cf[2] >= 0;
-    {  // beadpack export's dump: the "contacts rattler" columns only it writes
-      bool contacts = false, rattler = false;
-      for (const auto& c : cols) contacts = contacts || c == "contacts", rattler = rattler || c == "rattler";
-      fr.stateDump = contacts && rattler;
-    }
-    fr.positions.assign(n, Vec3{0, 0, 0});
-    if (haveV) fr.velocities.assign(n, Vec3{0, 0, 0});
-    if (haveF) fr.forces.assign(n, Vec3{0, 0, 0});
-    std::vector<bool> seen(n, false);
-    const Vec3 len = fr.length();
-    for (uint64_t a = 0; a < n; ++a) {
-      if (!L.next(line))
-        throw LammpsError("'" + path + "' is truncated: frame at step " + std::to_string(fr.step) + " has " +
-                          std::to_string(a) + " of " + std::to_string(n) + " atoms");
-      auto f = fields(line);
-      if (f.size() != cols.size() && L.pos >= text.size() && text.back() != '\n')
-        throw LammpsError("'" + path + "' is truncated: frame at step " + std::to_string(fr.step) +
-                          " ends in the middle of an atom line");
-      if (f.size() != cols.size())
-        fail(path, L.lineNo, "expected " + std::to_string(cols.size()) + " fields, found " + std::to_string(f.size()));
-      uint64_t id;
-      if (!toUint(f[size_t(ci)], id)) fail(path, L.lineNo, "bad atom id '" + std::string(f[size_t(ci)]) + "'");
-      if (id < 1 || id > n) fail(path, L.lineNo, "atom id " + std::to_string(id) + " outside 1.." + std::to_string(n));
-      const size_t i = size_t(id - 1);
-      if (seen[i]) fail(path, L.lineNo, "duplicate atom id " + std::to_string(id));
-      seen[i] = true;
-      double x[3];
-      for (int k = 0; k < 3; ++k)
-        if (!toDouble(f[size_t(cx[k])], x[k])) fail(path, L.lineNo, "non-numeric field '" + std::string(f[size_t(cx[k])]) + "'");
-      if (scaled)
-        fr.positions[i] = {fr.lo[0] + x[0] * len[0] + x[1] * fr.xy + x[2] * fr.xz,
-                           fr.lo[1] + x[1] * len[1] + x[2] * fr.yz, fr.lo[2] + x[2] * len[2]};
-      else
-        fr.positions[i] = {x[0], x[1], x[2]};
-      // Wrapped coordinates lie in the box, give or take the neighbour skin; unwrapped ones
-      // (xu) may be a few boxes out. Anything farther is damage (x = 1e308).
-      for (int k = 0; k < 3; ++k) {
-        const double margin = (rankx[k] == 1 || rankx[k] == 3 ? 1e6 : 1.0) * (len[k] + std::abs(fr.xy));
-        if (!(fr.positions[i][k] >= fr.lo[k] - margin && fr.positions[i][k] <= fr.hi[k] + margin))
-          fail(path, L.lineNo, std::string("atom ") + std::to_string(id) + ": coordinate " + "xyz"[k] + " = " +
-                                   exactNumber(fr.positions[i][k]) + " is far outside the box");
-      }
-      if (haveV) {
-        for (int k = 0; k < 3; ++k)
-          if (!toDouble(f[size_t(cv[k])], x[k])) fail(path, L.lineNo, "non-numeric field '" + std::string(f[size_t(cv[k])]) + "'");
-        fr.velocities[i] = {x[0], x[1], x[2]};
-        for (int k = 0; k < 3; ++k)
-          if (std::abs(x[k]) > 1e6) fail(path, L.lineNo, "atom " + std::to_string(id) + ": velocity " + exactNumber(x[k]) + " is out of range (|v| <= 1e6)");
-      }
-      if (haveF) {
-        for (int k = 0; k < 3; ++k)
-          if (!toDouble(f[size_t(cf[k])], x[k])) fail(path, L.lineNo, "non-numeric field '" + std::string(f[size_t(cf[k])]) + "'");
-        fr.forces[i] = {x[0], x[1], x[2]};
-      }
-    }
+      R.fail("atom count changes between frames (" + std::to_string(frames.front().positions.size()) +
+             " then " + std::to_string(n) + ")");
+    readBoxBounds(R, fr);
+    const DumpColumns C = readColumns(R, fr);
+    readAtoms(R, C, n, fr);
     fr.firstInFile = frames.empty();
     frames.push_back(std::move(fr));
   }
@@ -550,7 +592,7 @@ Sample measureSnapshot(const Snapshot& snap, const ContactLaw& law, const std::v
   s.kineticEnergy = 0.5 * kin.trace();
   s.fluctEnergy = n > 0 ? s.kineticEnergy / n : 0.0;
   s.mu = s.stress.yy != 0 ? -s.stress.xy / s.stress.yy : 0.0;
-  s.phi = n * M_PI / (6.0 * c.volume());
+  s.phi = units::packingFraction(n, c.volume());
   Connectivity cn = connectivity(contacts, n);
   s.z = cn.z;
   s.zBackbone = cn.zBackbone;
