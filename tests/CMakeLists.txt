@@ -12,7 +12,7 @@ foreach(src ${BEADPACK_TESTS})
   endif()
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE beadpack_engine GTest::gtest GTest::gtest_main beadpack_warnings)
-  foreach(lib beadpack_analysis beadpack_toymodel beadpack_io beadpack_render)
+  foreach(lib beadpack_reference beadpack_analysis beadpack_toymodel beadpack_io beadpack_render)
     if(TARGET ${lib})
       target_link_libraries(${name} PRIVATE ${lib})
     endif()
@@ -26,6 +26,7 @@ endforeach()
 # when the app layer (the beadpack executable) is part of this build.
 if(TARGET beadpack)
   file(GLOB BEADPACK_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+  list(FILTER BEADPACK_CLI_TESTS EXCLUDE REGEX "/common\\.sh$")  # sourced by the others
   foreach(script ${BEADPACK_CLI_TESTS})
     get_filename_component(name ${script} NAME_WE)
     add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:beadpack> ${CMAKE_BINARY_DIR}/cli-tests/${name})
@@ -41,7 +42,7 @@ endif()
 find_program(BEADPACK_LMP lmp)
 if(BEADPACK_LMP AND TARGET beadpack_io AND TARGET beadpack)
   add_executable(lammps_crosscheck ${CMAKE_CURRENT_SOURCE_DIR}/lammps_crosscheck.cpp)
-  target_link_libraries(lammps_crosscheck PRIVATE beadpack_engine beadpack_io GTest::gtest GTest::gtest_main
+  target_link_libraries(lammps_crosscheck PRIVATE beadpack_engine beadpack_io beadpack_reference GTest::gtest GTest::gtest_main
                         beadpack_warnings)
   target_compile_definitions(lammps_crosscheck PRIVATE BEADPACK_BINARY_DIR="${PROJECT_BINARY_DIR}"
                              BEADPACK_EXE="$<TARGET_FILE:beadpack>" LMP_EXE="${BEADPACK_LMP}")
@@ -74,17 +75,22 @@ endif()
 # docs/examples/read_run.py, quoted by docs/interop.md, run on a fresh run file. Registered only
 # when python3 can import h5py, numpy and matplotlib (tools/install-deps --dev installs them):
 # without them there is no such test, never a skipping one.
-# The first python3 (PATH, then the system's, where the Debian packages go) that has them.
 find_program(BEADPACK_PYTHON3_PATH python3)
-set(BEADPACK_PY_DOCS "")
-foreach(py ${BEADPACK_PYTHON3_PATH} /usr/bin/python3)
-  if(NOT BEADPACK_PY_DOCS AND EXISTS ${py})
-    execute_process(COMMAND ${py} -c "import h5py, numpy, matplotlib" RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
-    if(rc EQUAL 0)
-      set(BEADPACK_PY_DOCS ${py})
+# beadpack_find_python(VAR "import a, b"): VAR = the first python3 (PATH, then the system's,
+# where the Debian packages go) that can run the import, or "".
+function(beadpack_find_python out imports)
+  set(found "")
+  foreach(py ${BEADPACK_PYTHON3_PATH} /usr/bin/python3)
+    if(NOT found AND EXISTS ${py})
+      execute_process(COMMAND ${py} -c "${imports}" RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+      if(rc EQUAL 0)
+        set(found ${py})
+      endif()
     endif()
-  endif()
-endforeach()
+  endforeach()
+  set(${out} "${found}" PARENT_SCOPE)
+endfunction()
+beadpack_find_python(BEADPACK_PY_DOCS "import h5py, numpy, matplotlib")
 if(BEADPACK_PY_DOCS AND TARGET beadpack)
   add_test(NAME docs.read_run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/read_run.sh $<TARGET_FILE:beadpack>
            ${BEADPACK_PY_DOCS} ${PROJECT_SOURCE_DIR}/docs/examples/read_run.py ${CMAKE_BINARY_DIR}/docs-tests/read_run)
@@ -92,15 +98,7 @@ if(BEADPACK_PY_DOCS AND TARGET beadpack)
 endif()
 # tests/interop/viewers.sh: VTK's XML reader (ParaView's) and ASE's extxyz reader open the exports;
 # registered only when a python3 has vtk and ase (install-deps --dev: python3-vtk9 python3-ase).
-set(BEADPACK_PY_VIEWERS "")
-foreach(py ${BEADPACK_PYTHON3_PATH} /usr/bin/python3)
-  if(NOT BEADPACK_PY_VIEWERS AND EXISTS ${py})
-    execute_process(COMMAND ${py} -c "import vtk, ase, numpy" RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
-    if(rc EQUAL 0)
-      set(BEADPACK_PY_VIEWERS ${py})
-    endif()
-  endif()
-endforeach()
+beadpack_find_python(BEADPACK_PY_VIEWERS "import vtk, ase, numpy")
 if(BEADPACK_PY_VIEWERS AND TARGET beadpack)
   add_test(NAME interop.viewers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interop/viewers.sh $<TARGET_FILE:beadpack>
            ${BEADPACK_PY_VIEWERS} ${CMAKE_BINARY_DIR}/interop-tests/viewers)

@@ -1,13 +1,33 @@
 // Shared test fixtures: small lattice-based Snapshots (the render tests' sheared fcc, the
-// LAMMPS tests' shaken, overlapping fcc).
+// LAMMPS tests' shaken, overlapping fcc, a configuration at rest) and the procedure tests'
+// material.
 #pragma once
 
 #include <cstdint>
 
 #include "beadpack/measure.h"
+#include "beadpack/reference/paper.h"
 #include "beadpack/scene.h"
+#include "beadpack/system.h"
 
 namespace bp::fixture {
+
+/// A configuration as a snapshot at rest (velocities zero).
+inline Snapshot snapshotOf(const Configuration& c) {
+  Snapshot s;
+  s.cell = c.cell;
+  s.positions = c.positions;
+  s.velocities.assign(c.positions.size(), Vec3{0, 0, 0});
+  return s;
+}
+
+/// The procedure tests' material: the paper's softer stiffness level κ2 and ζ = 0.98.
+inline SystemDef kappa2Def() {
+  SystemDef d;
+  d.material.stiffnessNumber = reference::kKappa2;
+  d.material.viscousDamping = 0.98;
+  return d;
+}
 
 /// 4 m³ beads at nearest-neighbour distance 0.99, each coordinate jittered by ±0.005; the
 /// Lees-Edwards offset and strain as given, velocities the affine shear 0.01 (x2 − L2/2) plus,

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "snapshot_fixture.h"
 #include "beadpack/analysis/localization.h"
 #include "beadpack/analysis/velocity_field.h"
 #include "beadpack/scene.h"
@@ -12,13 +13,7 @@ using namespace bp;
 using namespace bp::analysis;
 
 namespace {
-Snapshot snapshotOf(const Configuration& c) {
-  Snapshot s;
-  s.cell = c.cell;
-  s.positions = c.positions;
-  s.velocities.assign(c.positions.size(), Vec3{0, 0, 0});
-  return s;
-}
+using fixture::snapshotOf;
 // A cell of edges L with a shear rate gd (Δ̇ = gd L2) and beads at the given positions.
 Snapshot cellWith(Vec3 L, double gd, std::vector<Vec3> pos) {
   Snapshot s;

@@ -3,19 +3,14 @@
 
 #include <cmath>
 
+#include "snapshot_fixture.h"
 #include "beadpack/measure.h"
 #include "beadpack/scene.h"
 
 using namespace bp;
 
 namespace {
-Snapshot snapshotOf(const Configuration& c) {
-  Snapshot s;
-  s.cell = c.cell;
-  s.positions = c.positions;
-  s.velocities.assign(c.positions.size(), Vec3{0, 0, 0});
-  return s;
-}
+using fixture::snapshotOf;
 }  // namespace
 
 TEST(BondOrder, PerfectFccAndHcpGiveKnownValues) {

@@ -3,18 +3,14 @@
 
 #include <cmath>
 
+#include "snapshot_fixture.h"
 #include "beadpack/procedures.h"
 #include "beadpack/statistics.h"
 
 using namespace bp;
 
 namespace {
-SystemDef smallDef() {
-  SystemDef d;
-  d.material.stiffnessNumber = 8400;
-  d.material.viscousDamping = 0.98;
-  return d;
-}
+SystemDef smallDef() { return fixture::kappa2Def(); }
 
 System assembled(uint32_t n, uint64_t seed) {
   AssembleDef a;

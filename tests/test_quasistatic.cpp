@@ -6,18 +6,14 @@
 #include <cmath>
 #include <deque>
 
+#include "snapshot_fixture.h"
 #include "beadpack/procedures.h"
 #include "beadpack/quasistatic.h"
 
 using namespace bp;
 
 namespace {
-SystemDef smallDef() {
-  SystemDef d;
-  d.material.stiffnessNumber = 8400;
-  d.material.viscousDamping = 0.98;
-  return d;
-}
+SystemDef smallDef() { return fixture::kappa2Def(); }
 
 // A procedure-O packing (cached per (n, seed): assembling is the slow part).
 const System& packing(uint32_t n, uint64_t seed) {

@@ -1,15 +1,7 @@
 #!/usr/bin/env bash
 # beadpack collide: JSON keys, help, and one-line exit-2 errors on bad input.
 set -u
-bp="$1"; scratch="$2"; mkdir -p "$scratch"
-fail=0
-check_bad() {  # args...: must exit 2 with exactly one line on stderr
-  "$bp" "$@" >"$scratch/out" 2>"$scratch/err"; rc=$?
-  lines=$(wc -l <"$scratch/err")
-  if [ $rc -ne 2 ] || [ "$lines" -ne 1 ]; then
-    echo "FAIL: '$*' gave rc=$rc with $lines stderr lines:"; cat "$scratch/err"; fail=1
-  fi
-}
+. "$(dirname "$0")/common.sh" "$@"
 check_bad collide --zeta -1
 check_bad collide --kappa 0
 check_bad collide --velocity nan

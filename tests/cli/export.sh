@@ -4,19 +4,10 @@
 # point/cell counts and values; the XYZ frames give the dump's positions and cell; the dump
 # round-trips through import-lammps bit-exactly (export → import → export gives the same text).
 set -u
-bp="$1"; scratch="$2"; rm -rf "$scratch"; mkdir -p "$scratch"; cd "$scratch" || exit 1
-fail=0
-check_bad() {  # args...: must exit 2 with exactly one line on stderr
-  "$bp" "$@" >out 2>err; rc=$?
-  lines=$(wc -l <err)
-  if [ $rc -ne 2 ] || [ "$lines" -ne 1 ]; then
-    echo "FAIL: '$*' gave rc=$rc with $lines stderr lines:"; cat err; fail=1
-  fi
-}
+. "$(dirname "$0")/common.sh" "$@"
+cd "$scratch" || exit 1
 # A small sheared run with snapshots.
-"$bp" prepare --n 100 --kappa 1000 --max-steps 400000 -o pack.h5 >/dev/null 2>&1 || { echo "FAIL: prepare"; exit 1; }
-"$bp" shear pack.h5 --inertia 0.05 --strain 0.2 --snapshot-every-strain 0.05 -o run.h5 >/dev/null 2>&1 \
-  || { echo "FAIL: shear"; exit 1; }
+small_run 100 0.2 0.05
 
 # ---- bad input: unknown format, frames outside the run, folders that cannot be made
 echo "a file" >afile

@@ -3,15 +3,7 @@
 # data file written, and an export → (synthetic LAMMPS dumps) → import → analyze round trip
 # with a tilt flip. Needs no lmp (the LAMMPS cross-check is tests/lammps_crosscheck.cpp).
 set -u
-bp="$1"; scratch="$2"; rm -rf "$scratch"; mkdir -p "$scratch"
-fail=0
-check_bad() {  # args...: must exit 2 with exactly one line on stderr
-  "$bp" "$@" >"$scratch/out" 2>"$scratch/err"; rc=$?
-  lines=$(wc -l <"$scratch/err")
-  if [ $rc -ne 2 ] || [ "$lines" -ne 1 ]; then
-    echo "FAIL: '$*' gave rc=$rc with $lines stderr lines:"; cat "$scratch/err"; fail=1
-  fi
-}
+. "$(dirname "$0")/common.sh" "$@"
 
 # A small packing (not necessarily equilibrated: exit code 3 is fine here).
 "$bp" prepare --n 64 --kappa 1000 --max-steps 3000 -o "$scratch/pack.h5" >/dev/null 2>&1

@@ -2,18 +2,9 @@
 # beadpack profile (and the localization series of shear/analyze): JSON/CSV keys and
 # normalisation, windows, tall cells, one-line exit-2 errors.
 set -u
-bp="$1"; scratch="$2"; rm -rf "$scratch"; mkdir -p "$scratch"; cd "$scratch" || exit 1
-fail=0
-check_bad() {  # args...: must exit 2 with exactly one line on stderr
-  "$bp" "$@" >out 2>err; rc=$?
-  lines=$(wc -l <err)
-  if [ $rc -ne 2 ] || [ "$lines" -ne 1 ]; then
-    echo "FAIL: '$*' gave rc=$rc with $lines stderr lines:"; cat err; fail=1
-  fi
-}
-"$bp" prepare --n 120 --kappa 1000 --max-steps 400000 -o pack.h5 >/dev/null 2>&1 || { echo "FAIL: prepare"; exit 1; }
-"$bp" shear pack.h5 --inertia 0.05 --strain 0.2 --snapshot-every-strain 0.01 -o run.h5 >/dev/null 2>&1 \
-  || { echo "FAIL: shear"; exit 1; }
+. "$(dirname "$0")/common.sh" "$@"
+cd "$scratch" || exit 1
+small_run 120 0.2 0.01
 
 "$bp" profile run.h5 --at-strain 0.1 --window 0.05 --json >p.json || { echo "FAIL: profile --json"; fail=1; }
 "$bp" profile run.h5 --at-strain 0.1 --json --slice-width 0.5 >p2.json || { echo "FAIL: profile --slice-width"; fail=1; }

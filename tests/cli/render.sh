@@ -1,19 +1,10 @@
 #!/usr/bin/env bash
 # beadpack render: PNG, frame folder and MP4 outputs; one-line exit-2 errors, no partial output.
 set -u
-bp="$1"; scratch="$2"; rm -rf "$scratch"; mkdir -p "$scratch"; cd "$scratch" || exit 1
-fail=0
-check_bad() {  # args...: must exit 2 with exactly one line on stderr
-  "$bp" "$@" >out 2>err; rc=$?
-  lines=$(wc -l <err)
-  if [ $rc -ne 2 ] || [ "$lines" -ne 1 ]; then
-    echo "FAIL: '$*' gave rc=$rc with $lines stderr lines:"; cat err; fail=1
-  fi
-}
+. "$(dirname "$0")/common.sh" "$@"
+cd "$scratch" || exit 1
 # A small sheared run with snapshots (and the packing it started from).
-"$bp" prepare --n 100 --kappa 1000 --max-steps 400000 -o pack.h5 >/dev/null 2>&1 || { echo "FAIL: prepare"; exit 1; }
-"$bp" shear pack.h5 --inertia 0.05 --strain 0.3 --snapshot-every-strain 0.05 -o run.h5 >/dev/null 2>&1 \
-  || { echo "FAIL: shear"; exit 1; }
+small_run 100 0.3 0.05
 
 check_bad render run.h5 --view nope -o a.png
 check_bad render run.h5 --size 0x720 -o a.png

@@ -3,30 +3,21 @@
 # (N = 80, two I values, small strain), skip of finished points on a rerun, resume of an
 # interrupted point, and the report with its figures.
 set -u
-bp="$1"; scratch="$2"; rm -rf "$scratch"; mkdir -p "$scratch"
-fail=0
-check_bad() {  # expected-substring args...
-  want="$1"; shift
-  "$bp" "$@" >"$scratch/out" 2>"$scratch/err"; rc=$?
-  lines=$(wc -l <"$scratch/err")
-  if [ $rc -ne 2 ] || [ "$lines" -ne 1 ] || ! grep -q -- "$want" "$scratch/err"; then
-    echo "FAIL: '$*' gave rc=$rc with $lines stderr lines (wanted '$want'):"; cat "$scratch/err"; fail=1
-  fi
-}
+. "$(dirname "$0")/common.sh" "$@"
 D="$scratch/sw"
 base=(--n 80 --kappa 8400 --threads 1)
 common=("${base[@]}" --strain 0.6)
-check_bad "empty list" sweep --inertia "" "${common[@]}" -o "$D"
-check_bad "empty entry" sweep --inertia "0.1,,0.05" "${common[@]}" -o "$D"
-check_bad "not a number" sweep --inertia "0.1,abc" "${common[@]}" -o "$D"
-check_bad "must be > 0" sweep --inertia "0.1,0" "${common[@]}" -o "$D"
-check_bad "must be > 0" sweep --inertia "-0.1" "${common[@]}" -o "$D"
-check_bad "duplicate" sweep --inertia "0.1,0.10" "${common[@]}" -o "$D"
-check_bad "duplicate" sweep --inertia 0.1 --seeds 1,1 "${common[@]}" -o "$D"
-check_bad "not a number" sweep --inertia 0.1 --sizes 80,x --kappa 8400 -o "$D"
-check_bad "neither 'auto' nor a number" sweep --inertia 0.1 --n 80 --strain fast -o "$D"
-check_bad "does not exist" sweep --inertia 0.1 "${common[@]}" -o "$scratch/no/such/dir"
-check_bad "no sweep" report "$scratch"
+check_bad_msg "empty list" sweep --inertia "" "${common[@]}" -o "$D"
+check_bad_msg "empty entry" sweep --inertia "0.1,,0.05" "${common[@]}" -o "$D"
+check_bad_msg "not a number" sweep --inertia "0.1,abc" "${common[@]}" -o "$D"
+check_bad_msg "must be > 0" sweep --inertia "0.1,0" "${common[@]}" -o "$D"
+check_bad_msg "must be > 0" sweep --inertia "-0.1" "${common[@]}" -o "$D"
+check_bad_msg "duplicate" sweep --inertia "0.1,0.10" "${common[@]}" -o "$D"
+check_bad_msg "duplicate" sweep --inertia 0.1 --seeds 1,1 "${common[@]}" -o "$D"
+check_bad_msg "not a number" sweep --inertia 0.1 --sizes 80,x --kappa 8400 -o "$D"
+check_bad_msg "neither 'auto' nor a number" sweep --inertia 0.1 --n 80 --strain fast -o "$D"
+check_bad_msg "does not exist" sweep --inertia 0.1 "${common[@]}" -o "$scratch/no/such/dir"
+check_bad_msg "no sweep" report "$scratch"
 [ -e "$D" ] && { echo "FAIL: bad input created $D"; fail=1; }
 
 # A tiny sweep: two points.
@@ -48,7 +39,7 @@ grep -q "2 done" "$scratch/err2" || { echo "FAIL: rerun did not skip the finishe
 [ "$(stat -c %Y "$D/runs/N80-s1-I0.1.h5")" = "$before" ] || { echo "FAIL: a finished run was rewritten"; fail=1; }
 
 # Another sweep's folder: different kappa → exit 2, nothing touched.
-check_bad "holds a sweep with kappa = 8400" sweep --inertia 0.2 --n 80 --kappa 39000 --strain 0.6 -o "$D"
+check_bad_msg "holds a sweep with kappa = 8400" sweep --inertia 0.2 --n 80 --kappa 39000 --strain 0.6 -o "$D"
 [ "$(stat -c %Y "$D/runs/N80-s1-I0.1.h5")" = "$before" ] || { echo "FAIL: foreign sweep touched a run"; fail=1; }
 
 # Extend one point: interrupt it (SIGINT) mid-way, then resume from its checkpoint.
