@@ -14,13 +14,17 @@ using namespace bp;
 namespace ref = bp::reference;
 
 TEST(Units, PackingFractionIsTheEngines) {
-  for (double phi : {0.05, 0.3, 0.6}) {
+  SystemDef def;
+  for (double phi : {0.05, 0.2, 0.35}) {
     const Configuration cfg = randomGas(257, phi, 3);
-    SystemDef def;
     System sys(def, cfg.cell, cfg.positions);
     EXPECT_EQ(units::packingFraction(sys.size(), sys.cell().volume()), sys.packingFraction());
     EXPECT_NEAR(sys.packingFraction(), phi, 1e-12);
   }
+  const Configuration fcc = fccLattice(3, 0.99);  // dense: Φ = π/(3√2) / 0.99³
+  System sys(def, fcc.cell, fcc.positions);
+  EXPECT_EQ(units::packingFraction(sys.size(), sys.cell().volume()), sys.packingFraction());
+  EXPECT_NEAR(sys.packingFraction(), M_PI / (3 * std::sqrt(2.0)) / (0.99 * 0.99 * 0.99), 1e-12);
   EXPECT_NEAR(units::kDensity * M_PI / 6.0, 1.0, 1e-15);  // m = ρ π a³ / 6 = 1
 }
 
