@@ -88,7 +88,7 @@ int runDemo(const DemoOptions& o) {
   DriverCallbacks cb;
   cb.sample = [&](const Sample& s) {
     Sample t = s;
-    t.localization = analysis::localizationIndex(takeSnapshot(sys));
+    t.localization = analysis::localizationIndex(sys);
     rec.addSample(t);
   };
   cb.snapshot = [&](const System& s) { rec.addFrame(s); };

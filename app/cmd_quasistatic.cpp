@@ -53,13 +53,15 @@ Snapshot snapshotOf(const System& sys, const QuasistaticStep& s) {
   return snap;
 }
 
-// A new run's RunData from the packing, after every check on the input.
-io::RunData newRun(const QuasistaticOptions& o) {
+// A new run's RunData from the packing, after every check on the input; `lock` holds the output.
+io::RunData newRun(const QuasistaticOptions& o, io::OutputLock& lock) {
   requirePackingAndOutput(o.input, o.output);
   if (!(o.strain > 0)) throw cli::InputError("--strain is required and must be > 0");
   if (!(o.dgamma > 0)) throw cli::InputError("--dgamma is required and must be > 0");
-  requireOutputFolder(o.output);
-  if (o.output == o.input) throw cli::InputError("the output file is the input packing");
+  if (o.snapshotEvery > 0 && o.snapshotEvery < o.dgamma)
+    throw cli::InputError("--snapshot-every-strain must be 0 or at least --dgamma");
+  cli::requireStepEstimate(o.strain / o.dgamma, "quasistatic strain steps");
+  lock = guardOutput(o.output, {o.input});  // not a device/folder/the input; a second writer is refused
   io::RunData run = runFromPacking(o.input, "Q", o.threads, o.force, true);
   run.params.targetStrain = o.strain;
   run.params.pressure = o.sigma22;
@@ -68,6 +70,7 @@ io::RunData newRun(const QuasistaticOptions& o) {
   run.params.stressTolerance = o.stressTol;
   run.params.maxStepsPerIncrement = o.maxIterations;
   run.params.snapshotEveryStrain = o.snapshotEvery;
+  run.params.moveThreshold = o.moveThreshold;
   run.params.inertia = 0;
   run.checkpoint->strain = 0;
   run.checkpoint->steps = 0;
@@ -108,21 +111,28 @@ nlohmann::json summary(const io::RunData& run, const std::string& path, double w
   return j;
 }
 
-int runQuasistatic(const QuasistaticOptions& o) {
+int runQuasistatic(const QuasistaticOptions& o, const CLI::App& sub) {
   installStopHandler();
   if (o.dgamma != 0 && !(o.dgamma > 0 && o.dgamma <= kMaxStrainStep))
     throw cli::InputError("--dgamma must be in (0, 0.01] (a quasistatic step is small)");
   io::RunData run;
+  io::OutputLock lock;
   std::string outPath;
   double target = o.strain;
   if (!o.resume.empty()) {
-    if (!o.input.empty() || !o.output.empty() || o.dgamma > 0 || o.force)
-      throw cli::InputError("--resume continues a run in place: only --strain, --threads and --json may be given");
+    for (const char* opt : {"packing", "-o", "--dgamma", "--force", "--sigma22", "--force-tol", "--stress-tol",
+                            "--max-iterations", "--snapshot-every-strain", "--move-threshold"})
+      if (sub.count(opt))
+        throw cli::InputError(std::string("--resume continues a run in place: only --strain, --threads, "
+                                          "--checkpoint-every and --json may be given, not ") + opt);
+    lock = guardOutput(o.resume);  // a second writer or resumer of the same run is refused
     run = readRunOrFail(o.resume);
     if (run.params.procedure != "Q" || !run.checkpoint || !run.columns.count("iterations"))
       throw cli::InputError("'" + o.resume + "' is not a procedure-Q run with a checkpoint");
     outPath = o.resume;
     if (target == 0) target = run.params.targetStrain;
+    cli::requireStepEstimate(std::max(0.0, target - run.checkpoint->strain) / run.params.strainStep,
+                             "quasistatic strain steps");
     run.params.targetStrain = target;
     run.params.threads = o.threads;
     // Rows written after the checkpoint (none: checkpoints fall between steps) would be redone.
@@ -131,7 +141,7 @@ int runQuasistatic(const QuasistaticOptions& o) {
       for (auto& [name, v] : run.columns) v.pop_back();
     }
   } else {
-    run = newRun(o);
+    run = newRun(o, lock);
     outPath = o.output;
   }
   SystemDef def = systemDefFrom(run.params);
@@ -143,7 +153,7 @@ int runQuasistatic(const QuasistaticOptions& o) {
   d.maxIterations = run.params.maxStepsPerIncrement;
   d.criteria.force = run.params.forceTolerance;
   d.criteria.stress = run.params.stressTolerance;
-  d.moveThreshold = o.moveThreshold;
+  d.moveThreshold = run.params.moveThreshold;
   QuasistaticDriver drv(sys, d, run.checkpoint->strain, run.checkpoint->steps);
   const auto t0 = std::chrono::steady_clock::now();
   const double snapEvery = run.params.snapshotEveryStrain;
@@ -221,9 +231,9 @@ void addQuasistatic(CLI::App& app, cli::CommandBody& body) {
       "quasistatic", "Procedure Q: athermal quasistatic shear (strain steps, enthalpy minimised at sigma22 = P)");
   sub->add_option("packing", o->input, "packing file from 'beadpack prepare'");
   sub->add_option("--resume", o->resume, "continue this run file in place (up to --strain, default its target)");
-  sub->add_option("--strain", o->strain, "total shear strain to reach (> 0)")->check(cli::positive());
+  sub->add_option("--strain", o->strain, "total shear strain to reach (> 0)")->check(cli::physical(cli::Quantity::Strain));
   sub->add_option("--dgamma", o->dgamma, "strain step (0 < dgamma <= 0.01)")->check(cli::finite());
-  sub->add_option("--sigma22", o->sigma22, "imposed sigma22 [P]")->check(cli::positive())->capture_default_str();
+  sub->add_option("--sigma22", o->sigma22, "imposed sigma22 [P]")->check(cli::physical(cli::Quantity::Stress))->capture_default_str();
   sub->add_option("--force-tol", o->forceTol, "equilibrium: every bead's net force below this [P a^2]")
       ->check(cli::positive())->capture_default_str();
   sub->add_option("--stress-tol", o->stressTol, "equilibrium: |sigma22 - P| below this times P")
@@ -231,16 +241,16 @@ void addQuasistatic(CLI::App& app, cli::CommandBody& body) {
   sub->add_option("--max-iterations", o->maxIterations, "FIRE iterations per step before it counts as not converged")
       ->check(CLI::Range(uint64_t(1), uint64_t(1) << 40))->capture_default_str();
   sub->add_option("--snapshot-every-strain", o->snapshotEvery, "strain between snapshots (0: start and end only)")
-      ->check(cli::nonNegative())->capture_default_str();
+      ->check(cli::physical(cli::Quantity::StrainStep))->capture_default_str();
   sub->add_option("--move-threshold", o->moveThreshold, "non-affine displacement that counts a bead as moved [a]")
-      ->check(cli::positive())->capture_default_str();
+      ->check(cli::inRange(1e-8, 10))->capture_default_str();
   cli::addThreads(sub, o->threads);
   sub->add_option("--checkpoint-every", o->checkpointSeconds, "seconds between checkpoints")
-      ->check(cli::positive())->capture_default_str();
+      ->check(cli::physical(cli::Quantity::Seconds))->capture_default_str();
   sub->add_flag("--force", o->force, "shear a packing that is not an equilibrated procedure-O packing");
   sub->add_option("-o,--output", o->output, "output run file (HDF5)");
   cli::addJson(sub, o->json);
-  sub->callback([o, &body] { body = [o] { return runQuasistatic(*o); }; });
+  sub->callback([o, sub, &body] { body = [o, sub] { return runQuasistatic(*o, *sub); }; });
 }
 
 }  // namespace bp::app

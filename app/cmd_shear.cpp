@@ -107,7 +107,7 @@ int runShear(const ShearOptions& o) {
   cb.sample = [&](const Sample& s) {
     const auto l0 = std::chrono::steady_clock::now();
     run.series.push_back(s);
-    run.series.back().localization = analysis::localizationIndex(takeSnapshot(sys));
+    run.series.back().localization = analysis::localizationIndex(sys);
     locSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - l0).count();
   };
   cb.snapshot = [&](const System& s) { run.snapshots.push_back(takeSnapshot(s)); };

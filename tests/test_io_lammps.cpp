@@ -225,6 +225,18 @@ TEST(LammpsDump, BadFilesGiveOneLineErrors) {
   writeFile(scratch("changingN.lammpstrj"), good + dumpFrame(1, 1, 4, 4, 4, 0, {{1, 1, 1, 1, 0, 0, 0}}));
   expectOneLineError(scratch("changingN.lammpstrj"));
   EXPECT_NO_THROW(io::readLammpsDump(scratch("good.lammpstrj"), 2));
+  // A huge atom count in a small file is refused before anything is allocated for it.
+  writeFile(scratch("hugeN.lammpstrj"), "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n4294967295\n"
+                                        "ITEM: BOX BOUNDS pp pp pp\n0 4\n0 4\n0 4\nITEM: ATOMS id x y z\n1 1 1 1\n");
+  expectOneLineError(scratch("hugeN.lammpstrj"));
+  writeFile(scratch("hugeN.data"), "title\n\n4294967295 atoms\n1 atom types\n0 4 xlo xhi\n0 4 ylo yhi\n"
+                                   "0 4 zlo zhi\n\nAtoms # sphere\n\n1 1 1 1 1 1 1\n");
+  try {
+    io::readLammpsData(scratch("hugeN.data"));
+    ADD_FAILURE() << "no error for a data file claiming 2^32 - 1 atoms";
+  } catch (const io::LammpsError& e) {
+    EXPECT_NE(std::string(e.what()).find("exceeds what the file can hold"), std::string::npos) << e.what();
+  }
 }
 
 // The import measurement (measureSnapshot) agrees with the engine's evaluate() on the same

@@ -1,5 +1,7 @@
 #include "beadpack/analysis/localization.h"
 
+#include "beadpack/measure.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -40,5 +42,7 @@ Localization localization(const VelocityField& f) {
 double localizationIndex(const Snapshot& snap, double width) {
   return localization(velocityFieldWidth(snap, width)).index;
 }
+
+double localizationIndex(const System& sys, double width) { return localizationIndex(takeSnapshot(sys), width); }
 
 }  // namespace bp::analysis

@@ -216,6 +216,10 @@ LammpsData readLammpsData(const std::string& path) {
       if (f.size() == 2 && f[1] == "atoms") {
         if (!toUint(f[0], natoms) || natoms == 0 || natoms > 0xffffffffull)
           fail(path, L.lineNo, "bad atom count");
+        // An Atoms line has at least 7 fields (≥ 14 bytes): more atoms than the file could
+        // hold is a damaged count, refused before anything is allocated for them.
+        if (natoms > text.size() / 14)
+          fail(path, L.lineNo, "atom count " + std::to_string(natoms) + " exceeds what the file can hold");
         haveAtoms = true;
       } else if (f.size() == 3 && f[1] == "atom" && f[2] == "types") {
         // one type expected; nothing to store
@@ -318,6 +322,9 @@ uint64_t readFrameHeader(DumpReader& R, DumpFrame& fr, bool firstFrame) {
   uint64_t n = 0;
   auto f = fields(R.line);
   if (f.size() != 1 || !toUint(f[0], n) || n == 0 || n > 0xffffffffull) R.fail("bad atom count");
+  // An atom line has at least 4 fields (id x y z, ≥ 8 bytes): a count the rest of the file
+  // cannot hold is refused before anything is allocated for it.
+  if (n > R.text.size() / 8) R.fail("atom count " + std::to_string(n) + " exceeds what the file can hold");
   return n;
 }
 

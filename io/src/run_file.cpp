@@ -234,6 +234,7 @@ void writeParameters(hid_t file, const RunParameters& p) {
   h5::writeAttr<double>(g, "strain_step", p.strainStep);
   h5::writeAttr<double>(g, "force_tolerance", p.forceTolerance);
   h5::writeAttr<double>(g, "stress_tolerance", p.stressTolerance);
+  h5::writeAttr<double>(g, "move_threshold", p.moveThreshold);
 }
 
 const char* shearName(ShearControl c) {
@@ -612,6 +613,8 @@ RunParameters readParameters(hid_t file) {
   if (h5::hasAttr(g, "strain_step")) p.strainStep = h5::readAttr<double>(g, "strain_step");
   if (h5::hasAttr(g, "force_tolerance")) p.forceTolerance = h5::readAttr<double>(g, "force_tolerance");
   if (h5::hasAttr(g, "stress_tolerance")) p.stressTolerance = h5::readAttr<double>(g, "stress_tolerance");
+  // Files written before it have none: 0.01, the default they were run with.
+  if (h5::hasAttr(g, "move_threshold")) p.moveThreshold = h5::readAttr<double>(g, "move_threshold");
   return p;
 }
 

@@ -33,5 +33,7 @@ Localization localization(const VelocityField& f);
 /// L of the instantaneous field of one snapshot at a slice width [a] (what `shear` stores
 /// with every time-series row).
 double localizationIndex(const Snapshot& snap, double width = kDefaultSliceWidth);
+/// The same for the current state of a running system (the `shear` and `demo` rows).
+double localizationIndex(const System& sys, double width = kDefaultSliceWidth);
 
 }  // namespace bp::analysis

@@ -95,6 +95,7 @@ struct RunParameters {
   double strainStep = 0;         ///< Δγ per step (procedure Q)
   double forceTolerance = 1e-4;  ///< equilibrium net-force tolerance [P a²] (procedure Q)
   double stressTolerance = 1e-4; ///< equilibrium relative σ22 tolerance (procedure Q)
+  double moveThreshold = 0.01;   ///< non-affine displacement that counts a bead as moved [a] (procedure Q)
   std::string source;            ///< the file this run started from ("" for O)
   std::string version;           ///< beadpack version that wrote the file
 };
