@@ -15,12 +15,23 @@ option(BEADPACK_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitiz
 option(BEADPACK_GUI "Build beadpack-gui when GLFW and OpenGL are found" ON)
 option(BEADPACK_BENCHMARKS "Build the Google Benchmark microbenchmarks in bench/" OFF)
 option(BEADPACK_NATIVE "Optimise for the build machine (-march=native)" OFF)
+option(BEADPACK_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang; make fuzz)" OFF)
 
 add_library(beadpack_warnings INTERFACE)
 target_compile_options(beadpack_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-unknown-pragmas
   $<$<BOOL:${BEADPACK_WERROR}>:-Werror>)
 if(BEADPACK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(BEADPACK_FUZZ)
+  # Every library instrumented for libFuzzer (coverage) and ASan + UBSan; the fuzz targets
+  # link libFuzzer's main (tests/fuzz/CMakeLists.txt). clang only: GCC has no libFuzzer.
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "BEADPACK_FUZZ needs clang: CC=clang CXX=clang++ cmake -S . -B build-fuzz -DBEADPACK_FUZZ=ON "
+                        "(tools/install-deps --fuzz installs clang and libclang-rt-14-dev)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(BEADPACK_NATIVE)
@@ -32,7 +43,20 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 find_package(OpenMP REQUIRED)
 find_package(Threads REQUIRED)
 
-add_subdirectory(engine)
+set(BEADPACK_FUZZ_ENGINE "" CACHE FILEPATH
+    "Fuzz build: link this GCC-built libbeadpack_engine.a instead of compiling the engine with clang")
+if(BEADPACK_FUZZ AND BEADPACK_FUZZ_ENGINE)
+  # The engine's contact kernel uses GCC vector builtins (__builtin_shuffle) that clang lacks;
+  # the fuzz targets exercise the readers above it, so a normal build's engine (uninstrumented)
+  # is linked as it is (make fuzz passes build/engine/libbeadpack_engine.a).
+  find_package(hwy REQUIRED)
+  add_library(beadpack_engine STATIC IMPORTED GLOBAL)
+  set_target_properties(beadpack_engine PROPERTIES IMPORTED_LOCATION ${BEADPACK_FUZZ_ENGINE}
+                        INTERFACE_INCLUDE_DIRECTORIES ${CMAKE_CURRENT_SOURCE_DIR}/engine/include
+                        INTERFACE_LINK_LIBRARIES "OpenMP::OpenMP_CXX;hwy::hwy")
+else()
+  add_subdirectory(engine)
+endif()
 # The analysis layer (engine only, no GL/HDF5): velocity field, localization.
 add_subdirectory(analysis)
 # Layers above the engine; each is added when present (they are built up issue by issue).
@@ -46,6 +70,9 @@ endforeach()
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
+endif()
+if(BEADPACK_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(BEADPACK_BENCHMARKS)
   add_subdirectory(bench)

@@ -178,6 +178,8 @@ void Progress::finish() {
 
 // Indices selected by "all", "last", "k" or "a:b:step" (Python slice, b exclusive, parts optional).
 std::vector<size_t> parseFrames(const std::string& spec, size_t count) {
+  // Found by tests/fuzz/fuzz_quantity: "last" of 0 snapshots was index 2^64 - 1.
+  if (count == 0) throw InputError("--frames " + spec + ": the file has no snapshots");
   std::vector<size_t> out;
   if (spec == "all") {
     for (size_t k = 0; k < count; ++k) out.push_back(k);

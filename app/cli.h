@@ -99,7 +99,8 @@ class Progress {
 std::string formatDuration(double seconds);
 
 /// Snapshot indices selected by --frames: "all", "last", "k" or "a:b:step" (Python slice, b
-/// exclusive, parts optional) among `count`; InputError (one line) when outside or malformed.
+/// exclusive, parts optional) among `count`; InputError (one line) when outside or malformed,
+/// or when count is 0.
 std::vector<size_t> parseFrames(const std::string& spec, size_t count);
 
 /// The signature of a subcommand's body, run after a successful parse.

@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
 #include <set>
 #include <toml++/toml.h>
 
@@ -99,23 +103,62 @@ Preset loadPreset(const std::string& nameOrPath) {
     for (auto& n : listPresets()) names += (names.empty() ? "" : ", ") + n;
     throw cli::InputError("unknown preset '" + nameOrPath + "' (available: " + (names.empty() ? "none" : names) + ")");
   }
-  Reader r{p.string()};
-  toml::table root;
   // A regular file of at most 1 MiB (no /dev/zero, no FIFO), parsed from memory.
   std::error_code ec;
   if (!fs::is_regular_file(p, ec)) throw cli::InputError("preset '" + p.string() + "' is not a regular file");
   if (fs::file_size(p, ec) > (1u << 20)) throw cli::InputError("preset '" + p.string() + "' is too large (at most 1 MiB)");
+  std::ifstream in(p, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (!in.good() && !in.eof()) throw cli::InputError("preset '" + p.string() + "' cannot be read");
+  if (text.size() > (1u << 20)) throw cli::InputError("preset '" + p.string() + "' is too large (at most 1 MiB)");
+  Preset pr = parsePreset(text, p.string(), p.stem().string());
+  pr.path = p.string();
+  return pr;
+}
+
+std::string shortestNumber(double x) {
+  char buf[64];
+  for (int digits = 6; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, x);
+    if (std::strtod(buf, nullptr) == x) break;
+  }
+  return buf;
+}
+
+std::string settingsToml(const std::string& title, const std::string& lesson, double scale,
+                         const std::vector<std::pair<std::string, std::string>>& settings) {
+  // toml++ quotes keys and strings; the scale is written by hand in its shortest exact form
+  // (toml++ writes 1.4 as 1.3999999999999999).
+  auto line = [](const std::string& key, const std::string& value) {
+    std::ostringstream os;
+    os << toml::table{{key, value}};
+    return os.str() + "\n";
+  };
+  std::string out = "# beadpack-gui settings (the preset format, docs/gui.md): beadpack-gui --settings THIS_FILE\n";
+  out += line("title", title) + "\n[gui]\n";
+  if (!lesson.empty()) out += line("lesson", lesson);
+  out += "scale = " + shortestNumber(scale) + "\n";
+  if (!settings.empty()) {
+    out += "\n[gui.settings]\n";
+    for (const auto& [k, v] : settings) out += line(k, v);
+  }
+  return out;
+}
+
+Preset parsePreset(const std::string& text, const std::string& source, const std::string& name) {
+  Reader r{source};
+  toml::table root;
   try {
-    root = toml::parse_file(p.string());
+    root = toml::parse(std::string_view(text), std::string_view(source));
   } catch (const toml::parse_error& e) {
     std::string what(e.description());
-    throw cli::InputError(p.string() + ":" + std::to_string(e.source().begin.line) + ":" +
+    throw cli::InputError(source + ":" + std::to_string(e.source().begin.line) + ":" +
                           std::to_string(e.source().begin.column) + ": malformed TOML: " + what);
   }
   Preset pr;
-  pr.name = p.stem().string();
-  pr.path = p.string();
-  r.onlyKeys(root, "", {"title", "description", "packing", "shear", "static", "sweep", "slider", "view"});
+  pr.name = name;
+  pr.path = source;
+  r.onlyKeys(root, "", {"title", "description", "packing", "shear", "static", "sweep", "slider", "view", "gui"});
   pr.title = r.str(root, "title", "").value_or(pr.name);
   pr.description = r.str(root, "description", "").value_or("");
   if (auto t = r.sub(root, "packing")) {
@@ -169,6 +212,28 @@ Preset loadPreset(const std::string& nameOrPath) {
     pr.view.size = r.str(*t, "size", "view");
     pr.view.colorBy = r.str(*t, "color_by", "view");
     pr.view.camera = r.str(*t, "camera", "view");
+  }
+  if (auto t = r.sub(root, "gui")) {
+    r.onlyKeys(*t, "gui", {"lesson", "scale", "settings"});
+    pr.gui.lesson = r.str(*t, "lesson", "gui");
+    if (pr.gui.lesson && pr.gui.lesson->empty()) r.fail("[gui] lesson must not be empty");
+    pr.gui.scale = r.num<double>(*t, "scale", "gui", 0.5, 3);
+    if (auto st = r.sub(*t, "settings")) {
+      for (const auto& [k, v] : *st) {
+        const std::string key(k.str());
+        if (key.empty()) r.fail("[gui.settings] has an empty key");
+        std::string value;
+        if (auto s = v.as_string()) value = s->get();
+        else if (auto i = v.as_integer()) value = std::to_string(i->get());
+        else if (auto f = v.as_floating_point()) {
+          if (!std::isfinite(f->get())) r.fail("[gui.settings] " + key + " is not a finite number");
+          value = shortestNumber(f->get());
+        } else if (auto b = v.as_boolean()) value = b->get() ? "on" : "off";
+        else r.fail("[gui.settings] " + key + " must be a string, a number or a boolean");
+        if (value.empty()) r.fail("[gui.settings] " + key + " is empty");
+        pr.gui.settings.push_back({key, value});
+      }
+    }
   }
   return pr;
 }

@@ -10,6 +10,11 @@
 //   [slider]   profile = "sine"   height = 0.1   wavelength = 1.0   velocity = 3e-4   damping = 0.1
 //              friction = 0.0   periods = 10
 //   [view]     view = "dashboard"   size = "1280x720"   color_by = "velocity"   camera = "oblique"
+//   [gui]      lesson = "friction"   scale = 1.5            # beadpack-gui only (docs/gui.md)
+//   [gui.settings]  inertia = 0.02   ladder = "0.1,0.03,0.01"   # the lesson's --set key = value
+//
+// beadpack-gui's settings files (File → Save settings, --settings FILE) are presets of this
+// schema too: a [gui] table with the lesson, the UI scale and every setting of the lesson.
 #pragma once
 
 #include <optional>
@@ -48,6 +53,14 @@ struct Preset {
   struct View {
     std::optional<std::string> view, size, colorBy, camera;
   } view;
+  /// [gui]: read by beadpack-gui only (the CLI ignores it).
+  struct Gui {
+    std::optional<std::string> lesson;  ///< the lesson to open ("shear", "friction", ...)
+    std::optional<double> scale;        ///< UI scale, 0.5..3
+    /// [gui.settings]: key = value pairs for the lesson's `--set key=value`, in key order (TOML tables are unordered);
+    /// numbers and booleans are turned into their text (a number keeps its shortest exact form).
+    std::vector<std::pair<std::string, std::string>> settings;
+  } gui;
 };
 
 /// The folder holding the presets: $BEADPACK_PRESETS, else <source>/assets/presets
@@ -59,5 +72,16 @@ std::vector<std::string> listPresets();
 /// (one line) for a missing file, malformed TOML (with line and column), an unknown table
 /// or key, a value of the wrong type, or an out-of-range number.
 Preset loadPreset(const std::string& nameOrPath);
+/// The same checks on TOML text in memory (`source` names it in messages; the preset's name
+/// is `name`). Throws cli::InputError. (The fuzz target tests/fuzz/fuzz_preset.cpp uses it.)
+Preset parsePreset(const std::string& text, const std::string& source, const std::string& name);
+
+/// A GUI settings file in the preset format: title, [gui] lesson, scale and settings.
+/// Values are written as TOML strings (read back exactly by parsePreset); an empty lesson or
+/// setting list is left out.
+std::string settingsToml(const std::string& title, const std::string& lesson, double scale,
+                         const std::vector<std::pair<std::string, std::string>>& settings);
+/// The shortest text of x that reads back as the same double ("0.01", not "0.0100000000000000002").
+std::string shortestNumber(double x);
 
 }  // namespace bp::app

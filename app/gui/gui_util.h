@@ -1,12 +1,15 @@
 // Small drawing helpers shared by the lessons (frame text, 3D panels, plots with error bars).
 #pragma once
 
+#include <cmath>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <imgui.h>
 
+#include "beadpack/render/font.h"
 #include "beadpack/render/frame.h"
 #include "beadpack/render/plot.h"
 #include "beadpack/toymodel/profile.h"
@@ -49,6 +52,61 @@ inline void sameLineIfFits(const char* nextLabel, bool radio = false) {
   if (radio) w += ImGui::GetFrameHeight() + st.ItemInnerSpacing.x;
   const float right = ImGui::GetItemRectMax().x + st.ItemSpacing.x + w;
   if (right <= ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x) ImGui::SameLine();
+}
+
+/// Width [px] of a line of frame text at em size `size`, measured with the renderer's font
+/// (DejaVu Sans, render/font.h); an estimate of 0.56 em per character without a font. UI thread.
+inline float textWidth(const std::string& s, float size) {
+  static const std::unique_ptr<render::FontAtlas> atlas = []() -> std::unique_ptr<render::FontAtlas> {
+    try {
+      return std::make_unique<render::FontAtlas>();
+    } catch (const std::exception&) {
+      return nullptr;
+    }
+  }();
+  if (atlas) return atlas->advance(s, int(std::lround(size)));
+  size_t cps = 0;
+  for (unsigned char c : s) cps += (c & 0xC0) != 0x80;
+  return 0.56f * size * float(cps);
+}
+
+/// The largest size ≤ `size` at which the text fits in `width` (not below 60 % of size).
+inline float fitSize(const std::string& s, float size, float width) {
+  const float w = textWidth(s, size);
+  return w <= width ? size : std::max(0.6f * size, size * width / w);
+}
+
+/// The first of `candidates` (longest first) that fits in `width` as a plot title (addPlot
+/// draws titles at 1.15 × the font size), else the last one.
+inline std::string fitTitle(const std::vector<std::string>& candidates, float fontSize, float width) {
+  for (const std::string& c : candidates)
+    if (textWidth(c, 1.15f * fontSize) <= width) return c;
+  return candidates.empty() ? std::string() : candidates.back();
+}
+
+/// The legend at the top right of a plot, above the data: the y range is fitted to the
+/// curves (and their error bars) with room on top for the legend's rows (render/plot.cpp draws
+/// them 1.35 em apart), so the legend never covers a curve.
+inline void legendAboveData(render::PlotDef& p, float fs) {
+  double lo = 1e300, hi = -1e300;
+  size_t entries = 0;
+  for (const render::Curve& c : p.curves) {
+    entries += !c.label.empty();
+    for (size_t i = 0; i < c.y.size(); ++i) {
+      const double e = i < c.yErr.size() && std::isfinite(c.yErr[i]) ? std::abs(c.yErr[i]) : 0.0;
+      if (std::isfinite(c.y[i])) lo = std::min(lo, c.y[i] - e), hi = std::max(hi, c.y[i] + e);
+    }
+  }
+  p.legend = render::Legend::TopRight;
+  if (!(hi >= lo)) return;
+  if (hi - lo < 1e-12 * std::max(1.0, std::abs(hi))) lo -= 0.5 * std::max(1e-6, std::abs(hi) * 1e-3), hi += 0.5 * std::max(1e-6, std::abs(hi) * 1e-3);
+  if (p.y.includeZero) lo = std::min(lo, 0.0), hi = std::max(hi, 0.0);
+  const float plotH = std::max(1.0f, p.rect.h - 5.3f * fs);
+  const double room = std::min(0.6, (1.35 * double(entries) + 2.0) * fs / plotH);
+  const double span = hi - lo;
+  p.y.autoRange = false;
+  p.y.min = lo - 0.04 * span;
+  p.y.max = hi + 0.04 * span + (span * 1.08) * room / (1 - room);
 }
 
 /// A light panel background with a thin border, to separate the parts of a lesson.

@@ -73,6 +73,15 @@ LessonHelp lessonHelp(const std::string& name) {
             {"No contact has friction. Which part of the slider plays the role of the force network?",
              "Does the packing, on average, swell as it is sheared? Compare Φ with the slider's height.",
              "Why is μ_S larger than μ_D, and what happens to the difference as N grows?"}};
+  if (name == "friction")
+    return {"One packing, sheared at several inertial numbers I in turn. Each run gives a point of μ*(I) and of Φ(I) "
+            "with its error bar (the analysis of `beadpack analyze`), beside the paper's fits: Eq. 12 for μ* and "
+            "Eq. 17 for Φ. μ* stays above μ0* ≈ 0.1 as I falls: friction without contact friction. Φ falls as I "
+            "grows (inertial dilation) and climbs back to Φ0 ≈ Φ_iso, the isotropic packing's value, as I → 0: no "
+            "dilatancy. The Φ(γ) plot shows the drop at the start of each shear, larger at larger I.",
+            {"Extrapolate the red points to I → 0. Is μ* zero there? What does that say about a frictionless pack?",
+             "Φ is lower at larger I. Is the packing dilating because it is sheared, or because it flows fast?",
+             "Compare Φ at the smallest I with the green Φ_iso line: what would Φ be for a very slow shear?"}};
   if (name == "replay")
     return {"A recorded run played back: the packing (or its force chains) and the velocity profile of each "
             "snapshot, with μ and Φ against strain and a red cursor at the snapshot shown. Use it for what is too "

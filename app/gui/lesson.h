@@ -7,10 +7,13 @@
 // single step; Step() is the one sync point where the UI takes the worker's latest frame data.
 #pragma once
 
+#include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "beadpack/render/frame.h"
@@ -23,6 +26,22 @@ namespace bp::gui {
 struct SettingError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+/// `key=value` settings of a lesson, in the order Set() should take them.
+using SettingList = std::vector<std::pair<std::string, std::string>>;
+
+/// A number as settings text: the shortest form that reads back exactly.
+inline std::string settingNumber(double x) { return app::shortestNumber(x); }
+/// A float setting (orbit, zoom): the shortest form that reads back as the same float.
+inline std::string settingNumber(float x) {
+  char buf[32];
+  for (int digits = 6; digits <= 9; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, double(x));
+    if (std::strtof(buf, nullptr) == x) break;
+  }
+  return buf;
+}
+inline std::string settingBool(bool b) { return b ? "on" : "off"; }
 
 /// Where and how large the lesson draws this frame.
 struct DrawContext {
@@ -50,6 +69,9 @@ class Lesson {
   virtual void Set(const std::string& key, const std::string& value) = 0;
   /// "key — meaning" lines for --help, F1 and errors.
   virtual std::string Keys() const = 0;
+  /// The lesson's chosen settings as `key=value` pairs that Set() takes back, so that
+  /// Set(k, v) for each pair on a fresh lesson reproduces them (File → Save settings).
+  virtual SettingList Settings() const = 0;
   /// Starts the worker with the current settings.
   virtual void Start() = 0;
   /// Per frame, UI thread: take the worker's newest data (the sync point). Never blocks.

@@ -113,6 +113,18 @@ class AnalogyLesson : public Lesson {
                          ", profile, mu_static, mu_dynamic, strain_period, camera, orbit, zoom)");
   }
 
+  SettingList Settings() const override {
+    SettingList l = shearSettingList(pending_.shear);
+    l.push_back({"profile", pending_.profile});
+    l.push_back({"mu_static", settingNumber(pending_.muStatic)});
+    l.push_back({"mu_dynamic", settingNumber(pending_.muDynamic)});
+    l.push_back({"strain_period", settingNumber(pending_.strainPeriod)});
+    l.push_back({"camera", render::cameraPresetName(view_.camera)});
+    l.push_back({"orbit", settingNumber(float(std::remainder(view_.orbit, 360.0f)))});
+    l.push_back({"zoom", settingNumber(view_.zoom)});
+    return l;
+  }
+
   std::string Keys() const override {
     return std::string(kShearKeys) +
            " (as in lesson shear),\n"

@@ -55,6 +55,10 @@ class CollisionLesson : public Lesson {
     else if (k == "velocity") pending_.velocity = parseNumber(k, v, 1e-4, 1);
     else throw SettingError("unknown key '" + k + "' for lesson collision (keys: kappa, zeta, velocity)");
   }
+  SettingList Settings() const override {
+    return {{"kappa", settingNumber(pending_.kappa)}, {"zeta", settingNumber(pending_.zeta)},
+            {"velocity", settingNumber(pending_.velocity)}};
+  }
   std::string Keys() const override { return "kappa (κ), zeta (ζ, 0..2), velocity (impact speed V, 1e-4..1)"; }
   void Start() override {
     sim_.start([this] { tick(); });

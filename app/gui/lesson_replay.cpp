@@ -10,6 +10,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <thread>
@@ -55,8 +56,20 @@ std::shared_ptr<ReplayFile> loadReplay(const std::string& path) {
 class ReplayLesson : public Lesson {
  public:
   ~ReplayLesson() override { stopWorker(); }
-  void ApplyPreset(const app::Preset&) override {
-    throw SettingError("the replay lesson plays a run file and takes no preset (use --set file=RUN.h5)");
+  void ApplyPreset(const app::Preset& p) override {
+    // A preset (or settings file) made for this lesson ([gui] lesson = "replay") brings only
+    // [gui.settings]; any other preset is for a simulation.
+    if (p.gui.lesson != "replay")
+      throw SettingError("the replay lesson plays a run file and takes no preset (use --set file=RUN.h5)");
+  }
+  SettingList Settings() const override {
+    SettingList l;
+    if (file_) l.push_back({"file", std::filesystem::absolute(file_->path).string()});  // loadable from any folder
+    l.push_back({"replay_speed", settingNumber(speed_)});
+    l.push_back({"loop", settingBool(loop_)});
+    l.push_back({"view", forces_ ? "forces" : "packing"});
+    l.push_back({"color", render::colorByName(def_.colorBy)});
+    return l;
   }
   void Set(const std::string& k, const std::string& v) override {
     if (k == "file") open(v);

@@ -76,20 +76,33 @@ class ShearLesson : public Lesson {
         throw SettingError("camera: unknown value '" + v + "' (choose oblique, front, side, top)");
     } else if (k == "orbit") orbit_ = float(parseNumber(k, v, -360, 360));
     else if (k == "zoom") view_.zoom = float(parseNumber(k, v, 0.2, 5));
+    else if (k == "right_view") rightBands_ = parseChoice(k, v, {"profile", "bands"}) == "bands";
     else if (k == "bands") {
       if (parseBool(k, v)) applyBandsPreset(pending_);
     }
     else throw SettingError("unknown key '" + k + "' for lesson shear (keys: " + keyList() + ")");
   }
 
+  SettingList Settings() const override {
+    SettingList l = shearSettingList(pending_);
+    l.push_back({"chains", settingBool(chains_)});
+    l.push_back({"color", render::colorByName(view_.colorBy)});
+    l.push_back({"camera", render::cameraPresetName(view_.camera)});
+    l.push_back({"orbit", settingNumber(float(std::remainder(orbit_, 360.0f)))});
+    l.push_back({"zoom", settingNumber(view_.zoom)});
+    l.push_back({"right_view", rightBands_ ? "bands" : "profile"});
+    return l;
+  }
+
   static std::string keyList() {
-    return std::string(kShearKeys) + ", chains, color, camera, orbit, zoom, bands";
+    return std::string(kShearKeys) + ", chains, color, camera, orbit, zoom, bands, right_view";
   }
   std::string Keys() const override {
     return "n (50..4000 beads), kappa (κ), zeta (ζ), inertia (I), seed, phi0, procedure (D|S), strain (stop at γ),\n"
            "dtau (S: τ step), speed (steps per tick), threads, chains (on|off), color (velocity|contacts|force|uniform),\n"
            "camera (oblique|front|side|top), orbit (deg), zoom, skip_o (on: shear without waiting for O's equilibrium),\n"
-           "bands (on: the 'show shear bands' preset: N 400, κ 1000, I 0.001)";
+           "bands (on: the 'show shear bands' preset: N 400, κ 1000, I 0.001),\n"
+           "right_view (profile|bands: what a narrow window shows beside the packing)";
   }
 
   void Start() override {
@@ -163,6 +176,14 @@ class ShearLesson : public Lesson {
     int c = int(view_.colorBy);
     if (ImGui::Combo("colour", &c, colors, 4)) view_.colorBy = render::ColorBy(c);
     ImGui::Checkbox("force chains", &chains_);
+    if (narrow_) {
+      // Narrow window (projector): one panel beside the packing.
+      int rv = rightBands_ ? 1 : 0;
+      ImGui::RadioButton("profile", &rv, 0);
+      sameLineIfFits("shear-rate map", true);
+      ImGui::RadioButton("shear-rate map", &rv, 1);
+      rightBands_ = rv == 1;
+    }
     const char* cams[] = {"oblique", "front", "side", "top"};
     int cam = int(view_.camera);
     if (ImGui::Combo("camera", &cam, cams, 4)) {
@@ -202,29 +223,42 @@ class ShearLesson : public Lesson {
     const ShearData& d = shown_;
     std::string title = "Shear a bead pack";
     if (d.valid) title += "   —   " + render::titleLine(d.info, d.strain);
-    f.text({A.x + fs, A.y + 1.7f * fs}, title, 1.25f * fs, kInk, 0, 1);
+    f.text({A.x + fs, A.y + 1.7f * fs}, title, fitSize(title, 1.25f * fs, A.w - 2 * fs), kInk, 0, 1);
     const float gap = 0.5f * fs;
     const float top = A.y + titleH, H = A.h - titleH - gap;
     const float topH = 0.56f * H, botH = H - topH - gap;
-    const float w3d = 0.44f * A.w, wProf = 0.22f * A.w, wBand = A.w - w3d - wProf - 2 * gap;
+    // A narrow lesson area (1024x640, or a large UI scale) has room for the packing and one
+    // more panel: the profile or the shear-rate map (panel choice, `right_view`), each wide
+    // enough for its title, legend and colour bar. A wide one shows all three.
+    narrow_ = A.w < 70 * fs;
+    const float w3d = (narrow_ ? 0.48f : 0.44f) * A.w;
+    const float wProf = narrow_ ? A.w - w3d - gap : 0.22f * A.w;
+    const float wBand = narrow_ ? wProf : A.w - w3d - wProf - 2 * gap;
     view3d_ = {A.x, top, w3d, topH};
-    Rect prof{A.x + w3d + gap, top, wProf, topH}, band{prof.x + wProf + gap, top, wBand, topH};
+    Rect prof{A.x + w3d + gap, top, wProf, topH};
+    Rect band{narrow_ ? prof.x : prof.x + wProf + gap, top, wBand, topH};
     Rect bot{A.x, top + topH + gap, A.w, botH};
+    const bool showProf = !narrow_ || !rightBands_, showBand = !narrow_ || rightBands_;
     panelBackground(f, view3d_, false);
-    for (const Rect& r : {prof, band}) panelBackground(f, r);
+    if (showProf) panelBackground(f, prof);
+    if (showBand) panelBackground(f, band);
     if (!d.valid || !d.view) {
       placeholder(f, view3d_, "Packing", "building the gas...", fs);
       return;
     }
     draw3D(f, d, fs);
-    if (d.phase == "O")
+    if (!showProf) {
+    } else if (d.phase == "O") {
       placeholder(f, prof, "Velocity profile (cf. Fig. 4)", "shows once shearing starts", fs);
-    else
+    } else {
       render::addProfilePanel(f, prof, d.view->profile, fs);
-    if (d.bands.size() < 2)
+    }
+    if (!showBand) {
+    } else if (d.bands.size() < 2) {
       placeholder(f, band, "Local shear rate, space-time (cf. Fig. 5)", "fills in as the strain grows", fs);
-    else
+    } else {
       render::addBandsPanel(f, band, d.bands, std::max(settings_.strain, d.strain), view_, fs);
+    }
     drawSeries(f, bot, d, fs);
   }
 
@@ -308,7 +342,7 @@ class ShearLesson : public Lesson {
     f.scenes.push_back(std::move(sc));
     std::string cap = chains_ ? "Force chains, f = F_N/⟨F_N⟩ > 1" : std::string("Packing, coloured by ") + render::colorByName(vd.colorBy);
     cap += fmt("    Φ = %.3f", d.view->snapshot.positions.empty() ? 0.0 : packingFraction(d));
-    f.text({r.x + 0.5f * fs, r.y + 1.35f * fs}, cap, 1.1f * fs, kInk, 0, 1);
+    f.text({r.x + 0.5f * fs, r.y + 1.35f * fs}, cap, fitSize(cap, 1.1f * fs, r.w - fs), kInk, 0, 1);
     render::ColorBar bar;
     bar.map = render::ColorMap::Viridis;
     bar.fontSize = fs;
@@ -352,7 +386,6 @@ class ShearLesson : public Lesson {
       render::PlotDef p;
       p.rect = pr;
       p.fontSize = fs;
-      p.legend = render::Legend::BottomRight;
       p.x.label = o ? "time t (procedure O)" : "strain γ";
       p.y.label = qs[i].symbol;
       Curve raw;
@@ -368,8 +401,14 @@ class ShearLesson : public Lesson {
         continue;
       }
       const bool stats = !o && d.series.size() >= 16;
-      p.title = qs[i].name;
-      if (stats) p.title += fmt("  =  %.4f ± %.4f", qs[i].avg->mean, qs[i].avg->error);
+      // At 1024x640 a third of the lesson is ~220 px: the long title, then the short one.
+      if (stats) {
+        const std::string value = fmt("%.4f ± %.4f", qs[i].avg->mean, qs[i].avg->error);
+        p.title = fitTitle({std::string(qs[i].name) + "  =  " + value, std::string(qs[i].symbol) + " = " + value}, fs,
+                           pr.w - fs);
+      } else {
+        p.title = fitTitle({qs[i].name, qs[i].symbol}, fs, pr.w - fs);
+      }
       p.curves.push_back(raw);
       if (stats) {
         Curve run;
@@ -390,6 +429,7 @@ class ShearLesson : public Lesson {
         p.x.min = 0;
         p.x.max = std::max(settings_.strain, d.strain);
       }
+      legendAboveData(p, fs);  // the series fills the plot's width as the strain grows
       render::PlotArea pa = render::addPlot(f, p);
       if (stats) errorBar(f, pa, S.back().strain, qs[i].avg->mean, qs[i].avg->error, kInk, fs);
     }
@@ -398,6 +438,8 @@ class ShearLesson : public Lesson {
   ShearSettings pending_, settings_;  // UI: chosen / last applied
   render::ViewDef view_;
   bool chains_ = false;
+  bool rightBands_ = false;  ///< narrow window: the panel beside the packing shows the shear-rate map
+  bool narrow_ = false;      ///< the last Draw had a narrow area (the panel offers the choice)
   float orbit_ = 0, elevation_ = 0;
   bool dragging_ = false;
   render::Rect view3d_;

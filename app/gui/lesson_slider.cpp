@@ -119,12 +119,50 @@ class SliderLesson : public Lesson {
     else if (k == "force") pending_.forceRatio = parseNumber(k, v, 0, 5);
     else if (k == "velocity") pending_.velocity = parseNumber(k, v, 1e-5, 10);
     else if (k == "speed") pending_.speed = parseNumber(k, v, 0, 1e6);
-    else throw SettingError("unknown key '" + k + "' for lesson slider (keys: profile, height, wavelength, damping, friction, mode, force, velocity, speed)");
+    else if (k == "drawn_points") pending_.drawn = parseDrawn(k, v);
+    else throw SettingError("unknown key '" + k + "' for lesson slider (keys: profile, height, wavelength, damping, friction, mode, force, velocity, speed, drawn_points)");
+  }
+
+  SettingList Settings() const override {
+    std::string profile = pending_.profile;
+    if (profile == "fourier") {
+      profile = "fourier:";
+      for (size_t i = 0; i < pending_.fourier.size(); ++i) profile += (i ? "," : "") + settingNumber(pending_.fourier[i]);
+    }
+    std::string drawn;
+    for (size_t i = 0; i < pending_.drawn.size(); ++i) drawn += (i ? "," : "") + settingNumber(pending_.drawn[i]);
+    return {{"profile", profile},
+            {"height", settingNumber(pending_.height)},
+            {"wavelength", settingNumber(pending_.wavelength)},
+            {"damping", settingNumber(pending_.damping)},
+            {"friction", settingNumber(pending_.friction)},
+            {"mode", pending_.piston ? "piston" : "force"},
+            {"force", settingNumber(pending_.forceRatio)},
+            {"velocity", settingNumber(pending_.velocity)},
+            {"speed", settingNumber(pending_.speed)},
+            {"drawn_points", drawn}};
+  }
+
+  /// "h0,h1,...,h7": the drawn profile's eight control heights [λ], each within ±10.
+  static std::vector<double> parseDrawn(const std::string& k, const std::string& v) {
+    std::vector<double> h;
+    size_t start = 0;
+    while (start <= v.size()) {
+      size_t end = v.find(',', start);
+      if (end == std::string::npos) end = v.size();
+      h.push_back(parseNumber(k, v.substr(start, end - start), -10, 10));
+      start = end + 1;
+    }
+    if (h.size() != size_t(kDrawnPoints))
+      throw SettingError(k + ": give " + std::to_string(kDrawnPoints) + " heights separated by commas, got " +
+                         std::to_string(h.size()));
+    return h;
   }
 
   std::string Keys() const override {
     return "profile (sine|sawtooth|fourier|fourier:a1,b1,...|drawn), height (H), wavelength (λ), damping, friction (μ0),\n"
-           "mode (force|piston), force (F/W), velocity (piston V), speed (sim s per wall s, 0 = auto)";
+           "mode (force|piston), force (F/W), velocity (piston V), speed (sim s per wall s, 0 = auto),\n"
+           "drawn_points (the drawn profile: 8 heights h0,...,h7 over one period)";
   }
 
   void Start() override {

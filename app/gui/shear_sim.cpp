@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "beadpack/procedures.h"
 #include "gui_util.h"
@@ -43,14 +44,37 @@ bool setShearSetting(ShearSettings& s, const std::string& k, const std::string& 
   return true;
 }
 
-void ShearRun::reset(const ShearSettings& settings) {
-  *this = ShearRun{};
-  s = settings;
-  skipO = settings.skipO;
+std::vector<std::pair<std::string, std::string>> shearSettingList(const ShearSettings& s) {
+  return {{"n", std::to_string(s.n)},
+          {"kappa", settingNumber(s.kappa)},
+          {"zeta", settingNumber(s.zeta)},
+          {"inertia", settingNumber(s.inertia)},
+          {"seed", std::to_string(s.seed)},
+          {"phi0", settingNumber(s.phi0)},
+          {"procedure", s.procedureS ? "S" : "D"},
+          {"strain", settingNumber(s.strain)},
+          {"dtau", settingNumber(s.dtau)},
+          {"s_budget", std::to_string(s.sBudget)},
+          {"speed", std::to_string(s.stepsPerTick)},
+          {"threads", std::to_string(s.threads)},
+          {"skip_o", settingBool(s.skipO)}};
+}
+
+namespace {
+SystemDef systemDefFor(const ShearSettings& s) {
   SystemDef def;
   def.material.stiffnessNumber = s.kappa;
   def.material.viscousDamping = s.zeta;
   def.threads = s.threads;
+  return def;
+}
+}  // namespace
+
+void ShearRun::reset(const ShearSettings& settings) {
+  *this = ShearRun{};
+  s = settings;
+  skipO = settings.skipO;
+  const SystemDef def = systemDefFor(s);
   AssembleDef a;
   a.n = s.n;
   a.seed = s.seed;
@@ -103,8 +127,25 @@ void ShearRun::tick() {
   }
 }
 
+void ShearRun::reshear(double inertia) {
+  if (!packed) throw std::logic_error("ShearRun::reshear before procedure O ended");
+  sys = std::make_unique<System>(systemDefFor(s), *packed);
+  s.inertia = inertia;
+  s.procedureS = false;
+  series.clear();
+  bands.clear();
+  finished = false;
+  phase = 'O';  // startShear records nothing new of O: packed is kept
+  startShear();
+}
+
 void ShearRun::startShear() {
   System& sy = *sys;
+  if (phase == 'O' && !packed) {
+    packed = std::make_shared<const SystemState>(sy.state());
+    phiIso = sy.packingFraction();
+    zIso = oSeries.empty() ? 0.0 : oSeries.back().z;
+  }
   phase = s.procedureS ? 'S' : 'D';
   if (phase == 'D') {
     sy.setControl(shearRateControl(s.inertia, 1.0));

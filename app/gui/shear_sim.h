@@ -42,6 +42,8 @@ void applyShearPreset(ShearSettings& s, const app::Preset& p);
 /// One `key=value` of the packing/shear keys below; false if the key is not one of them
 /// (throws SettingError for a bad value).
 bool setShearSetting(ShearSettings& s, const std::string& key, const std::string& value);
+/// The settings as key=value pairs setShearSetting takes back.
+std::vector<std::pair<std::string, std::string>> shearSettingList(const ShearSettings& s);
 /// The keys setShearSetting knows, comma separated.
 inline constexpr const char* kShearKeys = "n, kappa, zeta, inertia, seed, phi0, procedure, strain, dtau, s_budget, speed, threads, skip_o";
 
@@ -63,8 +65,16 @@ struct ShearRun {
   uint64_t rateSteps = 0;
   double stepsPerSecond = 0;
 
+  /// The packing procedure O ended with (kept when shearing starts): the start of every
+  /// shear of the friction lesson's ladder of I, and its Φ_iso and z.
+  std::shared_ptr<const SystemState> packed;
+  double phiIso = 0, zIso = 0;
+
   /// A fresh gas under isotropic pressure with these settings.
   void reset(const ShearSettings& settings);
+  /// Procedure D again from `packed` at inertial number I (series, bands, strain restart);
+  /// requires that O has ended (packed set).
+  void reshear(double inertia);
   /// Up to s.stepsPerTick time steps (O → D/S as equilibrium is reached).
   void tick();
   /// True at most every 33 ms (or always with force): time to publish to the UI.
