@@ -28,7 +28,10 @@ sd = A["stress_drops"]
 for k in ["count", "per_unit_strain", "dmu", "energy_released_per_bead", "moved_beads", "dmu_histogram"]:
     assert k in sd, "stress_drops lacks " + k
 assert sum(sd["dmu_histogram"]["counts"]) <= sd["count"]
-assert A["quasistatic"]["elastic_steps"] + A["quasistatic"]["plastic_steps"] == 50
+q = A["quasistatic"]
+assert q["elastic_steps_whole_run"] + q["plastic_steps_whole_run"] == 50
+# The unsuffixed counts cover the analysis window (the steady part), as the drop statistics do.
+assert 0 < q["elastic_steps"] + q["plastic_steps"] <= 50
 PY
 # Ctrl-C: the run stops after the current step with a readable checkpoint, and resumes.
 "$bp" quasistatic "$s/pack.h5" --strain 5 --dgamma 1e-3 -o "$s/I.h5" --json >"$s/I.json" 2>"$s/I.err" &
