@@ -24,8 +24,8 @@ namespace bp {
 // across one slab face, not the first thread both (balance). Rows are sorted by (j, image).
 void NeighborList::build(const double* x, const double* y, const double* z, uint32_t n,
                          const PeriodicCell& cell, double cutoff) {
-  const double minL = std::min({cell.L[0], cell.L[1], cell.L[2]});
-  if (!(minL > cutoff)) {
+  if (!fits(cell, cutoff)) {
+    const double minL = std::min({cell.L[0], cell.L[1], cell.L[2]});
     throw std::invalid_argument("cell edge " + std::to_string(minL) +
                                 " is too small for the neighbour cut-off " + std::to_string(cutoff) +
                                 " (needs > cut-off)");

@@ -1,5 +1,7 @@
 #include "beadpack/procedures.h"
 
+#include "beadpack/neighbor_list.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -152,10 +154,10 @@ void StaticDriver::closeIncrement(bool ok, const std::string& failure, bool stat
   rec.flowed = std::abs(rec.strainEnd - rec.strainStart) > d_.flowStrain;
   rec.failure = failure;
   if (stateMeasurable && std::isfinite(rec.strainEnd)) {
-    // Bonds < 1.4 a need every edge > 1.4 a; a thinner flowed cell keeps the fractions at 0.
-    const Vec3 L = sys_.cell().L;
-    if (std::min({L[0], L[1], L[2]}) > 1.4) {
-      const BondOrder bo = bondOrder(takeSnapshot(sys_), 1.4, 0.05, d_.crystalThreshold);
+    // Bonds < 1.4 a need a cell the bond search fits; a thinner flowed cell keeps the fractions at 0.
+    constexpr double kBond = 1.4;  // bonds < 1.4 a (Appendix C)
+    if (NeighborList::fits(sys_.cell(), kBond)) {
+      const BondOrder bo = bondOrder(takeSnapshot(sys_), kBond, 0.05, d_.crystalThreshold);
       rec.fccFraction = bo.fccFraction;
       rec.hcpFraction = bo.hcpFraction;
       rec.crystallised = bo.crystallised;  // fcc + hcp fraction above the threshold (one definition: bondOrder)

@@ -3,6 +3,7 @@
 // its larger row when the pair crosses the x2 boundary (balances threads' slabs).
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -20,6 +21,10 @@ class NeighborList {
   /// PeriodicCell::withCanonicalOffset); throws std::invalid_argument otherwise.
   void build(const double* x, const double* y, const double* z, uint32_t n, const PeriodicCell& cell,
              double cutoff);
+  /// build()'s condition on the cell: every edge longer than the cut-off.
+  static bool fits(const PeriodicCell& cell, double cutoff) {
+    return std::min({cell.L[0], cell.L[1], cell.L[2]}) > cutoff;
+  }
 
   uint32_t size() const { return n_; }
   uint64_t pairCount() const { return neighbor.size(); }
