@@ -176,8 +176,9 @@ void staticAnalysis(const io::RunData& run, nlohmann::json& j) {
   if (!run.staticProgress) return;  // files from before the driver have no log
   const auto& log = run.staticProgress->state.log;
   const double P = run.staticProgress->def.pressure;
-  const StaticSummary ss = summarizeStatic(log, P);
+  const StaticSummary ss = summarizeStatic(log, P, run.staticProgress->def.stopAtCrystal);
   j["mu_stat"] = ss.muStat;
+  j["stopped_at_crystal"] = ss.stoppedAtCrystal;
   j["mu_first_flow"] = ss.muFirstFlow;
   j["crystallised"] = ss.crystallised;
   j["mu_stat_crystal"] = ss.muStatCrystal > 0 ? nlohmann::json(ss.muStatCrystal) : nlohmann::json();

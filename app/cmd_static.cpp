@@ -20,6 +20,7 @@ struct StaticOptions {
   double maxStrain = 0;
   double flowStrain = 0.5;
   double crystalThreshold = 0.3;
+  bool stopAtCrystal = false;
   int threads = 1;
   double checkpointSeconds = 120;
   bool json = false;
@@ -46,6 +47,8 @@ nlohmann::json staticResults(const io::RunData& run, const StaticDriver& drv, bo
                    {"mu_first_flow", s.muFirstFlow},
                    {"crystallised", s.crystallised},
                    {"mu_stat_crystal", s.muStatCrystal > 0 ? nlohmann::json(s.muStatCrystal) : nlohmann::json()},
+                   {"stop_at_crystal", drv.def().stopAtCrystal},
+                   {"stopped_at_crystal", s.stoppedAtCrystal},
                    {"tau_max", s.tauMax},
                    {"increments", s.equilibrated},
                    {"phi_curve", curve},
@@ -87,6 +90,7 @@ io::RunData startRun(const StaticOptions& o, StaticDef& d, io::OutputLock& lock)
   d.maxStrainPerIncrement = o.maxStrain;
   d.flowStrain = o.flowStrain;
   d.crystalThreshold = o.crystalThreshold;
+  d.stopAtCrystal = o.stopAtCrystal;
   run.staticProgress = io::RunData::StaticProgress{d, {}};
   return run;
 }
@@ -106,6 +110,8 @@ io::RunData resumeRun(const StaticOptions& o, StaticDef& d, const CLI::App& sub,
   if (run.staticProgress->state.finished) throw cli::InputError("'" + o.resume + "' is finished: nothing to resume");
   if (sub.count("--threads")) run.params.threads = o.threads;
   d = run.staticProgress->def;
+  // The one rule a resume may add: it cannot change μ_stat, only skip the crystal's τ_max.
+  if (o.stopAtCrystal) d.stopAtCrystal = run.staticProgress->def.stopAtCrystal = true;
   return run;
 }
 
@@ -126,9 +132,10 @@ int runStatic(const StaticOptions& o, const CLI::App& sub) {
   StaticDriver drv(sys, d, run.staticProgress->state);
   if (!o.json || cli::stderrIsTty())
     std::fprintf(stderr,
-                 "procedure S: N = %u, kappa = %g, dtau = %g, budget %.3g steps per increment%s%s\n", sys.size(),
+                 "procedure S: N = %u, kappa = %g, dtau = %g, budget %.3g steps per increment%s%s%s\n", sys.size(),
                  run.params.kappa, d.tauStep, double(d.maxStepsPerIncrement),
                  d.maxStrainPerIncrement > 0 ? ", opt-in strain cap" : "",
+                 d.stopAtCrystal ? ", opt-in stop at the first crystallised increment" : "",
                  o.resume.empty() ? "" : (", resuming at tau = " + std::to_string(drv.tau())).c_str());
   const auto t0 = std::chrono::steady_clock::now();
   const uint64_t steps0 = sys.stepCount();
@@ -185,9 +192,10 @@ int runStatic(const StaticOptions& o, const CLI::App& sub) {
     cli::printJson(j);
   } else {
     const StaticSummary s = drv.summary();
-    std::printf("%s: mu_stat = %.3f (tau_max %.3f, first flow above %.3f%s), %zu equilibrated increments, %.1f s\n",
+    std::printf("%s: mu_stat = %.3f (tau_max %.3f, first flow above %.3f%s%s), %zu equilibrated increments, %.1f s\n",
                 interrupted ? "Interrupted (checkpoint written; continue with --resume)" : "Done", s.muStat, s.tauMax,
                 s.muFirstFlow, s.crystallised ? ", crystallised: mu_stat is taken before the crystal" : "",
+                s.stoppedAtCrystal ? "; stopped there (--stop-at-crystal)" : "",
                 s.equilibrated, wall());
     if (!run.increments.empty())
       std::printf("  Phi from %.5f (tau = 0) to %.5f (tau_max): no dilatancy\n", run.increments.front().phi,
@@ -222,6 +230,9 @@ void addStatic(CLI::App& app, cli::CommandBody& body) {
   sub->add_option("--crystal-threshold", o->crystalThreshold,
                   "fcc-like plus hcp-like bead fraction above which the sample counts as crystallised (Appendix C), in (0, 1)")
       ->check(cli::physical(cli::Quantity::Fraction))->capture_default_str();
+  sub->add_flag("--stop-at-crystal", o->stopAtCrystal,
+                "opt-in, not in the paper: end the run at the first increment that equilibrates crystallised "
+                "(mu_stat is fixed by then; the crystal's own tau_max is not measured). Also allowed with --resume");
   sub->add_option("--threads", o->threads, "OpenMP threads")->check(CLI::Range(1, 256))->capture_default_str();
   sub->add_option("--checkpoint-every", o->checkpointSeconds, "seconds between checkpoints inside an increment")
       ->check(cli::physical(cli::Quantity::Seconds))->capture_default_str();

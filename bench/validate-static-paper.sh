@@ -7,6 +7,8 @@
 # unfinished one (`beadpack static --resume`), so it can be stopped and restarted at will.
 # Finished runs leave RESULTDIR/S<N>-k<kappa>-s<seed>.json (the static --json plus the command
 # and the wall time of the last leg) and RESULTDIR/S...-analysis.json (`beadpack analyze`).
+# STATIC_EXTRA (environment) adds options to every `static` call, e.g. the opt-in
+# STATIC_EXTRA=--stop-at-crystal (docs/validation.md; allowed when resuming too).
 set -uo pipefail
 bp="$1"; runs="$2"; res="$3"; shift 3
 mkdir -p "$runs" "$res"
@@ -22,9 +24,9 @@ for sample in "$@"; do
   fi
   t0=$(date +%s)
   if [ -s "$run" ]; then
-    echo "resume $name"; cmd=("$bp" static --resume "$run" --json)
+    echo "resume $name"; cmd=("$bp" static --resume "$run" ${STATIC_EXTRA:-} --json)
   else
-    echo "start $name"; cmd=("$bp" static "$pack" --threads 1 -o "$run" --json)
+    echo "start $name"; cmd=("$bp" static "$pack" --threads 1 ${STATIC_EXTRA:-} -o "$run" --json)
   fi
   "${cmd[@]}" >"$res/$name.tmp"; rc=$?
   if [ $rc -ne 0 ]; then echo "stopped $name rc=$rc (resume by running this script again)"; rm -f "$res/$name.tmp"; exit $rc; fi

@@ -264,4 +264,39 @@ TEST(ProcedureS, SummaryDistinguishesFirstFlowReJammingAndCrystal) {
   s = summarizeStatic({rec(0, 1, 0, 0), rec(0.05, 1, 0, 0), rec(0.1, 0, 0, 0)});
   EXPECT_DOUBLE_EQ(s.muStat, 0.05);
   EXPECT_DOUBLE_EQ(s.muFirstFlow, 0.05);
+  // Stopped at the crystal (opt-in): μ_stat as before, the crystal's τ_max not measured.
+  s = summarizeStatic({rec(0, 1, 0, 0), rec(0.1, 1, 0, 0), rec(0.15, 1, 1, 1)}, 1.0, true);
+  EXPECT_TRUE(s.stoppedAtCrystal);
+  EXPECT_DOUBLE_EQ(s.muStat, 0.1);
+  EXPECT_DOUBLE_EQ(s.muStatCrystal, 0.0);
+  s = summarizeStatic({rec(0, 1, 0, 0), rec(0.1, 1, 0, 0), rec(0.15, 0, 1, 0)}, 1.0, true);
+  EXPECT_FALSE(s.stoppedAtCrystal);  // failed before any crystal: the rule never fired
+}
+
+// The opt-in stop at a crystal ends the run at the first increment that equilibrates
+// crystallised; without it the run goes on raising τ.
+TEST(ProcedureS, OptInStopAtCrystalEndsTheRunAtTheFirstCrystal) {
+  StaticDef d;
+  d.tauStep = 0.05;
+  d.maxStepsPerIncrement = 200000;
+  d.crystalThreshold = 0.001;  // every packing counts as a crystal (random ones hold ≈ 12 % hcp-like beads)
+  d.maxTau = 0.05;             // without the rule: τ = 0 and 0.05 (both held at N = 80), then the τ limit
+  for (bool stop : {true, false}) {
+    System sys = assembled(80, 6);
+    d.stopAtCrystal = stop;
+    StaticDriver drv(sys, d);
+    while (drv.advance(5000) != StaticDriver::Event::Finished) {}
+    const auto& log = drv.state().log;
+    ASSERT_FALSE(log.empty());
+    EXPECT_TRUE(log[0].equilibrated && log[0].crystallised);
+    if (stop) {
+      EXPECT_EQ(log.size(), 1u);
+      EXPECT_TRUE(drv.summary().stoppedAtCrystal);
+      EXPECT_DOUBLE_EQ(drv.summary().muStatCrystal, 0.0);
+    } else {
+      EXPECT_EQ(log.size(), 2u);
+      EXPECT_FALSE(drv.summary().stoppedAtCrystal);
+      EXPECT_DOUBLE_EQ(drv.summary().muStatCrystal, 0.05);
+    }
+  }
 }

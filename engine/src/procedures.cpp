@@ -170,7 +170,7 @@ void StaticDriver::closeIncrement(bool ok, const std::string& failure, bool stat
     last_.steps = rec.steps;
     last_.state = measure(sys_);
     ++st_.k;
-    if (tau() > d_.maxTau + 1e-12) st_.finished = true;
+    if (tau() > d_.maxTau + 1e-12 || (d_.stopAtCrystal && rec.crystallised)) st_.finished = true;
   } else {
     st_.finished = true;
   }
@@ -228,7 +228,7 @@ StaticDriver::Event StaticDriver::test() {
   return Event::Running;
 }
 
-StaticSummary summarizeStatic(const std::vector<StaticIncrementRecord>& log, double pressure) {
+StaticSummary summarizeStatic(const std::vector<StaticIncrementRecord>& log, double pressure, bool stopAtCrystal) {
   StaticSummary s;
   bool flowSeen = false, crystalSeen = false, crystalHeld = false;
   for (const auto& r : log) {
@@ -242,14 +242,15 @@ StaticSummary summarizeStatic(const std::vector<StaticIncrementRecord>& log, dou
     if (!crystalSeen) s.muStat = r.tau;
   }
   s.crystallised = crystalSeen;
-  if (crystalHeld) s.muStatCrystal = s.tauMax;
+  s.stoppedAtCrystal = stopAtCrystal && crystalHeld;
+  if (crystalHeld && !s.stoppedAtCrystal) s.muStatCrystal = s.tauMax;
   s.muStat /= pressure;
   s.muFirstFlow /= pressure;
   s.muStatCrystal /= pressure;
   return s;
 }
 
-StaticSummary StaticDriver::summary() const { return summarizeStatic(st_.log, d_.pressure); }
+StaticSummary StaticDriver::summary() const { return summarizeStatic(st_.log, d_.pressure, d_.stopAtCrystal); }
 
 StaticRunResult runProcedureS(System& sys, const StaticDef& d, const DriverCallbacks& cb,
                            const std::function<void(const StaticIncrement&, const System&)>& onIncrement) {

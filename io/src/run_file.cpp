@@ -305,6 +305,7 @@ void writeStaticProgress(hid_t file, const RunData::StaticProgress& sp) {
   h5::writeAttr<double>(g, "max_strain_per_increment", d.maxStrainPerIncrement);
   h5::writeAttr<double>(g, "flow_strain", d.flowStrain);
   h5::writeAttr<double>(g, "crystal_threshold", d.crystalThreshold);
+  h5::writeAttr<uint8_t>(g, "stop_at_crystal", d.stopAtCrystal);
   const StaticDriverState& st = sp.state;
   h5::writeAttr<int32_t>(g, "k", st.k);
   h5::writeAttr<uint8_t>(g, "increment_open", st.incrementOpen);
@@ -346,6 +347,8 @@ RunData::StaticProgress readStaticProgress(hid_t file) {
   d.maxStrainPerIncrement = h5::readAttr<double>(g, "max_strain_per_increment");
   d.flowStrain = h5::readAttr<double>(g, "flow_strain");
   d.crystalThreshold = h5::readAttr<double>(g, "crystal_threshold");
+  // Files from before the opt-in rule ran without it.
+  d.stopAtCrystal = h5::hasAttr(g, "stop_at_crystal") && h5::readAttr<uint8_t>(g, "stop_at_crystal") != 0;
   for (double v : {d.tauStep, d.pressure, d.maxTau, d.flowStrain, d.crystalThreshold, d.maxStrainPerIncrement})
     if (!std::isfinite(v) || v < 0) throw Error("/procedure_s: a driver setting is negative or not finite");
   StaticDriverState& st = sp.state;

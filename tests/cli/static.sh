@@ -52,6 +52,21 @@ for k in ["mu_stat", "tau_max", "mu_first_flow", "z_final", "F12_final", "strain
     assert U[k] == R[k], (k, U[k], R[k])                                   # bit-identical
 assert [r["steps"] for r in U["increment_log"]] == [r["steps"] for r in R["increment_log"]]
 PY
+# Opt-in --stop-at-crystal: with a threshold every packing passes (random packings hold ≈ 12 %
+# hcp-like beads), the run ends at τ = 0 as a crystal: mu_stat 0, the crystal's τ_max unmeasured.
+"$bp" static "$s/pack.h5" --dtau 0.04 --crystal-threshold 0.001 --stop-at-crystal -o "$s/C.h5" --json >"$s/C.json" 2>/dev/null \
+  || { echo "FAIL: static --stop-at-crystal"; fail=1; }
+"$bp" analyze "$s/C.h5" --json >"$s/CA.json" 2>/dev/null || { echo "FAIL: analyze C.h5"; fail=1; }
+python3 - "$s/C.json" "$s/CA.json" <<'PY' || fail=1
+import json, sys
+C = json.load(open(sys.argv[1])); A = json.load(open(sys.argv[2]))
+assert C["complete"] and C["stop_at_crystal"] and C["stopped_at_crystal"], C
+assert C["increments"] == 1 and len(C["increment_log"]) == 1 and C["increment_log"][0]["crystallised"], C["increment_log"]
+assert C["mu_stat"] == 0 and C["mu_stat_crystal"] is None and C["crystallised"], C
+assert A["stopped_at_crystal"] and A["mu_stat_crystal"] is None and A["mu_stat"] == 0, A
+PY
+"$bp" static --resume "$s/C.h5" >/dev/null 2>"$s/bad.err"; rc=$?
+[ $rc -eq 2 ] && grep -q "finished" "$s/bad.err" || { echo "FAIL: resuming a run stopped at its crystal rc=$rc"; fail=1; }
 bad() { "$bp" "$@" >"$s/bad.out" 2>"$s/bad.err"; rc=$?
   if [ $rc -ne 2 ] || [ "$(wc -l <"$s/bad.err")" -ne 1 ]; then echo "FAIL: '$*' rc=$rc"; cat "$s/bad.err"; fail=1; fi
   [ -e "$s/bad.h5" ] && { echo "FAIL: '$*' left an output file"; fail=1; rm -f "$s/bad.h5"; }; }

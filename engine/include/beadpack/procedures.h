@@ -120,6 +120,10 @@ struct StaticDef {
   /// Appendix C: a sample whose fcc-like plus hcp-like bead fraction exceeds this at the end of an
   /// increment is flagged as crystallised (random packings: ≈ 12 % hcp-like, no fcc-like).
   double crystalThreshold = 0.3;
+  /// Opt-in rule the paper does not have: end the run when an increment equilibrates
+  /// crystallised. μ_stat of the random packing (the largest τ held before) is already fixed
+  /// then; only the crystal's own τ_max, which can take hours to climb to, is not measured.
+  bool stopAtCrystal = false;
   EquilibriumCriteria criteria;
 };
 
@@ -160,7 +164,9 @@ struct StaticSummary {
   double muFirstFlow = 0;     ///< the largest τ held before the first increment that flowed (or failed), over P [-]
   bool crystallised = false;  ///< some increment ended crystallised
   double muStatCrystal = 0;   ///< τ_max of the crystal over P when an equilibrated increment was
-                              ///< crystallised; 0 when the sample crystallised only in its failing flow [-]
+                              ///< crystallised; 0 when the sample crystallised only in its failing flow,
+                              ///< or when the run stopped at the crystal (stoppedAtCrystal) [-]
+  bool stoppedAtCrystal = false;  ///< StaticDef::stopAtCrystal ended the run at a crystallised increment
   size_t equilibrated = 0;    ///< equilibrated increments
 };
 
@@ -207,8 +213,10 @@ class StaticDriver {
 };
 
 /// The summary of a finished increment log (one definition, used by the driver and by
-/// readers of run files): τ_max stays a stress, the μ fields are τ / `pressure`.
-StaticSummary summarizeStatic(const std::vector<StaticIncrementRecord>& log, double pressure = 1.0);
+/// readers of run files): τ_max stays a stress, the μ fields are τ / `pressure`. With
+/// `stopAtCrystal` (StaticDef::stopAtCrystal) the crystal's τ_max is not measured.
+StaticSummary summarizeStatic(const std::vector<StaticIncrementRecord>& log, double pressure = 1.0,
+                              bool stopAtCrystal = false);
 
 struct StaticRunResult {
   double tauMax = 0;     ///< the largest τ with an equilibrium [P]; μ_stat = τ_max / P
