@@ -65,6 +65,25 @@ assert C["increments"] == 1 and len(C["increment_log"]) == 1 and C["increment_lo
 assert C["mu_stat"] == 0 and C["mu_stat_crystal"] is None and C["crystallised"], C
 assert A["stopped_at_crystal"] and A["mu_stat_crystal"] is None and A["mu_stat"] == 0, A
 PY
+# compare leaves crystallised S increments out unless --with-crystal: C.h5 holds only one.
+"$bp" compare "$s/C.h5" "$s/S.h5" --json >/dev/null 2>"$s/cmp.err"; rc=$?
+[ $rc -eq 2 ] && grep -q "with-crystal" "$s/cmp.err" || { echo "FAIL: compare of an all-crystal S run rc=$rc"; cat "$s/cmp.err"; fail=1; }
+"$bp" compare "$s/C.h5" "$s/S.h5" --with-crystal --json >"$s/cmp.json" 2>"$s/cmp.err" || { echo "FAIL: compare --with-crystal"; cat "$s/cmp.err"; fail=1; }
+python3 - "$s/cmp.json" "$s/S.json" <<'PY' || fail=1
+import json, sys
+K = json.load(open(sys.argv[1])); S = json.load(open(sys.argv[2]))
+assert K["a"]["snapshots"] == 1 and K["a"]["crystal_skipped"] == 0, K
+assert K["b"]["snapshots"] == S["increments"] and K["b"]["crystal_skipped"] == 0, K      # --with-crystal: all
+assert 0 <= K["statistic"] <= 1 and 0 <= K["p_value"] <= 1, K
+PY
+"$bp" compare "$s/S.h5" "$s/S.h5" --json >"$s/cmp2.json" 2>"$s/cmp.err" || { echo "FAIL: compare S S"; cat "$s/cmp.err"; fail=1; }
+python3 - "$s/cmp2.json" "$s/S.json" <<'PY' || fail=1
+import json, sys
+K = json.load(open(sys.argv[1])); S = json.load(open(sys.argv[2]))
+ncr = sum(1 for r in S["increment_log"] if r["equilibrated"] and r["crystallised"])
+assert K["a"]["crystal_skipped"] == ncr and K["a"]["snapshots"] == S["increments"] - ncr, (K, ncr)
+assert K["statistic"] == 0, K                                              # a run against itself
+PY
 "$bp" static --resume "$s/C.h5" >/dev/null 2>"$s/bad.err"; rc=$?
 [ $rc -eq 2 ] && grep -q "finished" "$s/bad.err" || { echo "FAIL: resuming a run stopped at its crystal rc=$rc"; fail=1; }
 bad() { "$bp" "$@" >"$s/bad.out" 2>"$s/bad.err"; rc=$?
