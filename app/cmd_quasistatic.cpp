@@ -8,6 +8,7 @@
 
 #include "analysis.h"
 #include "beadpack/quasistatic.h"
+#include "quasistatic.h"
 #include "run_common.h"
 
 namespace bp::app {
@@ -29,8 +30,6 @@ struct QuasistaticOptions {
   std::string output;
   bool json = false;
 };
-
-constexpr double kMaxStrainStep = 0.01;
 
 // The per-step columns stored beside the series (RunData::columns).
 void record(io::RunData& run, const QuasistaticStep& s) {
@@ -113,8 +112,7 @@ nlohmann::json summary(const io::RunData& run, const std::string& path, double w
 
 int runQuasistatic(const QuasistaticOptions& o, const CLI::App& sub) {
   installStopHandler();
-  if (o.dgamma != 0 && !(o.dgamma > 0 && o.dgamma <= kMaxStrainStep))
-    throw cli::InputError("--dgamma must be in (0, 0.01] (a quasistatic step is small)");
+  if (o.dgamma != 0) requireQuasistaticStrainStep(o.dgamma, "--dgamma");
   io::RunData run;
   io::OutputLock lock;
   std::string outPath;
@@ -224,6 +222,14 @@ int runQuasistatic(const QuasistaticOptions& o, const CLI::App& sub) {
   return bad > 0 ? 3 : 0;
 }
 }  // namespace
+
+void requireQuasistaticStrainStep(double dgamma, const std::string& flag) {
+  if (!(dgamma > 0 && dgamma <= kQuasistaticMaxStrainStep)) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%g", kQuasistaticMaxStrainStep);
+    throw cli::InputError(flag + " must be in (0, " + b + "] (a quasistatic step is small)");
+  }
+}
 
 void addQuasistatic(CLI::App& app, cli::CommandBody& body) {
   auto o = std::make_shared<QuasistaticOptions>();

@@ -16,9 +16,18 @@
 #include <set>
 #include <sstream>
 
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <fcntl.h>
+#include <unistd.h>
+#include <cerrno>
+#include <cstring>
+
 #include "beadpack/procedures.h"
 #include "beadpack/reference/paper.h"
 #include "presets.h"
+#include "quasistatic.h"
 #include "run_common.h"
 #include "sweep.h"
 
@@ -37,6 +46,9 @@ struct SweepOptions {
   double kappa = reference::kKappa1, zeta = 0.98;
   int threads = 1;
   bool statics = false, dryRun = false, noReport = false, json = false;
+  // --quasistatic: procedure Q (beadpack quasistatic) on each packing, the I = 0 point.
+  bool quasistatic = false;
+  double qDgamma = 1e-3, qStrain = 0.5;
   double checkpointSeconds = 120;
   double discard = 1.0;  // strain always left out of the averages
   double rate = 6e6;  // assumed particle-steps/s per thread for the first estimate
@@ -87,6 +99,25 @@ std::vector<T> parseList(const std::string& text, const char* flag) {
 /// Strain for I when --strain auto: 10 at I = 0.0032, ∝ I^0.2 (so a point costs ∝ I^-0.8),
 /// within [5, 30], rounded to 0.1.
 double autoStrain(double I) { return std::round(10 * std::clamp(10.0 * std::pow(I / 0.0032, 0.2), 5.0, 30.0)) / 10; }
+
+/// Adds the Q runs to the manifest's "quasistatic" list (a longer strain extends an entry; a
+/// different Δγ for the same packing is refused: one Q run per packing).
+void mergeQManifest(nlohmann::json& m, const std::vector<QPoint>& qs) {
+  if (!m.contains("quasistatic")) m["quasistatic"] = nlohmann::json::array();
+  for (const QPoint& q : qs) {
+    bool found = false;
+    for (auto& e : m["quasistatic"])
+      if (e["n"].get<unsigned>() == q.n && e["seed"].get<unsigned long long>() == q.seed) {
+        found = true;
+        if (!near(e["dgamma"].get<double>(), q.dgamma))
+          throw cli::InputError("the Q run of " + packName(q.n, q.seed) + " in this folder has --q-dgamma " +
+                                fmtI(e["dgamma"].get<double>()) + " (this one: " + fmtI(q.dgamma) +
+                                "): give that value or use another output folder");
+        e["strain"] = std::max(e["strain"].get<double>(), q.strain);
+      }
+    if (!found) m["quasistatic"].push_back({{"n", q.n}, {"seed", q.seed}, {"dgamma", q.dgamma}, {"strain", q.strain}});
+  }
+}
 
 /// The sweep's manifest: checks an existing one against κ and ζ and merges the points.
 nlohmann::json mergeManifest(const Folder& F, double kappa, double zeta, const std::vector<Point>& pts) {
@@ -318,13 +349,32 @@ SweepLists resolveLists(SweepOptions& o, const std::set<std::string>& given) {
 /// at κ1, ∝ √κ.
 double packingWork(double kappa, unsigned n) { return 1.1e6 * std::sqrt(kappa / reference::kKappa1) * n; }
 
+/// FIRE iterations per procedure-Q step, for the estimate: ≈ 3000 + 13 N at Δγ = 1e-3, ∝ √Δγ
+/// (the means of docs/validation.md's procedure-Q runs: N = 500 and 1372 at 1e-3, N = 500 at
+/// 1e-4; N = 100: ≈ 4000). A FIRE iteration costs about one step of procedure D (one force
+/// evaluation).
+double qIterationsPerStep(unsigned n, double dgamma) { return (3000.0 + 13.0 * n) * std::sqrt(dgamma / 1e-3); }
+
 using PackKey = std::pair<unsigned, unsigned long long>;
+
+/// A procedure-Q run of the sweep: the strain reached so far and the steps left.
+struct QState {
+  QPoint q;
+  double strainNow = 0;
+  bool exists = false, done = false;
+  uint64_t stepsLeft = 0;
+  /// Estimated cost in particle-steps (FIRE iterations × N).
+  double work() const { return double(stepsLeft) * qIterationsPerStep(q.n, q.dgamma) * q.n; }
+};
 
 /// A sweep in progress: its points and packings, the work planned and done.
 struct SweepRun {
   const SweepOptions& o;
   Folder F;
   std::vector<PointState> states;
+  std::vector<QState> qstates;
+  int nQDone = 0;
+  bool childInterrupted = false;  // a child (beadpack quasistatic) stopped on SIGINT/SIGTERM
   std::map<PackKey, bool> packReady;  // packing (N, seed) → equilibrated and on disk
   std::set<PackKey> badPacks;         // packings that did not equilibrate
   double work = 0, doneWork = 0;      // particle-steps
@@ -380,6 +430,32 @@ void checkExisting(SweepRun& R, const std::vector<Point>& pts, const nlohmann::j
   });
 }
 
+/// --quasistatic: checks the Q run of every packing already in the folder (procedure Q, same
+/// N, κ, ζ, seed, Δγ; refused otherwise, nothing touched) and fills R.qstates. A run already
+/// past the strain asked for is done (never truncated), as the D points.
+void checkExistingQ(SweepRun& R, const std::vector<QPoint>& qs, const nlohmann::json& manifest) {
+  const SweepOptions& o = R.o;
+  for (const QPoint& q : qs) {
+    QState st;
+    st.q = q;
+    for (const QPoint& m : manifestQPoints(manifest))
+      if (m.n == q.n && m.seed == q.seed) st.q.strain = std::max(st.q.strain, m.strain);
+    const fs::path qp = R.F.quasistatic(q);
+    if (fs::exists(qp)) {
+      io::RunData d = readRunOrFail(qp.string());
+      checkBelongsQ(d, qp, q, o.kappa, o.zeta);
+      st.exists = true;
+      st.strainNow = d.checkpoint->strain;
+      st.q.strain = std::max(st.q.strain, d.params.targetStrain);
+      st.done = st.strainNow >= st.q.strain - 1e-9;
+    }
+    const double steps = std::ceil((st.q.strain - st.strainNow) / q.dgamma - 1e-6);
+    cli::requireStepEstimate(steps, "quasistatic strain steps of " + q.name());
+    st.stepsLeft = st.done ? 0 : uint64_t(std::max(0.0, steps));
+    R.qstates.push_back(st);
+  }
+}
+
 /// The plan and the time estimate, on stderr.
 void planAndEstimate(SweepRun& R) {
   const SweepOptions& o = R.o;
@@ -392,6 +468,11 @@ void planAndEstimate(SweepRun& R) {
     R.work += double(s.stepsLeft) * s.p.n;
     (s.done ? R.nDone : s.exists ? R.nPartial : R.nNew)++;
   }
+  int qPartial = 0, qNew = 0;
+  for (auto& q : R.qstates) {
+    R.work += q.work();
+    (q.done ? R.nQDone : q.exists ? qPartial : qNew)++;
+  }
   const double rate = R.rate();
   std::fprintf(stderr, "sweep %s: %zu points (%d done, %d to resume, %d new), %d packing(s) to prepare\n",
                o.output.c_str(), R.states.size(), R.nDone, R.nPartial, R.nNew, R.nPack);
@@ -399,6 +480,17 @@ void planAndEstimate(SweepRun& R) {
     std::fprintf(stderr, "  %-22s strain %6.2f%s  %s\n", s.p.name().c_str(), s.p.strain,
                  s.done ? "  done" : s.exists ? "  (resume)" : "",
                  s.done ? "" : (std::to_string(s.stepsLeft) + " steps").c_str());
+  if (!R.qstates.empty())
+    std::fprintf(stderr, "procedure Q (I = 0): %zu run(s) (%d done, %d to resume, %d new)\n", R.qstates.size(),
+                 R.nQDone, qPartial, qNew);
+  for (auto& q : R.qstates) {
+    char est[96] = "";
+    if (!q.done)
+      std::snprintf(est, sizeof est, "%llu steps of dgamma %g, ~%.2g FIRE iterations", (unsigned long long)q.stepsLeft,
+                    q.q.dgamma, double(q.stepsLeft) * qIterationsPerStep(q.q.n, q.q.dgamma));
+    std::fprintf(stderr, "  %-22s strain %6.3f%s  %s\n", q.q.name().c_str(), q.q.strain,
+                 q.done ? "  done" : q.exists ? "  (resume)" : "", est);
+  }
   std::fprintf(stderr, "estimated %s at %.2g particle-steps/s (%d thread%s)%s\n", cli::formatDuration(R.work / rate).c_str(),
                rate, o.threads, o.threads > 1 ? "s" : "", o.statics ? ", procedure S (--static) not included" : "");
 }
@@ -475,15 +567,48 @@ void runPoints(SweepRun& R, cli::Progress& bar) {
   }
 }
 
+/// This executable (so that a child runs the same build).
+std::string selfExe() {
+  std::error_code ec;
+  std::string self = fs::read_symlink("/proc/self/exe", ec).string();
+  return self.empty() ? "beadpack" : self;
+}
+
+/// Runs `beadpack ARGS...` (this executable) as a child with stdout into `stdoutFile` (stderr,
+/// the child's progress, stays ours) and waits for it. A stop request of ours (SIGINT/SIGTERM
+/// to this process only) is passed on as SIGINT, so the child checkpoints and exits 130, as
+/// it does on a terminal's Ctrl-C. Returns the child's exit code (128 + signal if killed).
+int runSelf(const std::vector<std::string>& args, const fs::path& stdoutFile) {
+  std::vector<std::string> argv{selfExe()};
+  argv.insert(argv.end(), args.begin(), args.end());
+  std::vector<char*> cargv;
+  for (auto& a : argv) cargv.push_back(a.data());
+  cargv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, stdoutFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid = 0;
+  const int err = posix_spawn(&pid, argv[0].c_str(), &fa, nullptr, cargv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (err != 0) throw std::runtime_error("cannot start " + argv[0] + ": " + std::strerror(err));
+  bool forwarded = false;
+  int status = 0;
+  for (;;) {
+    const pid_t r = waitpid(pid, &status, WNOHANG);
+    if (r == pid) break;
+    if (r < 0 && errno != EINTR) throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
+    if (stopRequested() && !forwarded) kill(pid, SIGINT), forwarded = true;
+    usleep(50000);
+  }
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  return WIFSIGNALED(status) ? 128 + WTERMSIG(status) : 1;
+}
+
 /// Static runs (procedure S) on each packing, as a child `beadpack static` (resumed from its
 /// checkpoint when one is there).
 void runStatics(SweepRun& R) {
   const SweepOptions& o = R.o;
   fs::create_directories(R.F.dir / "static");
-  std::string self;
-  std::error_code ec;
-  self = fs::read_symlink("/proc/self/exe", ec).string();
-  if (self.empty()) self = "beadpack";
   for (auto& [key, ready] : R.packReady) {
     if (R.badPacks.count(key) || stopRequested()) continue;
     const fs::path sp = R.F.statics(key.first, key.second);
@@ -497,17 +622,81 @@ void runStatics(SweepRun& R) {
     }
     std::fprintf(stderr, "procedure S on %s%s ...\n", packName(key.first, key.second).c_str(),
                  resume ? " (resumed from its checkpoint)" : "");
-    const std::string cmd =
-        resume ? "'" + self + "' static --resume '" + sp.string() + "' --json > '" + sp.string() + ".json'"
-               : "'" + self + "' static '" + R.F.packing(key.first, key.second).string() + "' --threads " +
-                     std::to_string(o.threads) + " --json -o '" + sp.string() + "' > '" + sp.string() + ".json'";
-    const int rc = std::system(cmd.c_str());
-    if (rc != 0) std::fprintf(stderr, "  procedure S failed (rc %d)\n", rc), ++R.failed;
+    const std::vector<std::string> args =
+        resume ? std::vector<std::string>{"static", "--resume", sp.string(), "--json"}
+               : std::vector<std::string>{"static", R.F.packing(key.first, key.second).string(), "--threads",
+                                          std::to_string(o.threads), "--json", "-o", sp.string()};
+    const int rc = runSelf(args, sp.string() + ".json");
+    if (rc == 130) R.childInterrupted = true;
+    else if (rc != 0) std::fprintf(stderr, "  procedure S failed (rc %d)\n", rc), ++R.failed;
   }
+}
+
+/// Procedure Q on each packing (--quasistatic): `beadpack quasistatic` as a child — the same
+/// command, driver and run file as by hand — new from the packing, or `--resume`d from its
+/// checkpoint up to the strain asked for. Exit 3 (steps that did not converge within the FIRE
+/// budget) keeps the run: the report counts those steps. Then the run's analysis.
+void runQuasistaticRuns(SweepRun& R) {
+  const SweepOptions& o = R.o;
+  fs::create_directories(R.F.dir / "quasistatic");
+  for (QState& s : R.qstates) {
+    if (s.done) continue;
+    if (stopRequested() || R.childInterrupted) break;
+    if (R.badPacks.count({s.q.n, s.q.seed})) {
+      std::fprintf(stderr, "procedure Q on %s: skipped (packing not equilibrated)\n", packName(s.q.n, s.q.seed).c_str());
+      continue;
+    }
+    const fs::path qp = R.F.quasistatic(s.q);
+    const std::string strain = fmtI(s.q.strain), threads = std::to_string(o.threads),
+                      every = fmtI(o.checkpointSeconds);
+    std::vector<std::string> args{"quasistatic"};
+    if (s.exists)
+      args.insert(args.end(), {"--resume", qp.string()});
+    else
+      args.insert(args.end(), {R.F.packing(s.q.n, s.q.seed).string(), "--dgamma", fmtI(s.q.dgamma), "-o", qp.string()});
+    args.insert(args.end(), {"--strain", strain, "--threads", threads, "--checkpoint-every", every, "--json"});
+    std::fprintf(stderr, "procedure Q on %s: strain %.4f -> %.4f, %llu steps of %g (~%s)%s\n",
+                 packName(s.q.n, s.q.seed).c_str(), s.strainNow, s.q.strain, (unsigned long long)s.stepsLeft,
+                 s.q.dgamma, cli::formatDuration(s.work() / R.rate()).c_str(), s.exists ? ", resumed" : "");
+    const int rc = runSelf(args, qp.string() + ".json");
+    R.doneWork += s.work();
+    if (rc == 130) {
+      R.childInterrupted = true;
+      break;
+    }
+    if (rc != 0 && rc != 3) {
+      std::fprintf(stderr, "  procedure Q failed (rc %d)\n", rc);
+      ++R.failed;
+      continue;
+    }
+    if (rc == 3) std::fprintf(stderr, "  some steps did not converge within the FIRE budget (kept, counted in the report)\n");
+    try {
+      io::RunData run = readRunOrFail(qp.string());
+      auto j = qAnalysis(R.F, s.q, run);
+      std::fprintf(stderr, "  mu_Q = %.4f ± %.4f, Phi_Q = %.5f ± %.5f, z = %.3f (from strain %.3f)\n",
+                   j["mu"].get<double>(), j["mu_err"].get<double>(), j["phi"].get<double>(), j["phi_err"].get<double>(),
+                   j["z"].get<double>(), j["steady_from_strain"].get<double>());
+    } catch (const cli::InputError& e) {
+      std::fprintf(stderr, "  analysis failed: %s\n", e.what());
+    }
+  }
+}
+
+/// --q-dgamma and --q-strain: only with --quasistatic; Δγ in (0, 0.01] as `beadpack
+/// quasistatic` requires; at least kQMinSteps steps (the average needs rows after the start-up).
+void checkQOptions(const SweepOptions& o, const std::set<std::string>& given) {
+  for (const char* f : {"--q-dgamma", "--q-strain"})
+    if (given.count(f) && !o.quasistatic) throw cli::InputError(std::string(f) + " belongs to --quasistatic");
+  if (!o.quasistatic) return;
+  requireQuasistaticStrainStep(o.qDgamma, "--q-dgamma");
+  if (!(o.qStrain >= kQMinSteps * o.qDgamma * (1 - 1e-9)))
+    throw cli::InputError("--q-strain " + fmtI(o.qStrain) + " is fewer than " + fmtI(kQMinSteps) +
+                          " steps of --q-dgamma " + fmtI(o.qDgamma) + " (the average of a Q run needs them)");
 }
 
 int runSweep(const SweepOptions& o0, const std::set<std::string>& given, const std::string& command) {
   SweepOptions o = o0;
+  checkQOptions(o, given);
   const SweepLists lists = resolveLists(o, given);
   Folder F{fs::path(o.output)};
   // The output guard (io/output_guard.h), dry run included: a folder or a new name whose
@@ -523,10 +712,17 @@ int runSweep(const SweepOptions& o0, const std::set<std::string>& given, const s
     for (auto s : lists.seeds)
       for (double I : lists.inertia) pts.push_back({n, s, I, lists.fixedStrain > 0 ? lists.fixedStrain : autoStrain(I)});
 
+  std::vector<QPoint> qs;
+  if (o.quasistatic)
+    for (unsigned n : lists.sizes)
+      for (auto s : lists.seeds) qs.push_back({n, s, o.qDgamma, o.qStrain});
+
   // Check everything already there before touching anything.
   nlohmann::json manifest = mergeManifest(F, o.kappa, o.zeta, pts);
+  mergeQManifest(manifest, qs);
   SweepRun R(o, F);
   checkExisting(R, pts, manifest);
+  checkExistingQ(R, qs, manifest);
   planAndEstimate(R);
   if (o.dryRun) return 0;
 
@@ -545,8 +741,9 @@ int runSweep(const SweepOptions& o0, const std::set<std::string>& given, const s
   R.t0 = std::chrono::steady_clock::now();
   preparePackings(R);
   runPoints(R, bar);
-  if (o.statics && !stopRequested()) runStatics(R);
-  if (stopRequested()) {
+  if (!stopRequested()) runQuasistaticRuns(R);
+  if (o.statics && !stopRequested() && !R.childInterrupted) runStatics(R);
+  if (stopRequested() || R.childInterrupted) {
     std::fprintf(stderr, "interrupted after %s: checkpoint written; run the same command to resume\n",
                  cli::formatDuration(R.elapsed()).c_str());
     return 130;
@@ -592,13 +789,19 @@ void addSweep(CLI::App& app, cli::CommandBody& body) {
   sub->add_option("--discard", o->discard, "strain left out of every average, at least (the start-up transient)")
       ->check(cli::physical(cli::Quantity::StrainStep))->capture_default_str();
   sub->add_flag("--static", o->statics, "also run procedure S on each packing (Table VII, Fig. 10)");
+  sub->add_flag("--quasistatic", o->quasistatic,
+                "also run procedure Q (beadpack quasistatic) on each packing: the I = 0 point of the report and its fits");
+  sub->add_option("--q-dgamma", o->qDgamma, "--quasistatic: strain step of procedure Q (0 < dgamma <= 0.01)")
+      ->check(cli::finite())->capture_default_str();
+  sub->add_option("--q-strain", o->qStrain, "--quasistatic: strain of each Q run (at least 40 steps; averaged from min(0.2, 0.4 strain))")
+      ->check(cli::physical(cli::Quantity::Strain))->capture_default_str();
   sub->add_flag("--dry-run", o->dryRun, "check the input, print the plan and the time estimate, run nothing");
   sub->add_flag("--no-report", o->noReport, "do not write the report at the end");
   cli::addJson(sub, o->json, "print the report's results (points, fits; also DIR/report.json) as JSON on stdout");
   sub->add_option("-o,--output", o->output, "sweep folder (created; reused to resume or extend)")->required();
   sub->callback([o, sub, &body] {
     std::set<std::string> given;
-    for (const char* f : {"--inertia", "--n", "--sizes", "--kappa", "--zeta", "--seeds", "--strain"})
+    for (const char* f : {"--inertia", "--n", "--sizes", "--kappa", "--zeta", "--seeds", "--strain", "--q-dgamma", "--q-strain"})
       if (sub->count(f) > 0) given.insert(f);
     const std::string cmd = joinArgs();
     body = [o, given, cmd] { return runSweep(*o, given, cmd); };

@@ -8,6 +8,8 @@
 //   runs/N<n>-s<seed>-I<I>.h5       procedure D runs (checkpointed; resumed when partial)
 //   analysis/N<n>-s<seed>-I<I>.json the analysis of a finished run (cache)
 //   static/N<n>-s<seed>.h5          procedure S runs (--static), if any
+//   quasistatic/N<n>-s<seed>.h5     procedure Q runs (--quasistatic), if any: I = 0
+//   analysis/N<n>-s<seed>-Q.json    the analysis of a Q run (cache)
 //   report.md, fig*.png             the report (`beadpack report DIR` rebuilds it)
 #pragma once
 
@@ -17,6 +19,7 @@
 #include <vector>
 
 #include "beadpack/io/run_file.h"
+#include "quasistatic.h"
 
 namespace bp::app::sweep {
 
@@ -37,6 +40,19 @@ struct Point {
   std::string name() const { return packName(n, seed) + "-I" + fmtI(inertia); }
 };
 
+/// One procedure-Q run of a sweep (--quasistatic): athermal quasistatic shear of packing
+/// (N, seed) in steps Δγ to `strain` — the I = 0 point (issue 17, docs/validation.md).
+struct QPoint {
+  unsigned n = 0;
+  unsigned long long seed = 1;
+  double dgamma = 0, strain = 0;
+  std::string name() const { return packName(n, seed) + "-Q"; }
+};
+
+/// The strain steps a Q run of `strain` must have at least, so that its window holds the
+/// 16 rows an average needs (analyze's minimum) with room: 40.
+constexpr double kQMinSteps = 40;
+
 struct Folder {
   fs::path dir;
   fs::path manifest() const { return dir / "sweep.json"; }
@@ -44,6 +60,8 @@ struct Folder {
   fs::path run(const Point& p) const { return dir / "runs" / (p.name() + ".h5"); }
   fs::path analysis(const Point& p) const { return dir / "analysis" / (p.name() + ".json"); }
   fs::path statics(unsigned n, unsigned long long s) const { return dir / "static" / (packName(n, s) + ".h5"); }
+  fs::path quasistatic(const QPoint& q) const { return dir / "quasistatic" / (packName(q.n, q.seed) + ".h5"); }
+  fs::path analysis(const QPoint& q) const { return dir / "analysis" / (q.name() + ".json"); }
 };
 
 void writeTextAtomic(const fs::path& path, const std::string& text);
@@ -57,6 +75,16 @@ void checkBelongs(const io::RunData& d, const fs::path& path, unsigned n, unsign
 
 /// The points of a manifest, by N, then seed, then I descending.
 std::vector<Point> manifestPoints(const nlohmann::json& manifest);
+
+/// The procedure-Q runs of a manifest (its "quasistatic" list; none in older manifests), by N
+/// then seed.
+std::vector<QPoint> manifestQPoints(const nlohmann::json& manifest);
+
+/// Checks that an existing Q run belongs to this sweep (checkBelongs, procedure Q, the same Δγ).
+void checkBelongsQ(const io::RunData& d, const fs::path& path, const QPoint& q, double kappa, double zeta);
+
+/// Analysis of a Q run, cached in analysis/NAME-Q.json, averaged from qWindowStart (quasistatic.h).
+nlohmann::json qAnalysis(const Folder& F, const QPoint& q, const io::RunData& run);
 
 /// Analysis of a finished run, cached in analysis/NAME.json (recomputed when the run moved on).
 nlohmann::json pointAnalysis(const Folder& F, const Point& p, const io::RunData& run, double discard);

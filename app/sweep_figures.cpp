@@ -66,6 +66,7 @@ struct FigureContext {
   const Collected& C;
   std::set<unsigned> sizes;
   double xlo = 0, xhi = 0;
+  double qx = 0;  // where the Q points (I = 0) are drawn: left of every other point and curve
   unsigned nFit = 0;
   const FitOut* fit = nullptr;
   int k = 0;
@@ -87,6 +88,21 @@ void perN(const FigureContext& X, const std::function<double(const Row&)>& value
   }
 }
 
+/// The Q rows (--quasistatic): I = 0 has no place on a log axis, so each is a marked point at
+/// the left edge of the figure (x = qx, left of every point and curve), labelled "Q, I = 0".
+void qPoints(const FigureContext& X, const std::function<double(const Row&)>& value,
+             const std::function<double(const Row&)>& err, std::vector<FigureSeries>& out) {
+  for (const Row& r : X.C.qrows) {
+    FigureSeries s;
+    s.x = {X.qx};
+    s.y = {value(r)};
+    s.yErr = {err(r)};
+    s.label = "Q, I = 0 (N = " + std::to_string(r.n) + ", at the left edge)";
+    s.color = 3;
+    out.push_back(s);
+  }
+}
+
 /// Fig. 6: μ* against I, with Table III and Eq. 12 (Table V).
 Figure fig6(const FigureContext& X) {
   Figure f = logFigure(X.dir / "fig6-mu-vs-I.png", "Fig. 6: macroscopic friction μ* vs inertial number I", "I", "μ*",
@@ -103,6 +119,12 @@ Figure fig6(const FigureContext& X) {
     auto prm = X.fit->mu.params;
     f.series.push_back(ourCurve([prm](double I) { return fit::powerLawValue(I, prm); }, X.xlo, X.xhi,
                                 "our Eq. 12 fit (I ≤ " + fmtI(X.fit->hi) + ")"));
+  }
+  qPoints(X, [](const Row& r) { return r.mu; }, [](const Row& r) { return r.muErr; }, f.series);
+  if (X.fit->qOk) {
+    auto prm = X.fit->muQ.params;
+    f.series.push_back(ourCurve([prm](double I) { return fit::powerLawValue(I, prm); }, X.xlo, X.xhi,
+                                "our Eq. 12 fit with Q (I = 0 … " + fmtI(X.fit->qHi) + ")", 6));
   }
   return f;
 }
@@ -124,6 +146,12 @@ Figure fig8(const FigureContext& X) {
     f.series.push_back(ourCurve([prm](double I) { return 1.0 / fit::powerLawValue(I, prm); }, X.xlo, X.xhi,
                                 "our Eq. 17 fit"));
   }
+  qPoints(X, [](const Row& r) { return r.phi; }, [](const Row& r) { return r.phiErr; }, f.series);
+  if (X.fit->qOk) {
+    auto prm = X.fit->phiQ.inverse.params;
+    f.series.push_back(ourCurve([prm](double I) { return 1.0 / fit::powerLawValue(I, prm); }, X.xlo, X.xhi,
+                                "our Eq. 17 fit with Q", 6));
+  }
   return f;
 }
 
@@ -141,6 +169,7 @@ Figure fig13(const FigureContext& X) {
   p.line = true;
   p.dash = 6;
   f.series.push_back(p);
+  qPoints(X, [](const Row& r) { return r.z; }, [](const Row& r) { return r.zErr; }, f.series);
   return f;
 }
 
@@ -227,6 +256,11 @@ std::vector<Figure> reportFigures(const fs::path& dir, const Collected& C, const
   }
   X.xlo = std::min(Ilo, 1e-3) / 1.5;
   X.xhi = std::max(Ihi, 0.3) * 1.5;
+  double left = X.xlo;
+  for (const auto& t : ref::kTable3) left = std::min(left, t.inertia);
+  for (const auto& t : ref::kTable4) left = std::min(left, t.inertia);
+  for (const auto& t : ref::kTable8) left = std::min(left, t.inertia);
+  X.qx = left / 1.6;
   X.nFit = *X.sizes.rbegin();
   X.fit = &fits.at(X.nFit);
   X.k = paperKappa(C.kappa);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 
 #include "analysis.h"
 #include "run_common.h"
@@ -58,11 +59,11 @@ std::vector<Point> manifestPoints(const nlohmann::json& m) {
   return pts;
 }
 
-/// Analysis of a finished run, cached in analysis/NAME.json (recomputed when the run moved on).
-/// The steady part starts where `analyze` detects it, but never before `discard` (the start-up
-/// transient, γ ≲ 0.2–0.5, is shorter than the detector's 5 % step in long runs).
-nlohmann::json pointAnalysis(const Folder& F, const Point& p, const io::RunData& run, double discard) {
-  const fs::path cache = F.analysis(p);
+namespace {
+/// The cached analysis in `cache` if it was made at this strain and window start, else the
+/// analysis of `run` from `analyse` (cached). The run's results add the wall time and steps.
+nlohmann::json cachedAnalysis(const fs::path& cache, const io::RunData& run, double discard,
+                              const std::function<nlohmann::json()>& analyse) {
   const double strain = run.checkpoint ? run.checkpoint->strain : 0.0;
   if (fs::exists(cache)) {
     auto j = readJsonFile(cache);
@@ -70,26 +71,76 @@ nlohmann::json pointAnalysis(const Folder& F, const Point& p, const io::RunData&
         j.contains("_discard") && near(j["_discard"].get<double>(), discard))
       return j;
   }
-  nlohmann::json j = analyzeRun(run, F.run(p).string());
-  if (j["steady_from_strain"].get<double>() < discard && discard < 0.8 * strain) {
-    AnalysisOptions ao;
-    ao.fromStrain = discard;
-    const bool detected = j["steady_detected"].get<bool>();
-    j = analyzeRun(run, F.run(p).string(), ao);
-    j["steady_detected"] = detected;
-  }
+  nlohmann::json j = analyse();
   j["_strain_reached"] = strain;
   j["_discard"] = discard;
   if (!run.resultsJson.empty()) {
     auto r = nlohmann::json::parse(run.resultsJson, nullptr, false);
     if (!r.is_discarded()) {
-      j["_wall_seconds"] = r.value("wall_seconds_total", r.value("wall_seconds", 0.0));
+      j["_wall_seconds"] = r.value("wall_seconds_total", r.value("wall_seconds", r.value("wall_s", 0.0)));
       j["_steps"] = r.value("steps_total", r.value("steps", uint64_t(0)));
     }
   }
   writeTextAtomic(cache, j.dump(1));
   return j;
 }
+}  // namespace
 
+/// Analysis of a finished run, cached in analysis/NAME.json (recomputed when the run moved on).
+/// The steady part starts where `analyze` detects it, but never before `discard` (the start-up
+/// transient, γ ≲ 0.2–0.5, is shorter than the detector's 5 % step in long runs).
+nlohmann::json pointAnalysis(const Folder& F, const Point& p, const io::RunData& run, double discard) {
+  const double strain = run.checkpoint ? run.checkpoint->strain : 0.0;
+  return cachedAnalysis(F.analysis(p), run, discard, [&] {
+    nlohmann::json j = analyzeRun(run, F.run(p).string());
+    if (j["steady_from_strain"].get<double>() < discard && discard < 0.8 * strain) {
+      AnalysisOptions ao;
+      ao.fromStrain = discard;
+      const bool detected = j["steady_detected"].get<bool>();
+      j = analyzeRun(run, F.run(p).string(), ao);
+      j["steady_detected"] = detected;
+    }
+    return j;
+  });
+}
+
+std::vector<QPoint> manifestQPoints(const nlohmann::json& m) {
+  std::vector<QPoint> qs;
+  if (!m.contains("quasistatic")) return qs;
+  for (const auto& q : m["quasistatic"])
+    qs.push_back({q["n"].get<unsigned>(), q["seed"].get<unsigned long long>(), q["dgamma"].get<double>(),
+                  q["strain"].get<double>()});
+  std::sort(qs.begin(), qs.end(), [](const QPoint& a, const QPoint& b) {
+    return a.n != b.n ? a.n < b.n : a.seed < b.seed;
+  });
+  return qs;
+}
+
+void checkBelongsQ(const io::RunData& d, const fs::path& path, const QPoint& q, double kappa, double zeta) {
+  checkBelongs(d, path, q.n, q.seed, kappa, zeta, 0);
+  if (d.params.procedure != "Q")
+    throw cli::InputError(path.string() + " is a procedure-" + d.params.procedure +
+                          " run, not procedure Q: use another output folder; nothing was overwritten");
+  if (!near(d.params.strainStep, q.dgamma))
+    throw cli::InputError(path.string() + " was sheared with --q-dgamma " + fmtI(d.params.strainStep) + " (this sweep: " +
+                          fmtI(q.dgamma) + "): give that value or use another output folder; nothing was overwritten");
+  if (!d.checkpoint || !d.columns.count("iterations"))
+    throw cli::InputError(path.string() + " has no procedure-Q checkpoint: remove it to rerun this Q run");
+}
+
+/// Averaged from qWindowStart (a fixed window, as docs/validation.md's procedure-Q runs: the
+/// steady-part detector is made for D's long, noisy series), with the stress drops and the
+/// minimiser's cost that `analyze` adds for Q runs.
+nlohmann::json qAnalysis(const Folder& F, const QPoint& q, const io::RunData& run) {
+  const double strain = run.checkpoint ? run.checkpoint->strain : 0.0;
+  const double from = qWindowStart(strain);
+  return cachedAnalysis(F.analysis(q), run, from, [&] {
+    AnalysisOptions ao;
+    ao.fromStrain = from;
+    nlohmann::json j = analyzeRun(run, F.quasistatic(q).string(), ao);
+    j["steady_detected"] = true;  // a fixed window, not a detection
+    return j;
+  });
+}
 
 }  // namespace bp::app::sweep

@@ -33,10 +33,12 @@ namespace {
 bool sameI(double a, double b) { return std::abs(a / b - 1) < 0.01; }
 
 /// The paper's μ* at I for κ: Table IV where (I, N) match at κ1, else Table III (exact, or
-/// interpolated as a power law in μ* − μ0 between the bracketing entries).
+/// interpolated as a power law in μ* − μ0 between the bracketing entries); at I = 0 (the Q
+/// point) μ0* of Table V.
 struct Ref { double value = NAN, err = NAN; std::string source; };
 Ref paperMu(double I, unsigned n, double kappa) {
   const int k = paperKappa(kappa);
+  if (I == 0) return {ref::kTable5[k].p0, ref::kTable5[k].e0, "Table V μ0*"};  // the Q point
   if (k == 0)
     for (const auto& t : ref::kTable4)
       if (sameI(t.inertia, I) && t.n == n) return {t.mu, ref::kTable4MuErr, "Table IV"};
@@ -54,9 +56,11 @@ Ref paperMu(double I, unsigned n, double kappa) {
   }
   return {NAN, NAN, "—"};
 }
-/// The paper's Φ at I: Table IV at κ1 where (I, N) match, else Eq. 17 with Table VI.
+/// The paper's Φ at I: Table IV at κ1 where (I, N) match, else Eq. 17 with Table VI (at I = 0,
+/// the Q point: Φ0 of Table VI).
 Ref paperPhi(double I, unsigned n, double kappa) {
   const int k = paperKappa(kappa);
+  if (I == 0) return {ref::kTable6[k].p0, ref::kTable6[k].e0, "Table VI Φ0"};  // the Q point
   if (k == 0)
     for (const auto& t : ref::kTable4)
       if (sameI(t.inertia, I) && t.n == n) return {t.phi, ref::kPhiErr, "Table IV"};
@@ -100,28 +104,30 @@ std::string sci(double v) {
   return b;
 }
 
-/// Which points a fit of Eq. 12/17 uses: I ≤ 0.01 when that leaves ≥ 4 points (one degree
-/// of freedom), else the 4 lowest, else all 3.
-std::vector<size_t> fitSelection(const std::vector<Row>& rows, std::string& why) {
+/// Which D points a fit of Eq. 12/17 uses: I ≤ 0.01 when that leaves ≥ 4 points (one degree
+/// of freedom), else the 4 lowest, else all 3. `extra` points outside the list (the Q point,
+/// 1) count towards those numbers.
+std::vector<size_t> fitSelection(const std::vector<Row>& rows, std::string& why, size_t extra = 0) {
   std::vector<size_t> idx(rows.size());
   for (size_t i = 0; i < rows.size(); ++i) idx[i] = i;
   std::sort(idx.begin(), idx.end(), [&](size_t a, size_t b) { return rows[a].inertia < rows[b].inertia; });
   std::vector<size_t> low;
   const std::string lim = fmtI(ref::kFitMaxInertia);
+  const std::string plus = extra ? " (+ the Q point)" : "";
   for (size_t i : idx)
     if (rows[i].inertia <= ref::kFitMaxInertia * (1 + 1e-9)) low.push_back(i);
-  if (low.size() >= 4) {
-    why = "the " + std::to_string(low.size()) + " points with I ≤ " + lim + " (the paper's range)";
+  if (low.size() + extra >= 4) {
+    why = "the " + std::to_string(low.size()) + " points with I ≤ " + lim + " (the paper's range)" + plus;
     return low;
   }
-  if (idx.size() < 3) {
-    why = "not enough points (" + std::to_string(idx.size()) + " < 3 for three parameters)";
+  if (idx.size() + extra < 3) {
+    why = "not enough points (" + std::to_string(idx.size() + extra) + " < 3 for three parameters)";
     return {};
   }
-  const size_t k = std::min<size_t>(4, idx.size());
+  const size_t k = std::min<size_t>(4 - extra, idx.size());
   std::vector<size_t> sel(idx.begin(), idx.begin() + k);
   why = "the " + std::to_string(k) + " lowest I (" + fmtI(rows[sel.front()].inertia) + " … " +
-        fmtI(rows[sel.back()].inertia) + "): only " + std::to_string(low.size()) +
+        fmtI(rows[sel.back()].inertia) + ")" + plus + ": only " + std::to_string(low.size()) +
         " point(s) have I ≤ " + lim + ", fewer than the 4 a three-parameter fit needs for one degree of freedom; "
         "points above I = " + lim + " bias the fit (the paper notes Eq. 12 is not accurate there)";
   return sel;
@@ -165,6 +171,55 @@ Row averageRow(unsigned n, double inertia, const std::vector<nlohmann::json>& js
     for (int k = 0; k < 13; ++k) r.pn[k] += j["p_n"][k].get<double>() / js.size();
   }
   return r;
+}
+
+/// The Q row of one N from the analyses of its seeds' Q runs (`analyze` on a Q run adds the
+/// minimiser's cost and the stress drops, app/analysis.cpp).
+Row averageQRow(unsigned n, double dgamma, const std::vector<nlohmann::json>& js) {
+  Row r = averageRow(n, 0.0, js);
+  r.q = true;
+  r.dgamma = dgamma;
+  for (auto& j : js) {
+    const auto& q = j["quasistatic"];
+    const auto& d = j["stress_drops"];
+    r.notConverged += q.value("not_converged_whole_run", 0.0);
+    r.qSteps += q.value("elastic_steps_whole_run", 0.0) + q.value("plastic_steps_whole_run", 0.0);
+    r.iterElastic += q.value("iterations_elastic_mean_whole_run", 0.0) / js.size();
+    r.iterPlastic += q.value("iterations_plastic_mean_whole_run", 0.0) / js.size();
+    r.drops += d.value("count", 0.0);
+    r.dropsPerStrain += d.value("per_unit_strain", 0.0) / js.size();
+    if (d.contains("dmu") && d["dmu"].contains("mean")) r.dropDmu += d["dmu"]["mean"].get<double>() / js.size();
+  }
+  return r;
+}
+
+/// The procedure-Q runs of the manifest (--quasistatic): finished ones into C.qrows (averaged
+/// over seeds per N), the others into C.pending.
+void collectQ(const Folder& F, Collected& C) {
+  std::map<unsigned, std::vector<nlohmann::json>> byN;
+  std::map<unsigned, double> dgamma;
+  for (const QPoint& q : manifestQPoints(C.manifest)) {
+    const fs::path qp = F.quasistatic(q);
+    if (!fs::exists(qp)) {
+      C.pending.push_back(q.name() + ": not started");
+      continue;
+    }
+    io::RunData run = readRunOrFail(qp.string());
+    checkBelongsQ(run, qp, q, C.kappa, C.zeta);
+    const double reached = run.checkpoint->strain;
+    if (reached < q.strain - 1e-9) {
+      char b[128];
+      std::snprintf(b, sizeof b, ": at strain %.4f of %.4f (resume with beadpack sweep --quasistatic)", reached, q.strain);
+      C.pending.push_back(q.name() + b);
+      continue;
+    }
+    auto j = qAnalysis(F, q, run);
+    j["_strain_target"] = q.strain;
+    byN[q.n].push_back(j);
+    dgamma[q.n] = q.dgamma;
+    C.qWallTotal += j.value("_wall_seconds", 0.0);
+  }
+  for (auto& [n, js] : byN) C.qrows.push_back(averageQRow(n, dgamma[n], js));
 }
 
 /// The packings' summaries and the procedure-S results of the folder.
@@ -222,9 +277,37 @@ Collected collect(const Folder& F, double discard) {
   std::sort(C.rows.begin(), C.rows.end(), [](const Row& a, const Row& b) {
     return a.n != b.n ? a.n < b.n : a.inertia < b.inertia;
   });
+  for (const QPoint& q : manifestQPoints(C.manifest)) packs.insert({q.n, q.seed});
+  collectQ(F, C);
   collectPackings(F, packs, C);
   return C;
 }
+
+}  // namespace
+
+const Row* qRowOf(const Collected& C, unsigned n) {
+  for (const Row& r : C.qrows)
+    if (r.n == n) return &r;
+  return nullptr;
+}
+
+namespace {
+
+/// The rows of the tables: per N, the Q row (I = 0) first, then the D rows by I.
+std::vector<const Row*> tableRows(const Collected& C) {
+  std::set<unsigned> sizes;
+  for (const Row& r : C.rows) sizes.insert(r.n);
+  for (const Row& r : C.qrows) sizes.insert(r.n);
+  std::vector<const Row*> out;
+  for (unsigned n : sizes) {
+    if (const Row* q = qRowOf(C, n)) out.push_back(q);
+    for (const Row& r : C.rows)
+      if (r.n == n) out.push_back(&r);
+  }
+  return out;
+}
+/// I as the tables write it: "0 (Q)" for the Q row.
+std::string iText(const Row& r) { return r.q ? "0 (Q)" : fmtI(r.inertia); }
 
 std::vector<Row> rowsOfSize(const Collected& C, unsigned n) {
   std::vector<Row> rs;
@@ -233,10 +316,72 @@ std::vector<Row> rowsOfSize(const Collected& C, unsigned n) {
   return rs;
 }
 
-/// The fits of every N (Eq. 12 to μ*, Eq. 17 to Φ, the F12 power law) on fitSelection's points.
+/// y = y0 + c x^α on points that may include x = 0, where the law is y0: the Q point at I = 0
+/// in Eq. 12 (μ0) and Eq. 17 (1/Φ0). fit::fitPowerLaw needs x > 0 (its gradient has ln x), so
+/// this is fit::leastSquares with the x = 0 limit written out (x^α → 0, c x^α ln x → 0 for
+/// α > 0) and fitPowerLaw's start: a scan of α with y0 and c linear.
+fit::FitResult fitPowerLawWithZero(const std::vector<double>& x, const std::vector<double>& y,
+                                   const std::vector<double>& sigma) {
+  auto xa = [](double xx, double a) { return xx > 0 ? std::pow(xx, a) : 0.0; };
+  double best = INFINITY, y00 = y[0], c0 = 0, al0 = 0.4;
+  for (double al = 0.02; al <= 3.0; al += 0.02) {
+    double sw = 0, sg = 0, sy = 0, sgg = 0, sgy = 0;
+    for (size_t i = 0; i < x.size(); ++i) {
+      const double w = 1 / (sigma[i] * sigma[i]), g = xa(x[i], al);
+      sw += w, sg += w * g, sy += w * y[i], sgg += w * g * g, sgy += w * g * y[i];
+    }
+    const double det = sw * sgg - sg * sg;
+    if (!(std::abs(det) > 0)) continue;
+    const double c = (sw * sgy - sg * sy) / det, a = (sy - c * sg) / sw;
+    double chi2 = 0;
+    for (size_t i = 0; i < x.size(); ++i) chi2 += std::pow((y[i] - a - c * xa(x[i], al)) / sigma[i], 2);
+    if (chi2 < best) best = chi2, y00 = a, c0 = c, al0 = al;
+  }
+  fit::Model m;
+  m.value = [xa](double xx, const std::vector<double>& p) { return p[0] + p[1] * xa(xx, p[2]); };
+  m.gradient = [xa](double xx, const std::vector<double>& p) {
+    const double g = xa(xx, p[2]);
+    return std::vector<double>{1.0, g, xx > 0 ? p[1] * g * std::log(xx) : 0.0};
+  };
+  return fit::leastSquares(m, x, y, sigma, {y00, c0, al0});
+}
+
+/// Eq. 12 and Eq. 17 of size n with the Q row as a point at I = 0 (the report's choice; see
+/// docs/validation.md, "Sweep"): the same D points as the fit without Q (fitSelection, the Q
+/// point counted), weights 1/σ² with the Q run's blocking errors.
+void fitWithQ(const std::vector<Row>& rs, const Row& q, FitOut& fo) {
+  auto sel = fitSelection(rs, fo.qWhy, 1);
+  if (sel.empty()) return;
+  std::vector<double> x{0.0}, mu{q.mu}, me{std::max(q.muErr, 1e-6)}, u{1 / q.phi},
+      ue{std::max(q.phiErr, 1e-7) / (q.phi * q.phi)};
+  for (size_t i : sel) {
+    x.push_back(rs[i].inertia);
+    mu.push_back(rs[i].mu);
+    me.push_back(std::max(rs[i].muErr, 1e-6));
+    u.push_back(1 / rs[i].phi);
+    ue.push_back(std::max(rs[i].phiErr, 1e-7) / (rs[i].phi * rs[i].phi));
+  }
+  try {
+    fo.muQ = fitPowerLawWithZero(x, mu, me);
+    fo.phiQ.inverse = fitPowerLawWithZero(x, u, ue);
+    const double u0 = fo.phiQ.inverse.params[0];
+    fo.phiQ.y0 = 1 / u0;
+    fo.phiQ.y0Err = fo.phiQ.inverse.errors[0] / (u0 * u0);
+    fo.phiQ.y0ScaledErr = fo.phiQ.inverse.scaledErrors[0] / (u0 * u0);
+    fo.qOk = true;
+    fo.qLo = *std::min_element(x.begin() + 1, x.end());
+    fo.qHi = *std::max_element(x.begin() + 1, x.end());
+  } catch (const std::exception& e) {
+    fo.qWhy += std::string(" — fit failed: ") + e.what();
+  }
+}
+
+/// The fits of every N (Eq. 12 to μ*, Eq. 17 to Φ, the F12 power law) on fitSelection's points,
+/// and with the Q point where there is one.
 FitsByN fitAll(const Collected& C) {
   std::set<unsigned> sizes;
   for (const Row& r : C.rows) sizes.insert(r.n);
+  for (const Row& r : C.qrows) sizes.insert(r.n);
   FitsByN fits;
   for (unsigned n : sizes) {
     const std::vector<Row> rs = rowsOfSize(C, n);
@@ -264,6 +409,7 @@ FitsByN fitAll(const Collected& C) {
         fo.why += std::string(" — fit failed: ") + e.what();
       }
     }
+    if (const Row* q = qRowOf(C, n)) fitWithQ(rs, *q, fo);
     fits[n] = fo;
   }
   return fits;
@@ -293,6 +439,8 @@ void writeHeader(std::ostream& md, const Folder& F, const Collected& C, const st
   if (C.wallTotal > 0)
     md << "\nCompute: " << sci(C.stepsTotal) << " steps of procedure D in " << cli::formatDuration(C.wallTotal)
        << " of wall time (packings not included).\n";
+  if (C.qWallTotal > 0)
+    md << "Procedure Q: " << cli::formatDuration(C.qWallTotal) << " of wall time (last session of each Q run).\n";
 }
 
 void writePackings(std::ostream& md, const Collected& C) {
@@ -317,10 +465,11 @@ void writeSteadyStates(std::ostream& md, const Collected& C, double discard) {
      << ", the paper's Φ errors as " << expText(ref::kPhiErr) << ").\n\n";
   md << "| N | I | seeds | strain (steady from) | μ* | paper μ* | Δ | Δμ/μ* | μ*,100 | Φ | paper Φ | Δ | ΔΦ/Φ | wall |\n"
         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const Row& r : C.rows) {
+  for (const Row* row : tableRows(C)) {
+    const Row& r = *row;
     Ref rm = paperMu(r.inertia, r.n, C.kappa), rp = paperPhi(r.inertia, r.n, C.kappa);
-    md << "| " << r.n << " | " << fmtI(r.inertia) << " | " << r.seeds << " | " << f4(r.strain, 1) << " ("
-       << f4(r.steadyFrom, 2) << (r.steady ? "" : ", no trend-free window") << ") | " << pm(r.mu, r.muErr) << " | "
+    md << "| " << r.n << " | " << iText(r) << " | " << r.seeds << " | " << f4(r.strain, r.q ? 3 : 1) << " ("
+       << f4(r.steadyFrom, r.q ? 3 : 2) << (r.q ? ", fixed window" : r.steady ? "" : ", no trend-free window") << ") | " << pm(r.mu, r.muErr) << " | "
        << f4(rm.value) << " (" << rm.source << ") | " << sigmas(r.mu, r.muErr, rm.value, rm.err) << " | "
        << f4(r.dmu, 3) << " | " << f4(r.mu100) << " | " << pm(r.phi, r.phiErr, 5) << " | " << f4(rp.value)
        << " (" << rp.source << ") | " << sigmas(r.phi, r.phiErr, rp.value, rp.err) << " | " << f4(r.dphi, 4) << " | "
@@ -388,6 +537,25 @@ void writeRangeSensitivity(std::ostream& md, const std::vector<Row>& rs) {
   }
 }
 
+/// The fits of one N with the Q point at I = 0 (fitWithQ), and μ0, Φ0 with and without it.
+void writeFitsWithQ(std::ostream& md, const Row& q, const FitOut& fo, int k) {
+  md << "#### N = " << q.n << " with the Q point (I = 0)\n\n"
+     << "The Q run's μ_Q = " << pm(q.mu, q.muErr) << " and Φ_Q = " << pm(q.phi, q.phiErr, 5)
+     << " enter as a data point at I = 0, where Eq. 12 is μ0 and Eq. 17 is Φ0, with their blocking error bars "
+        "(rather than μ0 and Φ0 fixed to the Q values): the fit weighs the measured limit against the D points, "
+        "and χ² says whether the D trend extrapolates to it. Fitted on " << fo.qWhy << ".\n\n";
+  if (!fo.qOk) return;
+  writeEq12Fit(md, fo.muQ, k);
+  writeEq17Fit(md, fo.phiQ, k);
+  const auto &t5 = ref::kTable5[k], &t6 = ref::kTable6[k];
+  md << "\n| | D points only | D + Q (I = 0) | Q alone | paper (" << kappaName(k) << ") |\n|---|---|---|---|---|\n";
+  md << "| μ0 | " << (fo.ok ? pm(fo.mu.params[0], fo.mu.scaledErrors[0]) : "—") << " | "
+     << pm(fo.muQ.params[0], fo.muQ.scaledErrors[0]) << " | " << pm(q.mu, q.muErr) << " | " << pm(t5.p0, t5.e0, 3)
+     << " (Table V) |\n";
+  md << "| Φ0 | " << (fo.ok ? pm(fo.phi.y0, fo.phi.y0ScaledErr) : "—") << " | " << pm(fo.phiQ.y0, fo.phiQ.y0ScaledErr)
+     << " | " << pm(q.phi, q.phiErr) << " | " << pm(t6.p0, t6.e0) << " (Table VI, N = 4000) |\n\n";
+}
+
 void writeFits(std::ostream& md, const Collected& C, const FitsByN& fits, int k) {
   md << "\n## Fits of Eq. 12 and Eq. 17 (Tables V, VI)\n\n"
         "Weighted least squares (Eigen Levenberg-Marquardt, analytic Jacobian; weights 1/σ² from the blocking error "
@@ -395,25 +563,54 @@ void writeFits(std::ostream& md, const Collected& C, const FitsByN& fits, int k)
         "errors only propagate the error bars.\n\n";
   for (auto& [n, fo] : fits) {
     md << "### N = " << n << "\n\nFitted on " << fo.why << ".\n\n";
-    if (!fo.ok) continue;
-    writeEq12Fit(md, fo.mu, k);
-    writeEq17Fit(md, fo.phi, k);
-    writeRangeSensitivity(md, rowsOfSize(C, n));
-    md << "\n−F12 = F0 + c' I^α' on the same points: F0 = " << pm(fo.f12.params[0], fo.f12.scaledErrors[0])
-       << ", α' = " << pm(fo.f12.params[2], fo.f12.scaledErrors[2], 2) << " (paper: F12 → −"
-       << pm(-ref::kF12Limit[0], ref::kF12LimitErr) << " (κ1), −" << pm(-ref::kF12Limit[1], ref::kF12LimitErr)
-       << " (κ2), exponent ≈ " << f4(ref::kF12Exponent, 2) << ").\n\n";
+    if (fo.ok) {
+      writeEq12Fit(md, fo.mu, k);
+      writeEq17Fit(md, fo.phi, k);
+      writeRangeSensitivity(md, rowsOfSize(C, n));
+      md << "\n−F12 = F0 + c' I^α' on the same points: F0 = " << pm(fo.f12.params[0], fo.f12.scaledErrors[0])
+         << ", α' = " << pm(fo.f12.params[2], fo.f12.scaledErrors[2], 2) << " (paper: F12 → −"
+         << pm(-ref::kF12Limit[0], ref::kF12LimitErr) << " (κ1), −" << pm(-ref::kF12Limit[1], ref::kF12LimitErr)
+         << " (κ2), exponent ≈ " << f4(ref::kF12Exponent, 2) << ").\n\n";
+    }
+    if (const Row* q = qRowOf(C, n)) writeFitsWithQ(md, *q, fo, k);
   }
+}
+
+/// The Q runs (--quasistatic): the minimiser's cost and the stress drops (issue 17), next to
+/// the paper's μ0* (Table V) and Φ0 (Table VI), the quasistatic limits they measure.
+void writeQuasistatic(std::ostream& md, const Collected& C, int k) {
+  if (C.qrows.empty()) return;
+  const auto &t5 = ref::kTable5[k], &t6 = ref::kTable6[k];
+  md << "\n## Procedure Q: athermal quasistatic shear, I = 0\n\n"
+        "Each packing sheared by `beadpack quasistatic` (strain steps Δγ, each followed by a FIRE minimisation of "
+        "the enthalpy at σ22 = P to procedure O's tolerances): the limit I → 0 of procedure D measured, not "
+        "extrapolated. Averages from strain min(0.2, 0.4 γ) on (a fixed window), blocking errors. Paper: μ0* = "
+     << pm(t5.p0, t5.e0, 3) << " (Table V), Φ0 = " << pm(t6.p0, t6.e0) << " (Table VI, N = 4000; Eq. 14 puts Φ "
+        "lower at smaller N).\n\n"
+        "| N | seeds | Δγ | strain (from) | μ_Q | Δ vs μ0* | Φ_Q | Δ vs Φ0 | z | steps not converged | FIRE iterations "
+        "per step (elastic / plastic) | stress drops (per unit strain) | mean Δμ |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const Row& r : C.qrows)
+    md << "| " << r.n << " | " << r.seeds << " | " << fmtI(r.dgamma) << " | " << f4(r.strain, 3) << " ("
+       << f4(r.steadyFrom, 3) << ") | " << pm(r.mu, r.muErr) << " | " << sigmas(r.mu, r.muErr, t5.p0, t5.e0) << " | "
+       << pm(r.phi, r.phiErr, 5) << " | " << sigmas(r.phi, r.phiErr, t6.p0, t6.e0) << " | " << f4(r.z, 3) << " | "
+       << f4(r.notConverged, 0) << " / " << f4(r.qSteps, 0) << " | " << f4(r.iterElastic, 0) << " / "
+       << f4(r.iterPlastic, 0) << " | " << f4(r.drops, 0) << " (" << f4(r.dropsPerStrain, 0) << ") | "
+       << f4(r.dropDmu, 4) << " |\n";
+  md << "\nA stress drop is `analyze`'s: consecutive steps over each of which μ fell by more than 1e-4; with "
+        "Δγ = 1e-3 the elastic rise of a step hides the small ones (docs/validation.md). In the figures the Q point "
+        "sits at the left edge of the log I axis, marked \"Q, I = 0\".\n\n";
 }
 
 /// μ* by I next to Table III's entries for both stiffness levels.
 void writeTable3(std::ostream& md, const Collected& C, int k) {
   md << "## μ* against Table III (N = 4000 in the paper)\n\n| I | N | μ* ours | κ1 paper | κ2 paper | Δ vs " << kappaName(k)
      << " |\n|---|---|---|---|---|---|\n";
-  for (const Row& r : C.rows) {
+  for (const Row* row : tableRows(C)) {
+    const Row& r = *row;
     Ref a = paperMu(r.inertia, ref::kTable3N, ref::kKappa1), b = paperMu(r.inertia, ref::kTable3N, ref::kKappa2);
     const Ref& own = k == 0 ? a : b;
-    md << "| " << fmtI(r.inertia) << " | " << r.n << " | " << pm(r.mu, r.muErr) << " | " << f4(a.value) << " ("
+    md << "| " << iText(r) << " | " << r.n << " | " << pm(r.mu, r.muErr) << " | " << f4(a.value) << " ("
        << a.source << ") | " << f4(b.value) << " (" << b.source << ") | " << sigmas(r.mu, r.muErr, own.value, own.err)
        << " |\n";
   }
@@ -426,8 +623,9 @@ void writeTable8(std::ostream& md, const Collected& C, int k) {
   md << "\n|---|---|---|---|";
   for (int i = 0; i <= 10; ++i) md << "---|";
   md << "\n";
-  for (const Row& r : C.rows) {
-    md << "| " << fmtI(r.inertia) << " | " << r.n << " | ours | " << pm(r.z, r.zErr, 3) << " |";
+  for (const Row* row : tableRows(C)) {
+    const Row& r = *row;
+    md << "| " << iText(r) << " | " << r.n << " | ours | " << pm(r.z, r.zErr, 3) << " |";
     for (int i = 0; i <= 10; ++i) md << " " << f4(100 * r.pn[i], 1) << " |";
     md << "\n";
     for (const auto& t : ref::kTable8)
@@ -445,11 +643,12 @@ void writeTable8(std::ostream& md, const Collected& C, int k) {
 /// The fabric next to Table IX.
 void writeFabric(std::ostream& md, const Collected& C, int k) {
   md << "\n## Fabric (Fig. 16, Table IX)\n\n| N | I | F12 | F11 − F22 | F33 − 1/3 | paper −F12 (Table IX, N = 4000) |\n|---|---|---|---|---|---|\n";
-  for (const Row& r : C.rows) {
+  for (const Row* row : tableRows(C)) {
+    const Row& r = *row;
     std::string paper = "—";
     for (const auto& t : ref::kTable9)
       if (sameI(t.inertia, r.inertia)) paper = f4(k == 0 ? t.f1 : t.f2);
-    md << "| " << r.n << " | " << fmtI(r.inertia) << " | " << pm(r.f12, r.f12Err) << " | " << pm(r.f1122, r.f1122Err)
+    md << "| " << r.n << " | " << iText(r) << " | " << pm(r.f12, r.f12Err) << " | " << pm(r.f1122, r.f1122Err)
        << " | " << pm(r.f33, r.f33Err) << " | " << paper << " |\n";
   }
 }
@@ -537,11 +736,22 @@ nlohmann::json reportJson(const Folder& F, const Collected& C, const FitsByN& fi
   nlohmann::json out{{"folder", F.dir.string()}, {"kappa", C.kappa}, {"zeta", C.zeta}, {"pending", C.pending},
                      {"points", nlohmann::json::array()}, {"fits", nlohmann::json::object()},
                      {"steps", C.stepsTotal}, {"wall_seconds", C.wallTotal}};
-  for (const Row& r : C.rows)
-    out["points"].push_back({{"n", r.n}, {"inertia", r.inertia}, {"seeds", r.seeds}, {"mu", r.mu}, {"mu_err", r.muErr},
-                             {"phi", r.phi}, {"phi_err", r.phiErr}, {"z", r.z}, {"z_err", r.zErr}, {"F12", r.f12},
-                             {"F12_err", r.f12Err}, {"dmu_over_mu", r.dmu}, {"strain", r.strain},
-                             {"steady_from", r.steadyFrom}, {"steady", r.steady}, {"wall_seconds", r.wall}});
+  auto point = [](const Row& r) {
+    return nlohmann::json{{"n", r.n}, {"inertia", r.inertia}, {"procedure", r.q ? "Q" : "D"}, {"seeds", r.seeds},
+                          {"mu", r.mu}, {"mu_err", r.muErr}, {"phi", r.phi}, {"phi_err", r.phiErr}, {"z", r.z},
+                          {"z_err", r.zErr}, {"F12", r.f12}, {"F12_err", r.f12Err}, {"dmu_over_mu", r.dmu},
+                          {"strain", r.strain}, {"steady_from", r.steadyFrom}, {"steady", r.steady},
+                          {"wall_seconds", r.wall}};
+  };
+  for (const Row* r : tableRows(C)) {
+    nlohmann::json p = point(*r);
+    if (r->q)
+      p["quasistatic"] = {{"dgamma", r->dgamma}, {"not_converged", r->notConverged}, {"steps", r->qSteps},
+                          {"iterations_elastic_mean", r->iterElastic}, {"iterations_plastic_mean", r->iterPlastic},
+                          {"stress_drops", r->drops}, {"stress_drops_per_unit_strain", r->dropsPerStrain},
+                          {"stress_drop_dmu_mean", r->dropDmu}};
+    out["points"].push_back(p);
+  }
   for (auto& [n, fo] : fits) {
     nlohmann::json f{{"ok", fo.ok}, {"range", fo.why}};
     if (fo.ok) {
@@ -553,6 +763,22 @@ nlohmann::json reportJson(const Folder& F, const Collected& C, const FitsByN& fi
       f["phi0"] = fo.phi.y0; f["phi0_err"] = fo.phi.y0ScaledErr;
       f["nu"] = fo.phi.inverse.params[2]; f["nu_err"] = fo.phi.inverse.scaledErrors[2];
       f["inertia_min"] = fo.lo; f["inertia_max"] = fo.hi;
+    }
+    if (fo.qOk || !fo.qWhy.empty()) {
+      // With the Q point at I = 0 (fitWithQ): the same keys.
+      nlohmann::json g{{"ok", fo.qOk}, {"range", fo.qWhy}, {"method", "Q point included at I = 0 with its error bar"}};
+      if (fo.qOk) {
+        const auto& m = fo.muQ;
+        g["mu0"] = m.params[0]; g["mu0_err"] = m.scaledErrors[0];
+        g["c"] = m.params[1]; g["c_err"] = m.scaledErrors[1];
+        g["alpha"] = m.params[2]; g["alpha_err"] = m.scaledErrors[2];
+        g["mu_chi2"] = m.chi2; g["mu_dof"] = m.dof;
+        g["phi0"] = fo.phiQ.y0; g["phi0_err"] = fo.phiQ.y0ScaledErr;
+        g["nu"] = fo.phiQ.inverse.params[2]; g["nu_err"] = fo.phiQ.inverse.scaledErrors[2];
+        g["phi_chi2"] = fo.phiQ.inverse.chi2; g["phi_dof"] = fo.phiQ.inverse.dof;
+        g["inertia_min"] = 0.0; g["inertia_min_d"] = fo.qLo; g["inertia_max"] = fo.qHi;
+      }
+      f["with_q"] = g;
     }
     out["fits"][std::to_string(n)] = f;
   }
@@ -570,6 +796,7 @@ nlohmann::json writeReport(const Folder& F, const std::string& command, double d
   writePackings(md, C);
   writeSteadyStates(md, C, discard);
   writeFits(md, C, fits, k);
+  writeQuasistatic(md, C, k);
   writeTable3(md, C, k);
   writeTable8(md, C, k);
   writeFabric(md, C, k);
