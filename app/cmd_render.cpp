@@ -14,10 +14,12 @@
 #include "beadpack/render/offscreen.h"
 #include "beadpack/render/views.h"
 #include "beadpack/procedures.h"
+#include "beadpack/quasistatic.h"
 #include "beadpack/toymodel/experiments.h"
 #include "beadpack/toymodel/profile.h"
 #include "beadpack/toymodel/slider_frame.h"
 #include "live_render.h"
+#include "quasistatic.h"
 #include "run_common.h"
 #include "cli.h"
 
@@ -320,20 +322,47 @@ RenderSetup parseRenderSetup(const RenderOptions& o) {
   return r;
 }
 
+// A procedure-Q run's stress drops as `analyze` defines them (app/analysis.cpp: bp::detectStressDrops,
+// engine/include/beadpack/quasistatic.h, with AnalysisOptions::dropThreshold on the strain, μ,
+// energy and moved-bead columns of the run): in the analogy view each is one fall of the slider.
+std::vector<render::StressDropRows> quasistaticDrops(const io::RunData& run) {
+  std::vector<double> strain, mu;
+  for (const Sample& s : run.series) strain.push_back(s.strain), mu.push_back(s.mu);
+  const auto col = [&](const char* name) {
+    auto it = run.columns.find(name);
+    return it != run.columns.end() ? it->second : std::vector<double>(run.series.size(), 0.0);
+  };
+  std::vector<render::StressDropRows> rows;
+  for (const bp::StressDrop& d :
+       bp::detectStressDrops(strain, mu, col("energy"), col("moved_beads"), AnalysisOptions{}.dropThreshold))
+    rows.push_back({d.begin, d.end});
+  return rows;
+}
+
 // The analogy view's slider for a run file: its μ* (unless given) and the strain → travel map
 // from the stress drops of the whole series, phased so the first fall meets the first drop.
-std::unique_ptr<AnalogyRig> runAnalogyRig(const RenderOptions& o, const io::RunData& run) {
+// A procedure-Q run (I = 0): μ* is μ_Q, averaged from qWindowStart (the sweep's window), and the
+// drops are analyze's (quasistaticDrops), returned in `given` for the view to draw.
+std::unique_ptr<AnalogyRig> runAnalogyRig(const RenderOptions& o, const io::RunData& run,
+                                          std::optional<std::vector<render::StressDropRows>>& given) {
+  const bool q = run.params.procedure == "Q";
   AnalogyChoice c = chooseAnalogySlider(o, [&] {
     AnalysisOptions ao;
     ao.microstructure = false;
+    if (q) ao.fromStrain = qWindowStart(run.series.back().strain);
     nlohmann::json j = analyzeRun(run, o.input, ao);
-    if (!j.value("steady_detected", false))
+    if (!q && !j.value("steady_detected", false))
       throw cli::InputError("'" + o.input + "' has no steady part for μ* (shear it longer, or give --mu-dynamic)");
     return j["mu"].get<double>();
   });
   std::vector<double> mu, drops;
-  for (const Sample& s : run.series) mu.push_back(shearStressRatio(s));
-  for (const StressDrop& k : detectStressDrops(mu)) drops.push_back(run.series[k.peak].strain);
+  if (q) {
+    given = quasistaticDrops(run);
+    for (const render::StressDropRows& k : *given) drops.push_back(run.series[k.peak].strain);
+  } else {
+    for (const Sample& s : run.series) mu.push_back(shearStressRatio(s));
+    for (const render::StressDrop& k : detectStressDrops(mu)) drops.push_back(run.series[k.peak].strain);
+  }
   const double L = c.profile->wavelength();
   render::StrainToTravel map = chooseStrainToTravel(drops, run.series.front().strain, o.strainPeriod,
                                                     kDefaultStrainPeriod, L, c.profile->stats().lowestX,
@@ -437,7 +466,9 @@ int renderRunFile(const RenderOptions& o, RenderSetup& r) {
   if ((view == View::Series || view == View::Analogy) && run.series.empty())
     throw cli::InputError("the " + o.view + " view needs a time series and " + o.input + " has none");
   std::unique_ptr<AnalogyRig> analogy;
-  if (view == View::Analogy) analogy = runAnalogyRig(o, run);
+  std::optional<std::vector<render::StressDropRows>> givenDrops;  // a Q run's: analyze's definition
+  render::AnalogyData qAnalogy;  // the rig's AnalogyData with those drops
+  if (view == View::Analogy) analogy = runAnalogyRig(o, run, givenDrops);
   const std::vector<size_t> frames = selectFrames(o, r.kind, nSnap);
   RunScene sc = prepareScene(o, r, run, frames);
 
@@ -464,6 +495,11 @@ int renderRunFile(const RenderOptions& o, RenderSetup& r) {
     if (analogy) {
       analogy->follow(data.strain);
       analogy->attach(data);
+      if (givenDrops) {
+        qAnalogy = *data.analogy;
+        qAnalogy.drops.given = givenDrops;
+        data.analogy = &qAnalogy;
+      }
     }
     Frame frame;
     try {
@@ -482,6 +518,15 @@ int renderRunFile(const RenderOptions& o, RenderSetup& r) {
   }
   if (sink) sink->finish();  // on an exception the sink's destructor removes its output
   progress.finish();
+  if (givenDrops) {
+    size_t shown = 0;  // the drops up to the last frame's strain
+    for (const StressDropRows& k : *givenDrops) shown += run.series[k.foot].strain <= data.strain + 1e-12 ? 1 : 0;
+    std::fprintf(stderr,
+                 "beadpack render: analogy on a procedure-Q run: %zu stress drops (analyze's definition, %zu up to the "
+                 "last frame) as slider falls, strain %.3g per wavelength; the slider fell %zu times\n",
+                 givenDrops->size(), shown, analogy->slider().mapping().strainPeriod,
+                 analogy->slider().history().falls.size());
+  }
   if (o.bench)
     std::fprintf(stderr, "beadpack render: %zu frames, %dx%d, build %.2f ms/frame, render %.2f ms/frame (%s)\n",
                  frames.size(), r.width, r.height, buildMs / double(frames.size()), drawMs / double(frames.size()),

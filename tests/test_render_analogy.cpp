@@ -100,6 +100,32 @@ TEST(StressDrops, NonFiniteSamplesBreakRuns) {
   }
 }
 
+// A procedure-Q run's drops are analyze's (StressDropDef::given): returned as given, inside the
+// series the caller passes (a frame's prefix), with no statistical test of their own.
+TEST(StressDrops, GivenDropsReplaceTheDetector) {
+  auto mu = sawSeries(100, {20, 45, 71});
+  StressDropDef def;
+  // Two tiny falls that the statistical test would never pass, one big one, one past the end.
+  def.given = std::vector<StressDropRows>{{5, 6}, {33, 35}, {45, 46}, {99, 120}};
+  auto d = detectStressDrops(mu, def);
+  ASSERT_EQ(d.size(), 3u);
+  EXPECT_EQ(d[0].peak, 5u);
+  EXPECT_EQ(d[0].foot, 6u);
+  EXPECT_EQ(d[1].peak, 33u);
+  EXPECT_EQ(d[1].foot, 35u);
+  EXPECT_NEAR(d[1].fall, mu[33] - mu[35], 1e-15);
+  EXPECT_NEAR(d[2].fall, mu[45] - mu[46], 1e-15);
+  EXPECT_GT(d[2].fall, 0.04);
+  // A frame's prefix of the series: only the drops whose foot it holds.
+  auto prefix = detectStressDrops(std::span<const double>(mu).first(35), def);
+  ASSERT_EQ(prefix.size(), 1u);
+  EXPECT_EQ(prefix[0].peak, 5u);
+  // Given and empty: no drop, even where the detector would find three.
+  def.given = std::vector<StressDropRows>{};
+  EXPECT_TRUE(detectStressDrops(mu, def).empty());
+  EXPECT_EQ(detectStressDrops(mu).size(), 3u);
+}
+
 TEST(StrainToTravel, LinearMapAndItsInverse) {
   StrainToTravel m;
   m.strain0 = 0.1;
@@ -264,4 +290,16 @@ TEST(RenderAnalogy, NeedsItsParts) {
   d.series = s;
   Frame f = buildFrame(View::Analogy, d, def, 640, 360);
   EXPECT_TRUE(markerXs(f, kStressDropColor, 0, 640).empty());
+}
+
+TEST(RenderAnalogy, GivenDropsAreTheMarkers) {
+  AnalogyFixture fx;
+  ViewDef def;
+  const int W = 1280, H = 720;
+  AnalogyData a = *fx.data.analogy;
+  a.drops.given = std::vector<StressDropRows>{{10, 11}, {30, 32}};  // not the fixture's sawtooth drops
+  FrameData d = fx.data;
+  d.analogy = &a;
+  Frame f = buildFrame(View::Analogy, d, def, W, H);
+  EXPECT_EQ(markerXs(f, kStressDropColor, 0, W / 2.0f).size(), 2u * 2u);  // two drops, two plots each
 }

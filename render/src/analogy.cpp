@@ -12,6 +12,11 @@ namespace bp::render {
 
 std::vector<StressDrop> detectStressDrops(std::span<const double> mu, const StressDropDef& def) {
   std::vector<StressDrop> out;
+  if (def.given) {
+    for (const StressDropRows& r : *def.given)
+      if (r.peak < r.foot && r.foot < mu.size()) out.push_back({r.peak, r.foot, mu[r.peak] - mu[r.foot]});
+    return out;
+  }
   if (mu.size() < 3) return out;
   // Statistics of the finite increments and of |μ|.
   double sum = 0, sum2 = 0, absSum = 0;

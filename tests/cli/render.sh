@@ -63,5 +63,20 @@ if command -v ffprobe >/dev/null; then
   grep -q "ffmpeg not found" err || { echo "FAIL: no ffmpeg message"; cat err; fail=1; }
   [ -d nf_frames ] && [ "$(ls nf_frames | wc -l)" -eq "$snaps" ] || { echo "FAIL: PNG fallback frames"; fail=1; }
 fi
+
+# --view analogy on a procedure-Q run (issue 17): the equivalent slider's μ_D is μ_Q (no steady
+# part to detect in a short Q run: that refused it before), and the drops are analyze's — each one
+# a slider fall, the slider's period their mean spacing.
+"$bp" prepare --n 100 --seed 1 -o p.h5 >/dev/null 2>&1 || { echo "FAIL: prepare p.h5"; exit 1; }
+"$bp" quasistatic p.h5 --strain 0.05 --dgamma 1e-3 -o q.h5 >/dev/null 2>&1 || { echo "FAIL: quasistatic q.h5"; exit 1; }
+"$bp" render q.h5 --view analogy --mu-static 0.2 --size 640x360 -o qa.png 2>qerr || { echo "FAIL: analogy on a Q run"; cat qerr; fail=1; }
+[ -s qa.png ] || { echo "FAIL: no analogy frame of the Q run"; fail=1; }
+drops=$("$bp" analyze q.h5 --json 2>/dev/null | python3 -c 'import json,sys; print(json.load(sys.stdin)["stress_drops"]["count_whole_run"])')
+[ "${drops:-0}" -ge 2 ] || { echo "FAIL: the Q run has ${drops:-no} stress drops (the test needs a few)"; fail=1; }
+grep -q "analogy on a procedure-Q run: $drops stress drops (analyze's definition, $drops up to the last frame)" qerr \
+  || { echo "FAIL: the analogy's drops are not analyze's $drops"; cat qerr; fail=1; }
+falls=$(sed -n 's/.*the slider fell \([0-9]*\) times.*/\1/p' qerr)
+[ -n "$falls" ] && [ "$falls" -ge $((drops - 1)) ] && [ "$falls" -le $((drops + 1)) ] \
+  || { echo "FAIL: the slider fell ${falls:-?} times for $drops stress drops"; fail=1; }
 [ $fail -eq 0 ] && echo "render CLI: all checks passed"
 exit $fail

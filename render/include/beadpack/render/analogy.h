@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -26,10 +27,21 @@ namespace bp::render {
 
 // --- Stress drops (rearrangements) ---
 
+/// One drop found elsewhere, as rows of the whole series (see StressDropDef::given).
+struct StressDropRows {
+  size_t peak = 0, foot = 0;  ///< the row before the fall, the last row of it
+};
+
 /// Detector settings (Box2D style: one line and unit per field).
 struct StressDropDef {
   double sigmas = 2.5;         ///< a fall counts if larger than this many standard deviations of the increments [-]
   double minRelative = 0.02;   ///< ... and larger than this fraction of the mean |μ| (flat, noiseless series) [-]
+  /// The drops when another definition holds: a procedure-Q run's are `analyze`'s (every step
+  /// whose μ fell by more than a threshold; bp::detectStressDrops in
+  /// engine/include/beadpack/quasistatic.h), computed by the caller on the whole series. When
+  /// set, detectStressDrops returns those that lie inside the series it is given (a frame sees
+  /// the series up to its strain) and applies no test of its own; empty vector: no drop.
+  std::optional<std::vector<StressDropRows>> given;
 };
 
 /// One drop: a maximal run of consecutive decreasing samples whose total fall passed the test.
@@ -42,7 +54,8 @@ struct StressDrop {
 /// The drops of a series mu (e.g. |σ12|/σ22 sampled along the strain). A drop is a maximal
 /// run of negative increments mu[i+1] − mu[i] whose sum exceeds both sigmas × the standard
 /// deviation of all increments and minRelative × mean |mu|. Fewer than 3 samples: none.
-/// Non-finite samples end a run and are left out of the statistics.
+/// Non-finite samples end a run and are left out of the statistics. With def.given: those drops
+/// (foot inside mu), their fall from mu.
 std::vector<StressDrop> detectStressDrops(std::span<const double> mu, const StressDropDef& def = {});
 
 // --- Strain → piston travel ---
