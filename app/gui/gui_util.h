@@ -84,6 +84,22 @@ inline std::string fitTitle(const std::vector<std::string>& candidates, float fo
   return candidates.empty() ? std::string() : candidates.back();
 }
 
+/// The width a plot's title has: addPlot centres it over the plot area (right of the y
+/// labels), so it may reach only as far on the left as on the right of that centre.
+inline float titleRoom(const render::PlotDef& p) {
+  const render::PlotArea pa = render::layoutPlot(p);
+  const float c = pa.area.x + pa.area.w / 2;
+  return 2 * std::min(c - p.rect.x, p.rect.x + p.rect.w - c) - 0.5f * p.fontSize;
+}
+
+/// The first of `candidates` (longest first) that fits in `width` at em size `size`, else the
+/// last one (draw it with fitSize to shrink it further).
+inline std::string fitLine(const std::vector<std::string>& candidates, float size, float width) {
+  for (const std::string& c : candidates)
+    if (textWidth(c, size) <= width) return c;
+  return candidates.empty() ? std::string() : candidates.back();
+}
+
 /// The legend at the top right of a plot, above the data: the y range is fitted to the
 /// curves (and their error bars) with room on top for the legend's rows (render/plot.cpp draws
 /// them 1.35 em apart), so the legend never covers a curve.

@@ -46,7 +46,10 @@ LessonHelp lessonHelp(const std::string& name) {
             "inertial number I: the beads have no friction, yet μ = −σ₁₂/σ₂₂ settles near 0.1 (plus a part that grows "
             "with I, Eq. 12). Φ falls a little at the start of shear: that is the inertial dilation Φ(I) of Eq. 17, "
             "which vanishes as I → 0 (Φ → Φ_iso) — no dilatancy in the quasi-static limit. The velocity profile "
-            "is nearly affine; the space-time map shows transient shear bands.",
+            "is nearly affine; the space-time map shows transient shear bands. With procedure S (preset "
+            "classroom-static) τ is raised step by step instead: the bottom plots show Φ, z and γ against τ/P, one "
+            "point per increment in equilibrium — Φ stays on the Φ_iso line while τ rises (Fig. 11: no dilatancy) "
+            "until a τ fails to equilibrate within the step budget (orange line; μ_stat = τ_max/P, Eq. 19).",
             {"The contacts are frictionless. Where does the resistance to shear (μ ≈ 0.1) come from?",
              "Φ drops when shearing starts. Is that dilatancy? Run at a lower I: does the drop shrink?",
              "Colour by contacts: how many contacts does a bead have (z), and where are the rattlers?"}};

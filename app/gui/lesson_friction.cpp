@@ -4,7 +4,9 @@
 // points with error bars beside the paper's fits — Eq. 12 (Table V) and Eq. 17 (Table VI) —
 // and the packing's Φ_iso. The two claims are seen, not told: μ* → μ0* ≈ 0.1 ≠ 0 as I → 0
 // (macroscopic friction), and Φ → Φ0 ≈ Φ_iso as I → 0 (the fall of Φ with I is inertial
-// dilation, not dilatancy). Run files (e.g. a `beadpack sweep` folder) add points too.
+// dilation, not dilatancy). Run files (e.g. a `beadpack sweep` folder) add points too; a
+// procedure-Q run (`beadpack quasistatic`: athermal quasistatic shear, I = 0 exactly) adds
+// the I = 0 point, drawn on the left edge of the log I axis (issue 17).
 //
 // Every point, live or from a file, is the steady-state average of `beadpack analyze`
 // (app/analysis.h, analyzeRun): the same detection of the steady part (σ12, Φ, z, δe_c) and
@@ -12,6 +14,7 @@
 //
 //   beadpack-gui --lesson friction --set n=200 --set ladder=0.1,0.03,0.01 --set strain=1
 //   beadpack-gui --lesson friction --set runs=fig6/runs      (points of a sweep, no simulation)
+//   beadpack-gui --lesson friction --set runs=q.h5           (the I = 0 point of a Q run)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -48,6 +51,7 @@ struct LawPoint {
   double inertia = 0, mu = 0, muErr = 0, phi = 0, phiErr = 0, z = 0, steadyFrom = 0;
   std::string source;  ///< "live" or the file's name
   bool live = false;
+  bool quasistatic = false;  ///< procedure Q: I = 0 (drawn at the left edge of the log axis)
 };
 
 /// The steady-state averages `beadpack analyze` reports for a procedure-D series.
@@ -56,7 +60,8 @@ LawPoint analysePoint(const io::RunData& run, const std::string& source) {
   o.microstructure = false;
   const nlohmann::json j = app::analyzeRun(run, source, o);
   LawPoint p;
-  p.inertia = run.params.inertia;
+  p.quasistatic = run.params.procedure == "Q";
+  p.inertia = p.quasistatic ? 0.0 : run.params.inertia;
   p.mu = j.at("mu").get<double>(), p.muErr = j.at("mu_err").get<double>();
   p.phi = j.at("phi").get<double>(), p.phiErr = j.at("phi_err").get<double>();
   p.z = j.at("z").get<double>();
@@ -89,7 +94,8 @@ std::vector<LawPoint> loadPoints(const std::string& key, const std::vector<std::
     } catch (const std::exception& e) {
       throw SettingError(key + ": " + e.what());
     }
-    const bool sheared = run.params.procedure == "D" || (run.params.procedure == "imported" && run.params.inertia > 0);
+    const bool sheared = run.params.procedure == "D" || run.params.procedure == "Q" ||
+                         (run.params.procedure == "imported" && run.params.inertia > 0);
     if (!sheared) continue;  // packings (O), static (S) runs of a sweep folder
     try {
       out.push_back(analysePoint(run, fs::path(f).stem().string()));
@@ -97,7 +103,7 @@ std::vector<LawPoint> loadPoints(const std::string& key, const std::vector<std::
       throw SettingError(key + ": " + e.what());
     }
   }
-  if (out.empty()) throw SettingError(key + ": no sheared run (procedure D) among " + std::to_string(files.size()) + " file(s)");
+  if (out.empty()) throw SettingError(key + ": no sheared run (procedure D or Q) among " + std::to_string(files.size()) + " file(s)");
   return out;
 }
 
@@ -181,7 +187,7 @@ class FrictionLesson : public Lesson {
   std::string Keys() const override {
     return "n (50..4000), kappa (κ), zeta (ζ), seed, phi0, ladder (I values, e.g. 0.1,0.03,0.01: sheared in turn from one\n"
            "packing), strain (per I, 0.1..20), speed (steps per tick), threads, runs (run files or folders, e.g. a sweep's\n"
-           "runs/: their points are shown too), live (off: only the files' points, no simulation)";
+           "runs/: their points are shown too; a procedure-Q run gives the I = 0 point), live (off: only the files' points, no simulation)";
   }
 
   void Start() override {
@@ -324,7 +330,8 @@ void FrictionLesson::publish(bool force) {
   }
   if (!settingsW_.live) {
     d.status = fmt("%zu point(s) from run files:", files_.size());
-    for (const LawPoint& p : files_) d.status += fmt("  I = %g μ* = %.4f Φ = %.4f;", p.inertia, p.mu, p.phi);
+    for (const LawPoint& p : files_)
+      d.status += fmt("  %s%g μ* = %.4f Φ = %.4f;", p.quasistatic ? "Q, I = " : "I = ", p.inertia, p.mu, p.phi);
   }
   else if (!run_.sys || run_.phase == 'O') d.status = run_.sys ? run_.status() + "  (once, for every I)" : "";
   else if (d.done) d.status = fmt("ladder done: %zu inertial numbers from one packing (Φ_iso = %.4f)", points_.size(), run_.phiIso);
@@ -371,8 +378,8 @@ void FrictionLesson::DrawControls() {
                      paper::isotropicPackingFraction(settings_.shear.n));
   if (shown_.phiIso > 0) ImGui::Text("this packing: Φ_iso = %.4f", shown_.phiIso);
   for (const LawPoint& p : shown_.points)
-    ImGui::TextWrapped("I = %-6g μ* = %.4f ± %.4f  Φ = %.4f ± %.4f  (%s)", p.inertia, p.mu, p.muErr, p.phi, p.phiErr,
-                       p.source.c_str());
+    ImGui::TextWrapped("%sI = %-6g μ* = %.4f ± %.4f  Φ = %.4f ± %.4f  (%s)", p.quasistatic ? "Q: " : "", p.inertia, p.mu,
+                       p.muErr, p.phi, p.phiErr, p.source.c_str());
   if (shown_.current)
     ImGui::TextWrapped("running, I = %g: μ* = %.4f ± %.4f, Φ = %.4f ± %.4f, steady from γ = %.2f", shown_.current->inertia,
                        shown_.current->mu, shown_.current->muErr, shown_.current->phi, shown_.current->phiErr,
@@ -417,7 +424,8 @@ void FrictionLesson::drawLawPlot(render::Frame& f, const render::Rect& r, bool m
   p.x.log = true;
   p.y.label = mu ? "μ*" : "Φ";
   double lo = 1e-3, hi = 0.5;
-  for (const LawPoint& q : d.points) lo = std::min(lo, 0.5 * q.inertia), hi = std::max(hi, 2 * q.inertia);
+  for (const LawPoint& q : d.points)
+    if (!q.quasistatic) lo = std::min(lo, 0.5 * q.inertia), hi = std::max(hi, 2 * q.inertia);
   p.x.autoRange = false;
   p.x.min = lo, p.x.max = hi;
   Curve fit;
@@ -448,14 +456,17 @@ void FrictionLesson::drawLawPlot(render::Frame& f, const render::Rect& r, bool m
     iso.y = {d.phiIso, d.phiIso};
     p.curves.push_back(iso);
   }
-  for (int which = 0; which < 3; ++which) {  // files, live, running
+  for (int which = 0; which < 4; ++which) {  // files, live, running, procedure Q (I = 0)
     Curve pts;
     pts.line = false;
     pts.markers = true;
-    pts.color = which == 0 ? kBlue : which == 1 ? kRed : kOrange;
-    pts.label = which == 0 ? "run files (analyze)" : which == 1 ? "this class (analyze)" : "running I";
+    pts.color = which == 0 ? kBlue : which == 1 ? kRed : which == 2 ? kOrange : kGreen;
+    pts.label = which == 0   ? "run files (analyze)"
+                : which == 1 ? "this class (analyze)"
+                : which == 2 ? "running I"
+                             : "procedure Q, I = 0 (on the left edge)";
     auto add = [&](const LawPoint& q) {
-      pts.x.push_back(q.inertia);
+      pts.x.push_back(q.quasistatic ? lo : q.inertia);
       pts.y.push_back(mu ? q.mu : q.phi);
       pts.yErr.push_back(mu ? q.muErr : q.phiErr);
     };
@@ -463,7 +474,7 @@ void FrictionLesson::drawLawPlot(render::Frame& f, const render::Rect& r, bool m
       if (d.current) add(*d.current);
     } else {
       for (const LawPoint& q : d.points)
-        if (q.live == (which == 1)) add(q);
+        if (q.quasistatic == (which == 3) && (which == 3 || q.live == (which == 1))) add(q);
     }
     if (!pts.x.empty()) p.curves.push_back(pts);
   }

@@ -48,6 +48,12 @@ struct ShearData {
   double strain = 0;         ///< γ
   double stepsPerSecond = 0; ///< measured on the worker
   double tau = 0, tauMax = 0; ///< S: current τ and the largest equilibrated τ [P]
+  /// S: one point per equilibrated increment (τ/P, Φ, z, γ at equilibrium), the τ that
+  /// failed (-1: none yet), the budget per increment, μ_stat, Φ_iso of the packing from O.
+  struct SPoint { double tau, phi, z, strain; };
+  std::vector<SPoint> sPoints;
+  double failedTau = -1, muStat = 0, phiIso = 0;
+  unsigned long long sBudget = 0;
   bool finished = false;     ///< target strain reached
   size_t steadyFrom = 0;     ///< first sample of the steady part
   stats::BlockingResult mu, phi, z;  ///< averages over the steady part
@@ -153,6 +159,12 @@ class ShearLesson : public Lesson {
       pending_.strain = strain;
     if (pending_.procedureS && ImGui::SliderFloat("δτ / P", &dtau, 0.002f, 0.1f, "%.3f", ImGuiSliderFlags_Logarithmic))
       pending_.dtau = dtau;
+    if (pending_.procedureS) {
+      float budget = float(pending_.sBudget);
+      if (ImGui::SliderFloat("S budget (steps)", &budget, float(kMinSBudget), float(kMaxSBudget), "%.2g",
+                             ImGuiSliderFlags_Logarithmic))
+        pending_.sBudget = (unsigned long long)std::llround(budget);
+    }
     if (ImGui::Button("Show shear bands")) {
       applyBandsPreset(pending_);
       Reset();
@@ -194,14 +206,44 @@ class ShearLesson : public Lesson {
     if (shown_.valid) {
       ImGui::Text("phase %s   steps %llu   γ = %.3f", shown_.phase.c_str(), (unsigned long long)shown_.steps,
                   shown_.strain);
-      if (shown_.series.size() >= 16) {
+      if (shown_.phase == "D" && shown_.series.size() >= 16) {
         ImGui::Text("steady part from γ = %.2f:", shown_.series[shown_.steadyFrom].strain);
         ImGui::Text("  μ = %.4f ± %.4f", shown_.mu.mean, shown_.mu.error);
         ImGui::Text("  Φ = %.4f ± %.4f", shown_.phi.mean, shown_.phi.error);
         ImGui::Text("  z = %.3f ± %.3f", shown_.z.mean, shown_.z.error);
       }
-      if (shown_.phase == "S") ImGui::Text("τ = %.3f P, largest equilibrated τ = %.3f P", shown_.tau, shown_.tauMax);
+      if (shown_.phase == "S") drawStaticText(shown_);
     }
+  }
+
+  /// The S panel text: the budget against the paper's, the points so far, μ_stat at the end.
+  static void drawStaticText(const ShearData& d) {
+    ImGui::TextWrapped("Budget %s steps per τ increment — the paper uses 5×10⁷ (§II B 3). A τ that does not "
+                       "reach equilibrium within it ends the run, so a smaller budget can only stop earlier.",
+                       powerOfTen(double(d.sBudget)).c_str());
+    ImGui::Text("τ = %.3f P, largest equilibrated τ = %.3f P", d.tau, d.tauMax);
+    ImGui::Text("%zu equilibrated increments", d.sPoints.size());
+    if (d.sPoints.size() >= 2) {
+      const ShearData::SPoint &a = d.sPoints.front(), &b = d.sPoints.back();
+      ImGui::TextWrapped("Φ: %.4f at τ = 0, %.4f at τ = %.3f P (ΔΦ = %+.4f); γ grew by %.3f", a.phi, b.phi, b.tau,
+                         b.phi - a.phi, b.strain - a.strain);
+    }
+    if (d.failedTau >= 0)
+      ImGui::TextWrapped("Done: τ = %.3f P did not equilibrate; μ_stat = τ_max/P = %.3f (Eq. 19; Table VII: "
+                         "0.246 ± 0.022 at N = 256, 0.210 ± 0.007 at N = 500)",
+                         d.failedTau, d.muStat);
+  }
+
+  /// "2×10⁵" for 200000 (a budget on screen).
+  static std::string powerOfTen(double v) {
+    if (!(v > 0)) return "0";
+    const int e = int(std::floor(std::log10(v) + 1e-9));
+    const double m = v / std::pow(10.0, e);
+    static const char* sup[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
+    std::string exp;
+    for (char c : std::to_string(e)) exp += c == '-' ? "⁻" : sup[c - '0'];
+    const std::string mant = std::abs(m - 1) < 1e-9 ? "" : fmt("%g×", std::round(m * 100) / 100);
+    return mant + "10" + exp;
   }
 
   void Mouse(const MouseInput& m, const DrawContext&) override {
@@ -259,7 +301,8 @@ class ShearLesson : public Lesson {
     } else {
       render::addBandsPanel(f, band, d.bands, std::max(settings_.strain, d.strain), view_, fs);
     }
-    drawSeries(f, bot, d, fs);
+    if (d.phase == "S") drawStatic(f, bot, d, fs);
+    else drawSeries(f, bot, d, fs);
   }
 
  private:
@@ -312,6 +355,12 @@ class ShearLesson : public Lesson {
     d.tauMax = r.tauMax;
     d.finished = r.finished;
     d.status = r.status();
+    for (const StaticIncrement& inc : r.increments)
+      d.sPoints.push_back({inc.tau, inc.state.phi, inc.state.z, inc.state.strain});
+    d.failedTau = r.failedTau;
+    d.muStat = r.statics ? r.statics->summary().muStat : 0.0;
+    d.phiIso = r.phiIso;
+    d.sBudget = r.s.sBudget;
     if (r.series.size() >= 16) {
       std::vector<double> mu, phi, z;
       for (const Sample& s : r.series) mu.push_back(s.mu), phi.push_back(s.phi), z.push_back(s.z);
@@ -432,6 +481,71 @@ class ShearLesson : public Lesson {
       legendAboveData(p, fs);  // the series fills the plot's width as the strain grows
       render::PlotArea pa = render::addPlot(f, p);
       if (stats) errorBar(f, pa, S.back().strain, qs[i].avg->mean, qs[i].avg->error, kInk, fs);
+    }
+  }
+
+  /// Procedure S (§II B 3, Fig. 11): Φ, z and γ against τ/P, one point per equilibrated
+  /// increment, the failing τ marked once the driver stops; Φ_iso (the packing O made) as a
+  /// line, so "no dilatancy" is seen: Φ stays flat while τ rises to τ_max.
+  void drawStatic(render::Frame& f, const render::Rect& r, const ShearData& d, float fs) {
+    const float gap = 0.5f * fs, w = (r.w - 2 * gap) / 3;
+    struct Q {
+      const char* name;
+      const char* shortName;
+      const char* symbol;
+      double ShearData::SPoint::*field;
+      render::Rgba color;
+    } qs[3] = {{"packing fraction Φ against τ/P (cf. Fig. 11)", "Φ against τ/P", "Φ", &ShearData::SPoint::phi, kBlue},
+               {"coordination z against τ/P", "z against τ/P", "z", &ShearData::SPoint::z, kGreen},
+               {"shear strain γ against τ/P", "γ against τ/P", "γ", &ShearData::SPoint::strain, kRed}};
+    const double tauHi = std::max({d.tau, d.failedTau, 0.05}) + 0.5 * settings_.dtau;
+    for (int i = 0; i < 3; ++i) {
+      render::Rect pr{r.x + float(i) * (w + gap), r.y, w, r.h};
+      panelBackground(f, pr);
+      render::PlotDef p;
+      p.rect = pr;
+      p.fontSize = fs;
+      p.x.label = "τ / P";
+      p.y.label = qs[i].symbol;
+      p.title = fitTitle({qs[i].name, qs[i].shortName, qs[i].symbol}, fs, titleRoom(p));
+      p.x.autoRange = false;
+      p.x.min = 0;
+      p.x.max = tauHi;
+      render::Curve c;
+      c.color = qs[i].color;
+      c.width = 1.5f;
+      c.markers = true;
+      c.label = std::string(qs[i].symbol) + " at equilibrium";
+      for (const ShearData::SPoint& s : d.sPoints) c.x.push_back(s.tau), c.y.push_back(s.*qs[i].field);
+      if (c.x.empty()) {
+        placeholder(f, pr, p.title, fmt("first point when τ = 0 is in equilibrium (budget %.0e steps)", double(d.sBudget)), fs);
+        continue;
+      }
+      p.curves.push_back(c);
+      if (i == 0 && d.phiIso > 0) {
+        render::Curve iso;
+        iso.color = kInk;
+        iso.dash = 6;
+        iso.x = {0, tauHi};
+        iso.y = {d.phiIso, d.phiIso};
+        iso.label = "Φ_iso (after O)";
+        p.curves.push_back(iso);
+        // A flat Φ needs a y range wider than its scatter, else the noise looks like a trend.
+        p.y.autoRange = false;
+        double lo = d.phiIso, hi = d.phiIso;
+        for (double y : c.y) lo = std::min(lo, y), hi = std::max(hi, y);
+        const double half = std::max(0.01, 0.6 * (hi - lo));
+        p.y.min = 0.5 * (lo + hi) - half;
+        p.y.max = 0.5 * (lo + hi) + half;
+      }
+      legendAboveData(p, fs);
+      render::PlotArea pa = render::addPlot(f, p);
+      if (d.failedTau >= 0) {
+        render::addVerticalMarkers(f, pa, {d.failedTau}, kOrange, 2.0f, 5);
+        const std::string lab = fmt("fails at τ = %.3f P", d.failedTau);
+        const float x = std::max(pa.map(d.failedTau, pa.y0).x - 0.3f * fs, pa.area.x + textWidth(lab, 0.8f * fs));
+        f.text({x, pa.area.y + pa.area.h - 0.4f * fs}, lab, 0.8f * fs, kOrange, 1, 1);
+      }
     }
   }
 

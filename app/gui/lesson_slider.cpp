@@ -262,8 +262,9 @@ class SliderLesson : public Lesson {
     const float fs = ctx.fontSize;
     const Rect A = ctx.area;
     const SliderData& d = shown_;
-    f.text({A.x + fs, A.y + 1.7f * fs}, "Bumpy slider — friction without dilatancy" + (d.valid ? "   (" + d.profileName + ")" : std::string()),
-           1.25f * fs, kInk, 0, 1);
+    const std::string title =
+        "Bumpy slider — friction without dilatancy" + (d.valid ? "   (" + d.profileName + ")" : std::string());
+    f.text({A.x + fs, A.y + 1.7f * fs}, title, fitSize(title, 1.25f * fs, A.w - 2 * fs), kInk, 0, 1);
     const float top = A.y + 2.4f * fs, gap = 0.5f * fs, H = A.h - 2.4f * fs - gap;
     Rect scene{A.x, top, A.w, 0.5f * H};
     panelBackground(f, scene);
@@ -277,44 +278,55 @@ class SliderLesson : public Lesson {
     double R = std::hypot(fo.reaction.x, fo.reaction.y);
     double ang = std::atan2(fo.reaction.x, fo.reaction.y) * 180 / M_PI;  // from vertical, + leans back against F
     double slopeAng = std::atan(d.slope) * 180 / M_PI;
-    std::string l = fmt("W = %.3f    ", std::hypot(fo.weight.x, fo.weight.y));
-    l += (d.frame.hasPiston ? fmt("P = %.3f    ", fo.piston) : fmt("F = %.3f    ", fo.drive.x));
     auto noNegZero = [](double v, double eps) { return std::abs(v) < eps ? 0.0 : v; };  // no "-0.0°"
-    l += fmt("R = %.3f    R tilted %.1f° (tan = %.3f)    slope %.1f°", R, noNegZero(-ang, 0.05),
-             noNegZero(std::tan(-ang * M_PI / 180), 5e-4), noNegZero(slopeAng, 0.05));
-    f.text({scene.x + fs, scene.y + scene.h - 1.2f * fs}, l, 1.1f * fs, kInk, 0, 1);
-    std::string m = fmt("μ_S measured %s, analytic tan(φ0+ψmax) = %.4f", d.muStatic < 0 ? "(press Measure)" : fmt("%.4f", d.muStatic).c_str(),
-                        d.muStaticExpected);
-    if (d.piston) m += fmt("      μ_D running %.4f, slow limit (total rise / λ) = %.4f", d.running, d.muDynamicExpected);
-    else m += fmt("      F/W = %.3f %s μ_S", d.frame.muApplied, d.frame.muApplied < d.muStaticExpected ? "<" : "≥");
-    f.text({scene.x + fs, scene.y + scene.h - 2.6f * fs}, m, 1.05f * fs, kGrey, 0, 1);
+    const double W = std::hypot(fo.weight.x, fo.weight.y), tilt = noNegZero(-ang, 0.05);
+    const double tanTilt = noNegZero(std::tan(-ang * M_PI / 180), 5e-4), slope = noNegZero(slopeAng, 0.05);
+    const std::string push = d.frame.hasPiston ? fmt("P = %.3f", fo.piston) : fmt("F = %.3f", fo.drive.x);
+    // A narrow lesson area (1024x640 with a UI scale) takes the shorter wording of each line.
+    const float lineW = scene.w - 2 * fs;
+    const std::string l = fitLine({fmt("W = %.3f    %s    R = %.3f    R tilted %.1f° (tan = %.3f)    slope %.1f°", W,
+                                       push.c_str(), R, tilt, tanTilt, slope),
+                                   fmt("W = %.3f   %s   R = %.3f   R tilt %.1f°   slope %.1f°", W, push.c_str(), R, tilt, slope)},
+                                  1.1f * fs, lineW);
+    f.text({scene.x + fs, scene.y + scene.h - 1.2f * fs}, l, fitSize(l, 1.1f * fs, lineW), kInk, 0, 1);
+    const std::string measured = d.muStatic < 0 ? "(press Measure)" : fmt("%.4f", d.muStatic);
+    const std::string tail =
+        d.piston ? fmt("μ_D running %.4f, slow limit (total rise / λ) = %.4f", d.running, d.muDynamicExpected)
+                 : fmt("F/W = %.3f %s μ_S", d.frame.muApplied, d.frame.muApplied < d.muStaticExpected ? "<" : "≥");
+    const std::string tailShort = d.piston ? fmt("μ_D %.4f, slow limit %.4f", d.running, d.muDynamicExpected) : tail;
+    const std::string m =
+        fitLine({fmt("μ_S measured %s, analytic tan(φ0+ψmax) = %.4f      %s", measured.c_str(), d.muStaticExpected, tail.c_str()),
+                 fmt("μ_S measured %s, analytic %.4f   %s", d.muStatic < 0 ? "—" : measured.c_str(), d.muStaticExpected,
+                     tailShort.c_str())},
+                1.05f * fs, lineW);
+    f.text({scene.x + fs, scene.y + scene.h - 2.6f * fs}, m, fitSize(m, 1.05f * fs, lineW), kGrey, 0, 1);
 
     const float by = top + scene.h + gap, bh = A.h - (by - A.y);
     const float w = (A.w - 2 * gap) / 3;
-    auto plot = [&](float x, const std::string& title, const std::string& ylab, const std::vector<double>& xs,
+    auto plot = [&](float x, const std::vector<std::string>& titles, const std::string& ylab, const std::vector<double>& xs,
                     const std::vector<double>& ys, const render::Rgba& c) {
       Rect pr{x, by, w, bh};
       panelBackground(f, pr);
       render::PlotDef p;
       p.rect = pr;
       p.fontSize = fs;
-      p.title = title;
       p.x.label = "time t / √(Mλ/W)";
       p.y.label = ylab;
+      p.title = fitTitle(titles, fs, titleRoom(p));
       p.legend = render::Legend::None;
       render::Curve cv;
       cv.x = xs, cv.y = ys, cv.color = c;
       p.curves.push_back(cv);
       if (xs.size() < 2) {
-        placeholder(f, pr, title, "press play", fs);
+        placeholder(f, pr, p.title, "press play", fs);
         return;
       }
       render::addPlot(f, p);
     };
     std::vector<double> tr(d.t);
     for (double& t : tr) t /= d.timeUnit;
-    plot(A.x, "Height of the slider x₂(t)", "x₂ / λ", tr, d.x2, kBlue);
-    plot(A.x + w + gap, "Horizontal travel x₁(t)", "x₁ / λ", tr, d.x1, kRed);
+    plot(A.x, {"Height of the slider x₂(t)", "Height x₂(t)", "x₂(t)"}, "x₂ / λ", tr, d.x2, kBlue);
+    plot(A.x + w + gap, {"Horizontal travel x₁(t)", "Travel x₁(t)", "x₁(t)"}, "x₁ / λ", tr, d.x1, kRed);
     drawFriction(f, {A.x + 2 * (w + gap), by, w, bh}, d, fs);
   }
 
@@ -326,9 +338,9 @@ class SliderLesson : public Lesson {
     render::PlotDef p;
     p.rect = pr;
     p.fontSize = fs;
-    p.title = "μ_S and μ_D vs speed";
     p.x.label = "log₁₀ I_toy";  // I_toy = (V/λ)√(MH/W) (docs/gui.md)
     p.y.label = "μ";
+    p.title = fitTitle({"μ_S and μ_D vs speed", "μ_S, μ_D vs speed", "μ_S, μ_D"}, fs, titleRoom(p));
     // Room above μ_S for its label; zero at the bottom; lines labelled at their ends (no
     // legend over the data).
     double top = std::max(d.muStaticExpected, d.muStatic);
@@ -356,11 +368,18 @@ class SliderLesson : public Lesson {
     render::PlotArea pa = render::addPlot(f, p);
     // Labels just above the lines, at the left; the slow-speed limit marked at the slow end.
     render::P2 s0 = pa.map(x0, d.muStaticExpected), l0 = pa.map(x0, d.muDynamicExpected);
-    f.text({s0.x + 0.4f * fs, s0.y - 0.3f * fs}, fmt("μ_S = %.3f", d.muStaticExpected), fs, kBlue, 0, 1);
-    f.text({l0.x + 1.0f * fs, l0.y - 0.3f * fs}, fmt("μ_D slow limit = %.3f", d.muDynamicExpected), fs, kInk, 0, 1);
+    // Inside the plot area, in the shorter wording (then smaller) when the plot is narrow.
+    const std::string sLab = fmt("μ_S = %.3f", d.muStaticExpected);
+    const std::string lLab = fitLine({fmt("μ_D slow limit = %.3f", d.muDynamicExpected), fmt("μ_D = %.3f", d.muDynamicExpected)},
+                                     fs, pa.area.w - 1.3f * fs);
+    f.text({s0.x + 0.4f * fs, s0.y - 0.3f * fs}, sLab, fitSize(sLab, fs, pa.area.w - 0.7f * fs), kBlue, 0, 1);
+    f.text({l0.x + 1.0f * fs, l0.y - 0.3f * fs}, lLab, fitSize(lLab, fs, pa.area.w - 1.3f * fs), kInk, 0, 1);
     f.fillRect({l0.x, l0.y - 0.35f * fs, 0.7f * fs, 0.7f * fs}, kInk, true);
-    f.text({pa.area.x + pa.area.w - 0.3f * fs, pa.area.y + pa.area.h - 0.4f * fs},
-           d.sweep.empty() ? "press “μ_D vs V”" : "red: μ_D measured", fs, d.sweep.empty() ? kGrey : kRed, 1, 1);
+    const std::string hint = fitLine(d.sweep.empty() ? std::vector<std::string>{"press “μ_D vs V”", "“μ_D vs V”"}
+                                                     : std::vector<std::string>{"red: μ_D measured", "red: μ_D"},
+                                     fs, pa.area.w - 0.6f * fs);
+    f.text({pa.area.x + pa.area.w - 0.3f * fs, pa.area.y + pa.area.h - 0.4f * fs}, hint,
+           fitSize(hint, fs, pa.area.w - 0.6f * fs), d.sweep.empty() ? kGrey : kRed, 1, 1);
   }
 
  private:

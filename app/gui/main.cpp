@@ -340,6 +340,7 @@ struct App {
   struct {
     bool helpVisible = true;
     float overflowX = 0, overflowY = 0;  ///< panel content beyond its width / height [px]
+    float lessonOverflowX = 0;           ///< lesson text beyond the window's left/right edges [px]
   } layout;  ///< printed at the end of an automation run (tests)
   std::unique_ptr<render::MovieWriter> movie;
   std::string moviePath;
@@ -657,6 +658,18 @@ struct Loop {
   int rc = 0;
 };
 
+/// How far the lesson's horizontal texts run past the window's left or right edge [px] (0: none),
+/// measured with the renderer's font: the layout check of the tests (a clipped label).
+float textOverflowX(const render::Frame& f) {
+  float over = 0;
+  for (const render::Text& t : f.texts) {
+    if (t.vertical || t.text.empty()) continue;
+    const float w = gui::textWidth(t.text, t.size), x0 = t.pos.x - t.alignX * w;
+    over = std::max({over, -x0, x0 + w - float(f.width)});
+  }
+  return std::max(0.0f, std::floor(over));
+}
+
 /// Mouse, the lesson's frame description through beadpack's renderer, and the status line.
 /// Returns the panel width [framebuffer px].
 float drawLesson(App& app, Loop& L) {
@@ -689,6 +702,7 @@ float drawLesson(App& app, Loop& L) {
   f.background = {0.92f, 0.92f, 0.94f, 1};
   try {
     app.lesson->Draw(f, ctx);
+    app.layout.lessonOverflowX = textOverflowX(f);
   } catch (const std::exception& e) {
     f.text({ctx.area.x + 20, ctx.area.y + 40}, std::string("cannot draw: ") + e.what(), 16, {0.8f, 0.1f, 0.1f, 1});
   }
@@ -751,8 +765,11 @@ void reportAutomation(const App& app, const Loop& L) {
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - L.tCount).count();
   std::fprintf(stderr, "beadpack-gui: lesson %s, %ld frames in %.2f s (%.1f fps), %dx%d, %s\n", app.lessonName.c_str(),
                L.frame, s, double(L.frame) / s, L.fbw, L.fbh, app.lesson->Status().c_str());
-  std::fprintf(stderr, "beadpack-gui: layout: help_visible=%d panel_overflow_x=%.0f panel_overflow_y=%.0f scale=%.2f\n",
-               int(app.layout.helpVisible), app.layout.overflowX, app.layout.overflowY, app.scale);
+  std::fprintf(stderr,
+               "beadpack-gui: layout: help_visible=%d panel_overflow_x=%.0f panel_overflow_y=%.0f scale=%.2f "
+               "lesson_overflow_x=%.0f\n",
+               int(app.layout.helpVisible), app.layout.overflowX, app.layout.overflowY, app.scale,
+               app.layout.lessonOverflowX);
   for (const std::string& e : app.errors) std::fprintf(stderr, "beadpack-gui: shown in the window: %s\n", e.c_str());
 }
 

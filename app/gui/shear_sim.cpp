@@ -24,6 +24,12 @@ void applyShearPreset(ShearSettings& s, const app::Preset& p) {
   if (p.shear.inertia) s.inertia = *p.shear.inertia;
   if (p.shear.strain) s.strain = *p.shear.strain;
   if (p.statics.dtau) s.dtau = *p.statics.dtau;
+  if (p.statics.maxStepsPerIncrement) {
+    if (*p.statics.maxStepsPerIncrement < kMinSBudget || *p.statics.maxStepsPerIncrement > kMaxSBudget)
+      throw SettingError("preset '" + p.name + "': max_steps_per_increment = " +
+                         std::to_string(*p.statics.maxStepsPerIncrement) + " is beyond the GUI's range 1000..50000000");
+    s.sBudget = *p.statics.maxStepsPerIncrement;
+  }
 }
 
 bool setShearSetting(ShearSettings& s, const std::string& k, const std::string& v) {
@@ -36,7 +42,7 @@ bool setShearSetting(ShearSettings& s, const std::string& k, const std::string& 
   else if (k == "procedure") s.procedureS = parseChoice(k, v, {"D", "S"}) == "S";
   else if (k == "strain") s.strain = parseNumber(k, v, 0.01, 100);
   else if (k == "dtau") s.dtau = parseNumber(k, v, 1e-4, 0.5);
-  else if (k == "s_budget") s.sBudget = (unsigned long long)parseInteger(k, v, 1000, 50000000);
+  else if (k == "s_budget") s.sBudget = (unsigned long long)parseInteger(k, v, (long long)kMinSBudget, (long long)kMaxSBudget);
   else if (k == "speed") s.stepsPerTick = int(parseInteger(k, v, 1, 20000));
   else if (k == "threads") s.threads = int(parseInteger(k, v, 1, 64));
   else if (k == "skip_o") s.skipO = parseBool(k, v);
@@ -81,7 +87,7 @@ void ShearRun::reset(const ShearSettings& settings) {
   a.phi0 = s.phi0;
   sys = std::make_unique<System>(makeGasSystem(def, a));
   sys->setControl(isotropicControl(1.0));
-  rateClock = std::chrono::steady_clock::now();
+  rateClock = oStart = std::chrono::steady_clock::now();
 }
 
 void ShearRun::tick() {
@@ -114,7 +120,17 @@ void ShearRun::tick() {
       tau = statics->tau();
       tauMax = statics->summary().tauMax;
       incrementStart = statics->state().incrementStartStep;
-      if (ev == StaticDriver::Event::Finished) finished = true;
+      // One point per equilibrated increment, as runProcedureS collects them; the failing
+      // increment's τ ends the run (Fig. 11: each curve stops at τ_max).
+      const auto& log = statics->state().log;
+      if (ev != StaticDriver::Event::Running && !log.empty()) {
+        if (log.back().equilibrated) increments.push_back(statics->lastIncrement());
+        else failedTau = log.back().tau, failure = log.back().failure;
+      }
+      if (ev == StaticDriver::Event::Finished) {
+        finished = true;
+        sSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - sStart).count();
+      }
     }
   }
   rateSteps += done;
@@ -153,6 +169,8 @@ void ShearRun::startShear() {
     sd.inertia = s.inertia;
     sampleEvery = std::max<uint64_t>(1, sampleInterval(sy, sd));
   } else {
+    sStart = std::chrono::steady_clock::now();
+    oSeconds = std::chrono::duration<double>(sStart - oStart).count();
     StaticDef d;
     d.tauStep = s.dtau;
     d.maxStepsPerIncrement = s.sBudget;
@@ -194,10 +212,14 @@ std::string ShearRun::status() const {
   else
     st = fmt("Procedure S: τ = %.3f P (largest equilibrated %.3f P), γ = %.3f; step %llu of this increment's "
              "budget %.2g (paper: 5e7)",
-             tau, tauMax, sy.shearStrain(), (unsigned long long)statics->stepsInIncrement(), double(s.sBudget));
+             tau, tauMax, sy.shearStrain(), (unsigned long long)statics->stepsInIncrement(), double(s.sBudget)) +
+         fmt("; %zu increments in equilibrium", increments.size());
+  if (phase == 'S' && !finished)
+    st += fmt("; O took %.0f s, S running %.0f s", oSeconds,
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - sStart).count());
   if (finished && phase == 'S')
-    st += fmt("  — done: mu_stat = %.3f (τ = %.3f did not equilibrate within the budget)", statics->summary().muStat,
-              tau);
+    st += fmt("  — done: mu_stat = %.3f (τ = %.3f did not equilibrate within the budget); O took %.0f s, S %.0f s",
+              statics->summary().muStat, tau, oSeconds, sSeconds);
   else if (finished) st += "  — done (raise 'stop at strain' and reset to go further)";
   return st;
 }

@@ -19,6 +19,7 @@ namespace bp::gui {
 
 inline constexpr unsigned kMaxBeads = 4000;  // the GUI's limit (issue 7)
 inline constexpr unsigned kMinBeads = 50;
+inline constexpr unsigned long long kMinSBudget = 1000, kMaxSBudget = 50000000;  ///< S: steps per increment
 
 /// What the user chooses (Box2D-style Def: one line and unit per field).
 struct ShearSettings {
@@ -58,6 +59,15 @@ struct ShearRun {
   double nextBand = 0;
   double tau = 0, tauMax = 0;            ///< S: current and largest equilibrated τ [P]
   std::unique_ptr<StaticDriver> statics; ///< S: the same driver as `beadpack static`
+  /// S: the equilibrated increments so far (the driver's StaticIncrement at each
+  /// IncrementDone, τ ascending, τ = 0 first): Φ, z and γ against τ/P (Fig. 11).
+  std::vector<StaticIncrement> increments;
+  double failedTau = -1;                 ///< S: the τ that did not equilibrate [P] (-1: none yet)
+  std::string failure;                   ///< S: why it did not (the driver's record)
+  /// Wall-clock times for the status line (teachers plan with them, docs/teachers.md):
+  /// when O started, how long O took, when S started and how long S ran to its end.
+  std::chrono::steady_clock::time_point oStart{}, sStart{};
+  double oSeconds = 0, sSeconds = 0;
   uint64_t incrementStart = 0;
   bool finished = false;                 ///< the target strain was reached
   bool skipO = false;                    ///< shear now, without waiting for O's equilibrium

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # beadpack-gui in class (issue 18): recordings keep real time; a run file replays to its last
-# snapshot; every lesson lays out at 1024x640 and 1920x1080 (non-blank, Help button inside the
-# window, no panel content wider than the panel) and at --scale 1.5. Small N, few frames.
+# snapshot (D, imported, Q); every lesson lays out at 1024x640 and 1920x1080 (non-blank, Help
+# button inside the window, no panel content wider than the panel) and at --scale 1.5 (1.3 at
+# 1024x640 for the slider); a Q run drives the analogy and gives the friction lesson its I = 0
+# point (issue 17). Procedure S's state: tests/gui/static.sh. Small N, few frames.
 #   classroom.sh GUI SCRATCH BEADPACK
 set -u
 gui="$(realpath "$1")"; scratch="$2"; bp="$(realpath "$3")"
@@ -49,8 +51,32 @@ xrun --size 1280x720 pack.h5 --frames 3 >pack.out 2>pack.err || { echo "FAIL: re
 xrun --size 1280x720 imported.h5 --set replay_speed=4 --set loop=off --frames 120 >imp.out 2>imp.err \
   || { echo "FAIL: replay of an imported run rc=$?"; cat imp.err; fail=1; }
 grep -q "snapshot $snaps/$snaps, .*end of run" imp.err || { echo "FAIL: imported replay did not reach its end:"; cat imp.err; fail=1; }
+# A procedure-Q run (athermal quasistatic shear, I = 0; issue 17): it replays to its end, the
+# analogy lesson replays it with one slider fall per stress drop to its last strain, and the
+# friction lesson shows its I = 0 point with analyze's numbers (one analysis).
+"$bp" quasistatic pack.h5 --strain 0.05 --dgamma 1e-3 --snapshot-every-strain 0.01 -o q.h5 >q.log 2>&1 \
+  || { echo "FAIL: quasistatic"; cat q.log; exit 1; }
+qsnaps=$("$bp" info q.h5 | awk '/^ *snapshots/ {print $2 + 0; exit}')
+xrun --size 1280x720 q.h5 --set replay_speed=4 --set loop=off --frames 120 >qreplay.out 2>qreplay.err \
+  || { echo "FAIL: replay of a Q run rc=$?"; cat qreplay.err; fail=1; }
+grep -q "snapshot $qsnaps/$qsnaps, .*end of run" qreplay.err || { echo "FAIL: Q replay did not reach $qsnaps/$qsnaps:"; cat qreplay.err; fail=1; }
+qend=$("$bp" info q.h5 --json 2>/dev/null | python3 -c 'import json,sys; print("%.4f" % json.load(sys.stdin)["series_strain_range"][1])' 2>/dev/null)
+for size in 1024x640 1920x1080; do
+  shot "analogy_q_$size" $size --lesson analogy --set file=q.h5 --set replay_speed=4 --frames 150
+  grep -q "analogy replay q.h5 (procedure Q): γ = ${qend:-x} of ${qend:-x}, snapshot $qsnaps/$qsnaps, .*end of run" "analogy_q_$size.err" \
+    || { echo "FAIL: analogy replay of the Q run did not reach its end (γ = ${qend:-?}):"; cat "analogy_q_$size.err"; fail=1; }
+done
+qa=$("$bp" analyze q.h5 --json | python3 -c 'import json,sys; j=json.load(sys.stdin); print("%.4f %.4f" % (j["mu"], j["phi"]))')
+set -- $qa
+for size in 1024x640 1920x1080; do
+  shot "friction_q_$size" $size --lesson friction --set runs=q.h5 --set live=off --frames 3
+  grep -q "Q, I = 0 μ\* = $1 Φ = $2" "friction_q_$size.err" \
+    || { echo "FAIL: the friction lesson's Q point differs from analyze ($qa):"; cat "friction_q_$size.err"; fail=1; }
+done
+
 # Bad replay input: exit 2, one line, before any window.
-for args in "missing.h5" "run.h5 --lesson shear" "--lesson replay --set replay_speed=8" "run.h5 --set snapshot=999" "run.h5 run.h5"; do
+for args in "missing.h5" "run.h5 --lesson shear" "--lesson replay --set replay_speed=8" "run.h5 --set snapshot=999" "run.h5 run.h5" \
+            "--lesson analogy --set file=missing.h5" "--lesson analogy --set file=pack.h5" "--lesson analogy --set file=q.h5 --set replay_speed=9"; do
   # shellcheck disable=SC2086
   xrun $args >bad.out 2>bad.err; rc=$?
   if [ $rc -ne 2 ] || [ "$(wc -l <bad.err)" -ne 1 ]; then echo "FAIL: '$args' gave rc=$rc:"; cat bad.err; fail=1; fi
@@ -74,7 +100,11 @@ for size in 1024x640 1920x1080; do
   shot "collision_$size" $size --lesson collision --paused --wait-ready 60 --frames 3
   shot "analogy_$size" $size --lesson analogy --set n=100 --paused --frames 3
   shot "replay_$size" $size run.h5 --paused --frames 3
+  shot "friction_$size" $size --lesson friction --set n=100 --paused --frames 3
 done
+# The slider's panel at 1024x640 with --scale 1.3 (its text was cut at the right edge).
+shot slider_1024_scaled 1024x640 --lesson slider --paused --wait-ready 60 --frames 3 --scale 1.3
+shot slider_1024_piston 1024x640 --lesson slider --set mode=piston --paused --wait-ready 60 --frames 3 --scale 1.3
 # Projector: --scale 1.5 at 1920x1080 enlarges the panel (the picture changes) and still lays out.
 shot slider_scaled 1920x1080 --lesson slider --paused --wait-ready 60 --frames 3 --scale 1.5
 "$gui" --image-diff slider_1920x1080.png slider_scaled.png >scale.diff
