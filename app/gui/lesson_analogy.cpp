@@ -110,7 +110,7 @@ SliderChoice chooseSlider(const AnalogySettings& s, const AnalogyRun* file = nul
   std::string src = std::string("μ_S ") + (s.muStatic > 0 ? "set" : "from Eq. 20") + ", μ_D ";
   if (s.muDynamic > 0) src += "set";
   else if (file && file->mu > 0)
-    c.muDynamic = file->mu, src += file->steady ? "of the run (analyze)" : "of the run (analyze, no steady part found)";
+    c.muDynamic = file->mu, src += "of the run";  // analyze's μ; the panel says whether a steady part was found
   else src += "from Eq. 12";
   toy::ProfileDef pd;
   pd.wavelength = 1;
@@ -285,6 +285,9 @@ class AnalogyLesson : public Lesson {
                          "the series is a fall of the slider.",
                          pending_.file.c_str(), file_ ? file_->run.params.procedure.c_str() : "?",
                          file_ ? file_->run.params.n : 0u);
+    if (file_ && !pending_.file.empty() && pending_.muDynamic <= 0)
+      ImGui::TextWrapped("μ_D = %.4f: the run's μ of `beadpack analyze`%s.", file_->mu,
+                         file_->steady ? "" : " (no steady part detected: over analyze's fallback window)");
     try {
       SliderChoice c = chooseSlider(pending_, pending_.file.empty() ? nullptr : file_.get());
       ImGui::TextWrapped("μ_S = %.3f   μ_D = %.3f   f = μ_D/μ_S = %.2f", c.muStatic, c.muDynamic,

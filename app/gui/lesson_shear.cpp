@@ -105,7 +105,8 @@ class ShearLesson : public Lesson {
   }
   std::string Keys() const override {
     return "n (50..4000 beads), kappa (κ), zeta (ζ), inertia (I), seed, phi0, procedure (D|S), strain (stop at γ),\n"
-           "dtau (S: τ step), speed (steps per tick), threads, chains (on|off), color (velocity|contacts|force|uniform),\n"
+           "dtau (S: τ step), s_budget (S: steps per τ increment, 1000..5e7; paper 5e7),\n"
+           "speed (steps per tick), threads, chains (on|off), color (velocity|contacts|force|uniform),\n"
            "camera (oblique|front|side|top), orbit (deg), zoom, skip_o (on: shear without waiting for O's equilibrium),\n"
            "bands (on: the 'show shear bands' preset: N 400, κ 1000, I 0.001),\n"
            "right_view (profile|bands: what a narrow window shows beside the packing)";
@@ -530,15 +531,19 @@ class ShearLesson : public Lesson {
         iso.y = {d.phiIso, d.phiIso};
         iso.label = "Φ_iso (after O)";
         p.curves.push_back(iso);
-        // A flat Φ needs a y range wider than its scatter, else the noise looks like a trend.
-        p.y.autoRange = false;
-        double lo = d.phiIso, hi = d.phiIso;
-        for (double y : c.y) lo = std::min(lo, y), hi = std::max(hi, y);
-        const double half = std::max(0.01, 0.6 * (hi - lo));
-        p.y.min = 0.5 * (lo + hi) - half;
-        p.y.max = 0.5 * (lo + hi) + half;
       }
       legendAboveData(p, fs);
+      if (i == 0) {
+        // Φ on the scale of the inertial dilation the D lesson shows (ΔΦ ≈ 0.01 at I = 0.02,
+        // Eq. 17): a fixed span of ±0.005 at least, else a scatter of 10⁻⁴ fills the plot and
+        // looks like a trend. The data in the lower part, the legend above it.
+        double lo = d.phiIso > 0 ? d.phiIso : c.y.front(), hi = lo;
+        for (double y : c.y) lo = std::min(lo, y), hi = std::max(hi, y);
+        const double half = std::max(0.005, 0.6 * (hi - lo)), mid = 0.5 * (lo + hi);
+        p.y.autoRange = false;
+        p.y.min = mid - half;
+        p.y.max = mid + 1.6 * half;
+      }
       render::PlotArea pa = render::addPlot(f, p);
       if (d.failedTau >= 0) {
         render::addVerticalMarkers(f, pa, {d.failedTau}, kOrange, 2.0f, 5);

@@ -20,7 +20,7 @@ shot() {  # shot NAME WxH args...: screenshot at that size, non-blank, layout li
   awk -v want="$size" '{split($1,w,"="); split($2,h,"="); split($3,c,"="); split($4,b,"=");
        exit !(w[2] "x" h[2] == want && c[2] > 50 && b[2] > 0.10)}' "$name.info" \
     || { echo "FAIL: $name screenshot blank or of the wrong size: $(cat "$name.info")"; fail=1; }
-  grep -q "help_visible=1 panel_overflow_x=0 " "$name.err" \
+  grep -q "help_visible=1 panel_overflow_x=0 .* lesson_overflow_x=0$" "$name.err" \
     || { echo "FAIL: $name layout: $(grep 'layout:' "$name.err")"; fail=1; }
 }
 

@@ -59,9 +59,10 @@ bad --save-settings /proc/x.toml --frames 1
 # 3. Presets: every preset with a [gui] lesson opens that lesson (at the default scale).
 rm -rf config
 presets=$("$gui" --list | awk '$1 == "preset" && $2 ~ /^classroom-/ {print $2}')
-[ "$(echo "$presets" | wc -w)" -ge 6 ] || { echo "FAIL: fewer than 6 classroom presets: $presets"; fail=1; }
+[ "$(echo "$presets" | wc -w)" -ge 7 ] || { echo "FAIL: fewer than 7 classroom presets: $presets"; fail=1; }
 for p in $presets; do
   want=${p#classroom-}
+  [ "$want" = static ] && want=shear  # procedure S is the shear lesson's (tests/gui/static.sh)
   ok "preset_$p" --preset "$p" --paused --frames 2 --size 1024x640 --screenshot "preset_$p.png"
   grep -q "lesson $want," "preset_$p.err" || { echo "FAIL: preset $p did not open lesson $want:"; cat "preset_$p.err"; fail=1; }
 done

@@ -21,7 +21,7 @@ layout_ok() {  # layout_ok NAME SIZE: screenshot of that size, non-blank, layout
   awk -v want="$2" '{split($1,w,"="); split($2,h,"="); split($3,c,"="); split($4,b,"=");
        exit !(w[2] "x" h[2] == want && c[2] > 50 && b[2] > 0.10)}' "$1.info" \
     || { echo "FAIL: $1 screenshot blank or of the wrong size: $(cat "$1.info")"; fail=1; }
-  grep -q "help_visible=1 panel_overflow_x=0 " "$1.err" || { echo "FAIL: $1 layout: $(grep 'layout:' "$1.err")"; fail=1; }
+  grep -q "help_visible=1 panel_overflow_x=0 .* lesson_overflow_x=0$" "$1.err" || { echo "FAIL: $1 layout: $(grep 'layout:' "$1.err")"; fail=1; }
 }
 
 # 1. The preset: procedure O (256 beads), then S; a few increments in equilibrium.
