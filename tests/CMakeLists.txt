@@ -68,6 +68,8 @@ if(TARGET beadpack-gui)
              $<TARGET_FILE:beadpack>)
     set_tests_properties(gui.${name} PROPERTIES TIMEOUT 420)
   endforeach()
+  # gui.static packs 256 beads (procedure O, ~45 s on a loaded 2-core machine) before its S checks.
+  set_tests_properties(gui.static PROPERTIES TIMEOUT 720)
 endif()
 # ---- end of beadpack-gui ------------------------------------------------------------------
 

@@ -185,7 +185,9 @@ class AnalogyLesson : public Lesson {
     l.push_back({"profile", pending_.profile});
     l.push_back({"mu_static", settingNumber(pending_.muStatic)});
     l.push_back({"mu_dynamic", settingNumber(pending_.muDynamic)});
-    l.push_back({"strain_period", settingNumber(pending_.strainPeriod)});
+    // In file mode the period comes from the run's drops unless it was set: save it only then.
+    if (pending_.file.empty() || pending_.strainPeriodSet)
+      l.push_back({"strain_period", settingNumber(pending_.strainPeriod)});
     if (!pending_.file.empty()) {
       l.push_back({"file", std::filesystem::absolute(pending_.file).string()});
       l.push_back({"replay_speed", settingNumber(pending_.replaySpeed)});
@@ -278,7 +280,7 @@ class AnalogyLesson : public Lesson {
     if (ImGui::SliderFloat("μ_S (0: paper)", &muS, 0.0f, 0.5f, "%.3f")) pending_.muStatic = muS;
     if (ImGui::SliderFloat("μ_D (0: paper)", &muD, 0.0f, 0.5f, "%.3f")) pending_.muDynamic = muD;
     if (ImGui::SliderFloat("strain per λ", &per, 0.005f, 0.5f, "%.3f", ImGuiSliderFlags_Logarithmic))
-      pending_.strainPeriod = per;
+      pending_.strainPeriod = per, pending_.strainPeriodSet = true;
     // What the pending settings give, before Reset: f and the profile change with N and I.
     if (!pending_.file.empty())
       ImGui::TextWrapped("Replaying %s (procedure %s, N = %u): the piston follows its strain; each stress drop of "

@@ -222,8 +222,8 @@ class ShearLesson : public Lesson {
     ImGui::TextWrapped("Budget %s steps per τ increment — the paper uses 5×10⁷ (§II B 3). A τ that does not "
                        "reach equilibrium within it ends the run, so a smaller budget can only stop earlier.",
                        powerOfTen(double(d.sBudget)).c_str());
-    ImGui::Text("τ = %.3f P, largest equilibrated τ = %.3f P", d.tau, d.tauMax);
-    ImGui::Text("%zu equilibrated increments", d.sPoints.size());
+    ImGui::TextWrapped("τ = %.3f P, largest equilibrated τ = %.3f P; %zu increments in equilibrium", d.tau, d.tauMax,
+                       d.sPoints.size());
     if (d.sPoints.size() >= 2) {
       const ShearData::SPoint &a = d.sPoints.front(), &b = d.sPoints.back();
       ImGui::TextWrapped("Φ: %.4f at τ = 0, %.4f at τ = %.3f P (ΔΦ = %+.4f); γ grew by %.3f", a.phi, b.phi, b.tau,
@@ -519,7 +519,7 @@ class ShearLesson : public Lesson {
       c.label = std::string(qs[i].symbol) + " at equilibrium";
       for (const ShearData::SPoint& s : d.sPoints) c.x.push_back(s.tau), c.y.push_back(s.*qs[i].field);
       if (c.x.empty()) {
-        placeholder(f, pr, p.title, fmt("first point when τ = 0 is in equilibrium (budget %.0e steps)", double(d.sBudget)), fs);
+        placeholder(f, pr, p.title, d.failedTau >= 0 ? "τ = 0 did not equilibrate" : "waiting for τ = 0", fs);
         continue;
       }
       p.curves.push_back(c);
