@@ -8,6 +8,7 @@
 #include "beadpack/measure.h"
 #include "beadpack/quasistatic.h"
 #include "beadpack/statistics.h"
+#include "quasistatic.h"
 #include "run_common.h"
 
 namespace bp::app {
@@ -262,9 +263,17 @@ void steadyStateAnalysis(const io::RunData& run, const std::string& file, const 
   const SeriesColumns c = seriesColumns(run);
   size_t start = 0;
   bool found = true;
+  const char* rule = o.fromStrain >= 0 ? "from_strain" : run.params.procedure == "Q" ? "q_window" : "detected";
   if (o.fromStrain >= 0) {
     while (start < S.size() && c.strain[start] < o.fromStrain) ++start;
     if (S.size() - start < 16) throw cli::InputError("fewer than 16 samples after --from-strain");
+  } else if (run.params.procedure == "Q") {
+    // Procedure Q: the fixed window of app/quasistatic.h (one μ_Q for analyze, quasistatic
+    // --json, the sweep and render), at least the last 16 rows.
+    const double from = qWindowStart(c.strain.back());
+    while (start < S.size() && c.strain[start] < from) ++start;
+    start = std::min(start, S.size() - 16);
+    found = false;
   } else {
     start = stats::steadyStart({c.s12, c.phi, c.z, c.dec}, 2.5, found);
   }
@@ -296,6 +305,7 @@ void steadyStateAnalysis(const io::RunData& run, const std::string& file, const 
   localizationAnalysis(run, start, j);
   j["steady_from_strain"] = c.strain[start];
   j["steady_detected"] = found;
+  j["steady_rule"] = rule;  // --from-strain, procedure Q's fixed window, or detected
   j["samples_used"] = S.size() - start;
   j["strain_range"] = {c.strain.front(), c.strain.back()};
   j["inertia"] = run.params.inertia;

@@ -20,7 +20,7 @@ foreach(src ${BEADPACK_TESTS})
   target_compile_definitions(${name} PRIVATE BEADPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              BEADPACK_BINARY_DIR="${PROJECT_BINARY_DIR}")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS unit)
 endforeach()
 # Command-line tests (bad input, JSON keys) live in tests/cli/*.sh, one ctest each; only
 # when the app layer (the beadpack executable) is part of this build.
