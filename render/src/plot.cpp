@@ -256,17 +256,33 @@ PlotArea addPlot(Frame& f, const PlotDef& def) {
     f.text({A.x + A.w / 2, A.y + A.h + 1.75f * fs}, def.x.label, 1.1f * fs, kInk, 0.5f, 0);
   if (!def.y.label.empty())
     f.text({def.rect.x + 1.3f * fs, A.y + A.h / 2}, def.y.label, 1.1f * fs, kInk, 0.5f, 0.5f, true);
-  if (!def.title.empty())
-    f.text({A.x + A.w / 2, def.rect.y + 1.4f * fs}, def.title, 1.15f * fs, kInk, 0.5f, 1);
+  if (!def.title.empty()) {
+    // Centred over the plot area; a title wider than the panel allows there gets a smaller
+    // font (down to 0.6 of the panel's) instead of running into the neighbouring panel.
+    const float cx = A.x + A.w / 2, room = 2 * std::min(cx - def.rect.x, def.rect.x + def.rect.w - cx);
+    float tfs = 1.15f * fs;
+    const float tw = textWidth(def.title, tfs);
+    if (tw > room && room > 0) tfs = std::max(0.6f * fs, tfs * room / tw);
+    f.text({cx, def.rect.y + 1.4f * fs}, def.title, tfs, kInk, 0.5f, 1);
+  }
 
   // Legend.
   std::vector<const Curve*> entries;
   for (const Curve& c : def.curves)
     if (!c.label.empty()) entries.push_back(&c);
   if (def.legend != Legend::None && !entries.empty()) {
-    float row = 1.35f * fs, sample = 2.0f * fs, pad = 0.5f * fs;
+    // A legend wider than the plot area (a narrow panel) gets a smaller font, down to half
+    // the panel's, instead of running over the neighbouring panel.
+    auto legendWidth = [&](float lfs) {
+      float tw = 0;
+      for (auto* c : entries) tw = std::max(tw, textWidth(c->label, lfs));
+      return tw + 2.0f * lfs + 3 * 0.5f * lfs + 2 * 0.5f * lfs;  // text, sample, pads, margins
+    };
+    float lfs = fs;
+    if (legendWidth(fs) > A.w) lfs = std::max(0.5f * fs, fs * A.w / legendWidth(fs));
+    float row = 1.35f * lfs, sample = 2.0f * lfs, pad = 0.5f * lfs;
     float w = 0;
-    for (auto* c : entries) w = std::max(w, textWidth(c->label, fs));
+    for (auto* c : entries) w = std::max(w, textWidth(c->label, lfs));
     w += sample + 3 * pad;
     float h = row * float(entries.size()) + pad;
     bool right = def.legend == Legend::TopRight || def.legend == Legend::BottomRight;
@@ -276,7 +292,7 @@ PlotArea addPlot(Frame& f, const PlotDef& def) {
     f.fillRect({x, y, w, h}, {1, 1, 1, 0.9f}, true);
     for (size_t i = 0; i < entries.size(); ++i) {
       const Curve& c = *entries[i];
-      float cy = y + pad + row * (float(i) + 0.5f) - 0.1f * fs;
+      float cy = y + pad + row * (float(i) + 0.5f) - 0.1f * lfs;
       if (c.line) {
         // Drawn as overlay bars: lines are drawn before overlays, so a Polyline here would
         // sit under the legend's (overlay) background.
@@ -291,7 +307,7 @@ PlotArea addPlot(Frame& f, const PlotDef& def) {
         float m = std::max(2.5f, c.width * 1.6f);
         f.fillRect({x + pad + sample / 2 - m, cy - m, 2 * m, 2 * m}, c.color, true);
       }
-      f.text({x + 2 * pad + sample, cy}, c.label, fs, kInk, 0, 0.5f);
+      f.text({x + 2 * pad + sample, cy}, c.label, lfs, kInk, 0, 0.5f);
     }
   }
   return pa;
