@@ -25,11 +25,11 @@ test: build
 # The ASan + UBSan build (build-asan, RelWithDebInfo) and its tests: by default the unit tests
 # and the bad-input corpus (what CI runs, docs/exit-codes.md "Sanitizers"); ASAN_LABELS= runs all.
 # Any sanitizer report fails the test (UBSan does not recover; LeakSanitizer is on); leaks inside
-# Debian's libhdf5 alone are suppressed (tests/fuzz/lsan.supp).
+# Debian's libhdf5 and OSMesa alone are suppressed (tests/lsan.supp, each with its reason).
 ASAN_LABELS ?= unit|badinput
 SANITIZER_ENV = ASAN_OPTIONS=detect_leaks=1:detect_stack_use_after_return=1:strict_string_checks=1 \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  LSAN_OPTIONS=suppressions=$(abspath tests/fuzz/lsan.supp):print_suppressions=0
+  LSAN_OPTIONS=suppressions=$(abspath tests/lsan.supp):print_suppressions=0
 asan: deps
 	@cmake --preset asan >/dev/null && cmake --build build-asan -j $(JOBS)
 	@cd build-asan && $(SANITIZER_ENV) ctest --output-on-failure -j $(JOBS) --timeout 900 $(if $(ASAN_LABELS),-L '$(ASAN_LABELS)')

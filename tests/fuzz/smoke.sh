@@ -7,7 +7,7 @@
 set -u
 bin="$1"; name="$2"; fix="$3"; corpus="$4"; work="$5"; secs="$6"
 rm -rf "$work"; mkdir -p "$work/seeds" "$work/artifacts"
-export LSAN_OPTIONS="suppressions=$(dirname "$(realpath "$0")")/lsan.supp:print_suppressions=0"
+export LSAN_OPTIONS="suppressions=$(dirname "$(realpath "$0")")/../lsan.supp:print_suppressions=0"
 case "$name" in
   fuzz_preset)   globs=("$fix"/preset_*.toml "$corpus/../../../assets/presets"/*.toml) ;;
   fuzz_dump)     globs=("$fix"/dump*.lammpstrj) ;;
