@@ -754,28 +754,25 @@ nlohmann::json reportJson(const Folder& F, const Collected& C, const FitsByN& fi
   }
   for (auto& [n, fo] : fits) {
     nlohmann::json f{{"ok", fo.ok}, {"range", fo.why}};
+    // The fitted parameters of Eqs. 12 and 17, the same keys with and without the Q point.
+    auto putFit = [](nlohmann::json& g, const auto& m, const auto& phi) {
+      g["mu0"] = m.params[0]; g["mu0_err"] = m.scaledErrors[0];
+      g["c"] = m.params[1]; g["c_err"] = m.scaledErrors[1];
+      g["alpha"] = m.params[2]; g["alpha_err"] = m.scaledErrors[2];
+      g["mu_chi2"] = m.chi2; g["mu_dof"] = m.dof;
+      g["phi0"] = phi.y0; g["phi0_err"] = phi.y0ScaledErr;
+      g["nu"] = phi.inverse.params[2]; g["nu_err"] = phi.inverse.scaledErrors[2];
+      g["phi_chi2"] = phi.inverse.chi2; g["phi_dof"] = phi.inverse.dof;
+    };
     if (fo.ok) {
-      const auto& m = fo.mu;
-      f["mu0"] = m.params[0]; f["mu0_err"] = m.scaledErrors[0];
-      f["c"] = m.params[1]; f["c_err"] = m.scaledErrors[1];
-      f["alpha"] = m.params[2]; f["alpha_err"] = m.scaledErrors[2];
-      f["mu_chi2"] = m.chi2; f["mu_dof"] = m.dof;
-      f["phi0"] = fo.phi.y0; f["phi0_err"] = fo.phi.y0ScaledErr;
-      f["nu"] = fo.phi.inverse.params[2]; f["nu_err"] = fo.phi.inverse.scaledErrors[2];
+      putFit(f, fo.mu, fo.phi);
       f["inertia_min"] = fo.lo; f["inertia_max"] = fo.hi;
     }
     if (fo.qOk || !fo.qWhy.empty()) {
       // With the Q point at I = 0 (fitWithQ): the same keys.
       nlohmann::json g{{"ok", fo.qOk}, {"range", fo.qWhy}, {"method", "Q point included at I = 0 with its error bar"}};
       if (fo.qOk) {
-        const auto& m = fo.muQ;
-        g["mu0"] = m.params[0]; g["mu0_err"] = m.scaledErrors[0];
-        g["c"] = m.params[1]; g["c_err"] = m.scaledErrors[1];
-        g["alpha"] = m.params[2]; g["alpha_err"] = m.scaledErrors[2];
-        g["mu_chi2"] = m.chi2; g["mu_dof"] = m.dof;
-        g["phi0"] = fo.phiQ.y0; g["phi0_err"] = fo.phiQ.y0ScaledErr;
-        g["nu"] = fo.phiQ.inverse.params[2]; g["nu_err"] = fo.phiQ.inverse.scaledErrors[2];
-        g["phi_chi2"] = fo.phiQ.inverse.chi2; g["phi_dof"] = fo.phiQ.inverse.dof;
+        putFit(g, fo.muQ, fo.phiQ);
         g["inertia_min"] = 0.0; g["inertia_min_d"] = fo.qLo; g["inertia_max"] = fo.qHi;
       }
       f["with_q"] = g;

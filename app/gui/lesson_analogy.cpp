@@ -372,18 +372,23 @@ class AnalogyLesson : public Lesson {
     d.valid = true;
     d.view = std::make_shared<render::SnapshotView>(render::analyseSnapshot(takeSnapshot(sys), sys.contactLaw(), 20, true));
     d.series = run_.series;
-    d.history = slider_->history();
-    d.slider = toy::buildSliderFrame(slider_->slider());
-    d.analogy.mapping = slider_->mapping();
-    d.analogy.muStatic = choice_.muStatic;
-    d.analogy.muDynamic = choice_.muDynamic;
-    d.analogy.slider = choice_.note;
+    fillSlider(d);
     d.phase = std::string(1, run_.phase);
     d.info = {sys.size(), run_.s.inertia, run_.s.kappa, run_.s.zeta, d.phase};
     d.strain = sys.shearStrain();
     d.strainEnd = std::max(d.strain, std::min(run_.s.strain, d.strain + 0.25));
     d.status = run_.status() + fmt("   |   %.0f steps/s", run_.stepsPerSecond);
     data_.publish(std::move(d));
+  }
+
+  /// The slider half of a frame (live and file mode alike): its history, drawing and analogy.
+  void fillSlider(AnalogyFrameData& d) const {
+    d.history = slider_->history();
+    d.slider = toy::buildSliderFrame(slider_->slider());
+    d.analogy.mapping = slider_->mapping();
+    d.analogy.muStatic = choice_.muStatic;
+    d.analogy.muDynamic = choice_.muDynamic;
+    d.analogy.slider = choice_.note;
   }
 
   /// File mode's frame: the series up to the cursor, the last snapshot at or before it.
@@ -402,12 +407,7 @@ class AnalogyLesson : public Lesson {
     d.view = snapView_;
     for (const Sample& s : run.series)
       if (s.strain <= cursor_ + 1e-12) d.series.push_back(s);
-    d.history = slider_->history();
-    d.slider = toy::buildSliderFrame(slider_->slider());
-    d.analogy.mapping = slider_->mapping();
-    d.analogy.muStatic = choice_.muStatic;
-    d.analogy.muDynamic = choice_.muDynamic;
-    d.analogy.slider = choice_.note;
+    fillSlider(d);
     d.phase = run.params.procedure;
     d.info = {run.params.n, run.params.procedure == "Q" ? 0.0 : run.params.inertia, run.params.kappa, run.params.zeta,
               d.phase};
