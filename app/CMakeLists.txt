@@ -12,11 +12,18 @@ if(NOT TARGET beadpack_render)
   endforeach()
 endif()
 # sweep_*.cpp: the folder, report tables and figures of `sweep`/`report` (cmd_sweep.cpp).
-add_executable(beadpack main.cpp cli.cpp run_common.cpp presets.cpp analysis.cpp report_figures.cpp
+# The pieces beadpack and beadpack-gui share (option parsing and checks, run-file analysis,
+# presets), compiled once for both.
+add_library(beadpack_app_common STATIC cli.cpp run_common.cpp presets.cpp analysis.cpp)
+target_include_directories(beadpack_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(beadpack_app_common PUBLIC beadpack_engine beadpack_analysis beadpack_io beadpack_toymodel
+                      beadpack_reference beadpack_version nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus
+                      PRIVATE beadpack_warnings)
+target_compile_definitions(beadpack_app_common PRIVATE BEADPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(beadpack main.cpp report_figures.cpp
                sweep_folder.cpp sweep_report.cpp sweep_figures.cpp ${BEADPACK_CMD_SOURCES})
 target_include_directories(beadpack PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(beadpack PRIVATE beadpack_engine beadpack_analysis beadpack_io beadpack_toymodel
-                      beadpack_reference beadpack_version nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus beadpack_warnings)
+target_link_libraries(beadpack PRIVATE beadpack_app_common beadpack_warnings)
 target_compile_definitions(beadpack PRIVATE BEADPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(TARGET beadpack_render)
   target_link_libraries(beadpack PRIVATE beadpack_render)

@@ -37,14 +37,10 @@ add_executable(beadpack-gui
   lesson_slider.cpp
   lesson_collision.cpp
   lesson_replay.cpp
-  lesson_friction.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/../analysis.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/../run_common.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/../presets.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/../cli.cpp)
+  lesson_friction.cpp)
 target_include_directories(beadpack-gui PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..
                            ${IMGUI_INCLUDE_DIR} ${IMGUI_INCLUDE_DIR}/backends)
-target_link_libraries(beadpack-gui PRIVATE beadpack_engine beadpack_reference beadpack_version beadpack_analysis beadpack_io beadpack_toymodel beadpack_render beadpack_warnings
+target_link_libraries(beadpack-gui PRIVATE beadpack_app_common beadpack_engine beadpack_reference beadpack_version beadpack_analysis beadpack_io beadpack_toymodel beadpack_render beadpack_warnings
                       ${IMGUI_LIBRARY} $<$<BOOL:${STB_LIBRARY}>:${STB_LIBRARY}> PkgConfig::GLFW3 OpenGL::GL ${CMAKE_DL_LIBS} Threads::Threads
                       nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 target_compile_definitions(beadpack-gui PRIVATE BEADPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GLFW_INCLUDE_NONE)
