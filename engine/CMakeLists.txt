@@ -4,6 +4,7 @@ add_library(beadpack_engine STATIC
   src/neighbor_list.cpp
   src/system.cpp
   src/contact_kernel.cpp
+  src/gear_kernel.cpp
   src/scene.cpp
   src/collision.cpp
   src/measure.cpp
@@ -16,8 +17,9 @@ add_library(beadpack_engine STATIC
 target_include_directories(beadpack_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 find_package(Eigen3 REQUIRED NO_MODULE)
-# Google Highway (Debian libhwy-dev): the contact kernel is compiled for AVX-512, AVX2 and SSE4
-# in one portable binary and dispatched at run time (src/contact_kernel.cpp, include/beadpack/simd.h).
+# Google Highway (Debian libhwy-dev): the contact kernel and the Gear passes are compiled for AVX-512,
+# AVX2 and SSE4 in one portable binary and dispatched at run time (src/contact_kernel.cpp,
+# src/gear_kernel.cpp, include/beadpack/simd.h).
 find_package(hwy REQUIRED)
 target_link_libraries(beadpack_engine PUBLIC OpenMP::OpenMP_CXX PRIVATE beadpack_warnings Eigen3::Eigen hwy::hwy)
 # sqrt without errno: lets the contact kernel's sqrt be vectorised (results are unchanged:

@@ -1,4 +1,4 @@
-// The runtime-dispatched contact kernel (engine/src/contact_kernel.cpp, beadpack/simd.h):
+// The runtime-dispatched bead kernels (engine/src/contact_kernel.cpp, gear_kernel.cpp, beadpack/simd.h):
 // every instruction-set path this machine runs gives the scalar reference's forces, stress
 // and trajectories bit for bit, on random overlapping contacts (with image shifts, image
 // velocities and rows longer than the kernel's buffer) and on a sheared packing; and the
@@ -69,6 +69,12 @@ void expectBitIdentical(const System& a, const System& b) {
   EXPECT_TRUE(sameBits(sa.xx, sb.xx) && sameBits(sa.yy, sb.yy) && sameBits(sa.zz, sb.zz) &&
               sameBits(sa.xy, sb.xy) && sameBits(sa.xz, sb.xz) && sameBits(sa.yz, sb.yz))
       << sa.xy << " vs " << sb.xy;
+  const SymTensor& ka = a.observables().kineticStress;
+  const SymTensor& kb = b.observables().kineticStress;
+  EXPECT_TRUE(sameBits(ka.xx, kb.xx) && sameBits(ka.yy, kb.yy) && sameBits(ka.zz, kb.zz) &&
+              sameBits(ka.xy, kb.xy) && sameBits(ka.xz, kb.xz) && sameBits(ka.yz, kb.yz))
+      << ka.xy << " vs " << kb.xy;
+  EXPECT_TRUE(sameBits(a.observables().maxNetForce, b.observables().maxNetForce));
   EXPECT_EQ(a.observables().contacts, b.observables().contacts);
 }
 
@@ -150,8 +156,9 @@ TEST(Simd, ForcesEqualContactLawSum) {
 }
 
 // A jittered fcc sheared at constant σ22 (its own initial σ22) for 400 steps (list rebuilds,
-// sorting, the cell responding to the stress): equal state hashes on every path, for one and
-// two threads.
+// sorting, the cell responding to the stress): equal state hashes on every path, for one, two
+// and three threads (500 beads in three parts: every part ends with beads that do not fill a
+// vector, which the Gear passes of gear_kernel.cpp do on one-lane vectors).
 TEST(Simd, ShearedPackingTrajectoryIdenticalOnEveryPath) {
   Configuration c = fccLattice(5, 0.995);
   Rng rng(21);
@@ -169,7 +176,7 @@ TEST(Simd, ShearedPackingTrajectoryIdenticalOnEveryPath) {
   ctl.shearRate = 0.2;
   ctl.targetStress[1] = System(defWith("scalar"), c.cell, c.positions).observables().stress.yy;
   ASSERT_GT(ctl.targetStress[1], 0);
-  for (int threads : {1, 2}) {
+  for (int threads : {1, 2, 3}) {
     System ref(defWith("scalar", threads), c.cell, c.positions, v);
     ref.setControl(ctl);
     ref.step(400);

@@ -66,10 +66,10 @@ struct Buffer {
 };
 
 // v·r for the buffered contacts only (the filter computed r² alone).
-inline void dotPass(Buffer& b, uint32_t m, const double* pt, const double (*V)[4]) {
+inline void dotPass(Buffer& b, uint32_t m, const double* vel, const double (*V)[4]) {
   for (uint32_t c = 0; c < m; ++c) {
     const V4 d = load4(b.d[c]);
-    const V4 u = ((load4(pt + 8 * size_t(b.j[c]) + 4) - load4(pt + 8 * size_t(b.i[c]) + 4)) + load4(V[b.k[c]])) * d;
+    const V4 u = ((load4(vel + 4 * size_t(b.j[c])) - load4(vel + 4 * size_t(b.i[c]))) + load4(V[b.k[c]])) * d;
     b.rd[c][1] = (u[0] + u[1]) + u[2];
   }
 }
@@ -132,21 +132,21 @@ void ContactRows(const ContactArgs& a, ContactOut& out) {
   uint32_t m = 0;
   uint64_t contacts = 0;
   auto flush = [&] {
-    dotPass(b, m, a.pt, a.V);
+    dotPass(b, m, a.vel, a.V);
     lawPass(b, m, a.elastic, a.viscous, a.clamp);
     scatterPass(b, m, a.f, s);
     contacts += m;
     m = 0;
   };
   for (uint32_t i = a.rowBegin; i < a.rowEnd; ++i) {
-    const V4 xi = load4(a.pt + 8 * size_t(i));
+    const V4 xi = load4(a.pos + 4 * size_t(i));
     for (uint32_t p0 = a.start[i]; p0 < a.start[i + 1]; p0 += kBuf) {
       const uint32_t p1 = std::min(a.start[i + 1], p0 + kBuf);
       if (m + (p1 - p0) > kBuf) flush();
       for (uint32_t p = p0; p < p1; ++p) {
         const uint32_t j = a.nbr[p];
         const uint8_t k = a.img[p];
-        const double* pj = a.pt + 8 * size_t(j);
+        const double* pj = a.pos + 4 * size_t(j);
         const V4 d = (load4(pj) - xi) + load4(a.S[k]);
         const V4 q = d * d;                                        // dx², dy², dz², 0
         const double r2 = (q[0] + q[1]) + q[2];
@@ -199,10 +199,15 @@ ContactFn entryFor(int64_t target) {
 }
 }  // namespace
 
-ContactFn contactKernel(const std::string& path) {
+int64_t targetOf(const std::string& path) {
   for (const Path& p : kPaths)
-    if (path == p.name) return entryFor(p.target);
-  return nullptr;
+    if (path == p.name && (p.target & HWY_TARGETS)) return p.target;
+  return 0;
+}
+
+ContactFn contactKernel(const std::string& path) {
+  const int64_t t = targetOf(path);
+  return t ? entryFor(t) : nullptr;
 }
 }  // namespace bp::kernel
 

@@ -104,9 +104,13 @@ void System::init(const PeriodicCell& cell) {
   threads_ = std::max(1, def_.threads);
   simdPath_ = simd::resolve(def_.simd);
   contactFn_ = kernel::contactKernel(simdPath_);
+  const kernel::GearKernels gk = kernel::gearKernels(simdPath_);
+  predictFn_ = gk.predict;
+  correctFn_ = gk.correct;
   cellMass_ = def_.cellMassFactor * n_ * kMass;
   sb_ = xs_ = s_;
-  point_.assign(n_, BeadPoint{});
+  pos4_.assign(n_, Point4{});
+  vel4_.assign(n_, Point4{});
   force_.assign(n_, Force4{});
   fbuf_.assign(threads_, std::vector<Force4>(n_, Force4{}));
   kinSums_.assign(threads_, {});
@@ -197,6 +201,17 @@ double System::packingFraction() const {
 // runs first on the same bead: one pass over the state per step instead of two.
 template <bool Predict>
 void System::kinematicsRange(const PeriodicCell& c, uint32_t b, uint32_t e, KinematicSums& acc) {
+  if (predictFn_) {
+    kernel::GearArgs g;
+    gearArgs(c, b, e, g);
+    kernel::KinematicOut out;
+    predictFn_(g, Predict, out);
+    KinematicSums a;
+    for (int k = 0; k < 3; ++k) a.u[k] = out.u[k];
+    for (int k = 0; k < 6; ++k) a.uu[k] = out.uu[k];
+    acc = a;
+    return;
+  }
   const double idt = 1.0 / dt_;
   const double gd = c.shearRate();
   const double L0 = c.L[0], L1 = c.L[1], L2 = c.L[2];
@@ -205,7 +220,8 @@ void System::kinematicsRange(const PeriodicCell& c, uint32_t b, uint32_t e, Kine
   double* qx = s1_[0].data(); double* qy = s1_[1].data(); double* qz = s1_[2].data();
   double* ax = s2_[0].data(); double* ay = s2_[1].data(); double* az = s2_[2].data();
   const double* jx = s3_[0].data(); const double* jy = s3_[1].data(); const double* jz = s3_[2].data();
-  BeadPoint* pt = point_.data();
+  Point4* pos = pos4_.data();
+  Point4* vel = vel4_.data();
   KinematicSums a;
   for (uint32_t i = b; i < e; ++i) {
     if constexpr (Predict) {
@@ -215,9 +231,8 @@ void System::kinematicsRange(const PeriodicCell& c, uint32_t b, uint32_t e, Kine
     }
     const double X = L0 * sx[i], Y = L1 * sy[i], Z = L2 * sz[i];
     const double ux = L0 * qx[i] * idt, uy = L1 * qy[i] * idt, uz = L2 * qz[i] * idt;
-    BeadPoint& p = pt[i];
-    p.x = X; p.y = Y; p.z = Z;
-    p.vx = ux + D0 * sx[i]; p.vy = uy + D1 * sy[i]; p.vz = uz + D2 * sz[i];
+    pos[i] = Point4{X, Y, Z, 0.0};
+    vel[i] = Point4{ux + D0 * sx[i], uy + D1 * sy[i], uz + D2 * sz[i], 0.0};
     const double fx = ux - gd * (Y - 0.5 * L1);
     a.u[0] += fx; a.u[1] += uy; a.u[2] += uz;
     a.uu[0] += fx * fx; a.uu[1] += uy * uy; a.uu[2] += uz * uz;
@@ -243,7 +258,8 @@ void System::forceRows(const ImageTable& S, const ImageTable& V, int q, ContactS
   const uint32_t* start = list_.start.data();
   const uint32_t* nbr = list_.neighbor.data();
   const uint8_t* img = list_.image.data();
-  const BeadPoint* pt = point_.data();
+  const Point4* pos = pos4_.data();
+  const Point4* vel = vel4_.data();
   Force4* f = fbuf_[q].data();
   ContactSums a;
   const uint32_t rb = rowBegin_[q], re = rowBegin_[q + 1];
@@ -255,7 +271,7 @@ void System::forceRows(const ImageTable& S, const ImageTable& V, int q, ContactS
   uint32_t cj[kChunk];
   uint8_t ck[kChunk];
   for (uint32_t i = rb; i < re; ++i) {
-    const BeadPoint pi = pt[i];
+    const Point4 pi = pos[i], vi_ = vel[i];
     double fxi = 0, fyi = 0, fzi = 0;
     for (uint32_t p0 = start[i]; p0 < start[i + 1]; p0 += kChunk) {
       const uint32_t p1 = std::min(start[i + 1], p0 + kChunk);
@@ -264,20 +280,20 @@ void System::forceRows(const ImageTable& S, const ImageTable& V, int q, ContactS
         const uint32_t j = nbr[p];
         const uint8_t k = img[p];
         const Vec3& sk = S[k];
-        const double dx = pt[j].x - pi.x + sk[0], dy = pt[j].y - pi.y + sk[1], dz = pt[j].z - pi.z + sk[2];
+        const double dx = pos[j].x - pi.x + sk[0], dy = pos[j].y - pi.y + sk[1], dz = pos[j].z - pi.z + sk[2];
         const double r2 = dx * dx + dy * dy + dz * dz;
         cdx[m] = dx; cdy[m] = dy; cdz[m] = dz; cr2[m] = r2; cj[m] = j; ck[m] = k;
         m += r2 < kDiameter * kDiameter ? 1u : 0u;
       }
       for (uint32_t c = 0; c < m; ++c) {
         const uint32_t j = cj[c];
-        const BeadPoint& pj = pt[j];
+        const Point4& vj = vel[j];
         const Vec3& vk = V[ck[c]];
         const double dx = cdx[c], dy = cdy[c], dz = cdz[c];
         const double r = std::sqrt(cr2[c]), ir = 1.0 / r;
         const double h = kDiameter - r;
-        const double hdot = -((pj.vx - pi.vx + vk[0]) * dx + (pj.vy - pi.vy + vk[1]) * dy +
-                              (pj.vz - pi.vz + vk[2]) * dz) * ir;
+        const double hdot = -((vj.x - vi_.x + vk[0]) * dx + (vj.y - vi_.y + vk[1]) * dy +
+                              (vj.z - vi_.z + vk[2]) * dz) * ir;
         const double sh = std::sqrt(h);
         double F = el * h * sh + vi * std::sqrt(sh) * hdot;
         if (clamp) F = std::max(F, 0.0);
@@ -303,7 +319,8 @@ void System::forceRowsSimd(int q, ContactSums& acc) {
   args.start = list_.start.data();
   args.nbr = list_.neighbor.data();
   args.img = list_.image.data();
-  args.pt = &point_.data()->x;
+  args.pos = &pos4_.data()->x;
+  args.vel = &vel4_.data()->x;
   args.f = &fbuf_[q].data()->x;
   args.S = shift4_;
   args.V = velocity4_;
@@ -325,6 +342,17 @@ void System::forceRowsSimd(int q, ContactSums& acc) {
 // bead, with the largest net force and the largest displacement since the list build.
 template <bool Correct>
 void System::reduceRange(const PeriodicCell& c, uint32_t b, uint32_t e, CorrectorMax& acc) {
+  if (correctFn_) {
+    kernel::GearArgs g;
+    gearArgs(c, b, e, g);
+    kernel::CorrectorOut out;
+    correctFn_(g, Correct, out);
+    CorrectorMax a;
+    a.force2 = out.force2;
+    a.disp2 = out.disp2;
+    acc = a;
+    return;
+  }
   const int T = int(fbuf_.size());
   const double halfDt2 = 0.5 * dt_ * dt_;
   const double iL[3] = {1.0 / (kMass * c.L[0]), 1.0 / (kMass * c.L[1]), 1.0 / (kMass * c.L[2])};
@@ -351,6 +379,30 @@ void System::reduceRange(const PeriodicCell& c, uint32_t b, uint32_t e, Correcto
     }
   }
   acc = a;
+}
+
+// The arguments of the dispatched Gear passes (gear_kernel.cpp) for beads [b, e) of the cell c.
+void System::gearArgs(const PeriodicCell& c, uint32_t b, uint32_t e, kernel::GearArgs& g) {
+  for (int a = 0; a < 3; ++a) {
+    g.s[a] = s_[a].data();
+    g.s1[a] = s1_[a].data();
+    g.s2[a] = s2_[a].data();
+    g.s3[a] = s3_[a].data();
+    g.sb[a] = sb_[a].data();
+    g.L[a] = c.L[a];
+    g.Ldot[a] = c.Ldot[a];
+    g.iL[a] = 1.0 / (kMass * c.L[a]);
+  }
+  g.pos = &pos4_.data()->x;
+  g.vel = &vel4_.data()->x;
+  g.fbuf = fbufPtr_.data();
+  g.buffers = int(fbuf_.size());
+  g.force = &force_.data()->x;
+  g.idt = 1.0 / dt_;
+  g.shearRate = c.shearRate();
+  g.halfDt2 = 0.5 * dt_ * dt_;
+  g.b = b;
+  g.e = e;
 }
 
 void System::finishObservables(const PeriodicCell& c, const std::vector<KinematicSums>& kin,
@@ -422,6 +474,8 @@ template <bool Integrate>
 void System::beadPasses(const PeriodicCell& c, std::chrono::steady_clock::time_point* marks) {
   ImageTable S, V;
   c.shiftTables(S, V);
+  fbufPtr_.resize(fbuf_.size());  // here, not once: a copied System has its own buffers
+  for (size_t u = 0; u < fbuf_.size(); ++u) fbufPtr_[u] = &fbuf_[u].data()->x;
   if (contactFn_)
     for (int k = 0; k < kImageCodes; ++k)
       for (int a = 0; a < 4; ++a) {
@@ -728,7 +782,7 @@ size_t System::memoryBytes() const {
   for (int a = 0; a < 3; ++a)
     bytes += (s_[a].capacity() + s1_[a].capacity() + s2_[a].capacity() + s3_[a].capacity() + sb_[a].capacity() +
               xs_[a].capacity()) * sizeof(double);
-  bytes += point_.capacity() * sizeof(BeadPoint) + force_.capacity() * sizeof(Force4);
+  bytes += (pos4_.capacity() + vel4_.capacity() + force_.capacity()) * sizeof(Force4);
   for (auto& b : fbuf_) bytes += b.capacity() * sizeof(Force4);
   return bytes + list_.memoryBytes();
 }

@@ -1,8 +1,10 @@
-// Instruction-set paths of the contact kernel, chosen at run time (docs/benchmarks.md,
-// "Vectorized contact kernel"). "scalar" is the reference C++ kernel in system.cpp; the other
-// paths are the Highway kernel (engine/src/contact_kernel.cpp) compiled for several x86
-// instruction sets in one portable binary, dispatched on what the CPU reports. Every path gives
-// bit-identical forces, stress and trajectories (same IEEE operations in the same order).
+// Instruction-set paths of the bead kernels, chosen at run time (docs/benchmarks.md,
+// "Vectorized contact kernel"). "scalar" is the reference C++ code in system.cpp (forceRows,
+// kinematicsRange, reduceRange); the other paths are the Highway kernels — the contact kernel
+// (engine/src/contact_kernel.cpp) and the Gear predictor and corrector passes
+// (engine/src/gear_kernel.cpp) — compiled for several x86 instruction sets in one portable
+// binary, dispatched on what the CPU reports. Every path gives bit-identical forces, stress and
+// trajectories (same IEEE operations in the same order).
 #pragma once
 
 #include <string>

@@ -23,6 +23,9 @@ namespace bp {
 namespace kernel {
 struct ContactArgs;
 struct ContactOut;
+struct GearArgs;
+struct KinematicOut;
+struct CorrectorOut;
 }  // namespace kernel
 
 /// How the shear degree of freedom is driven (paper Table I).
@@ -174,9 +177,10 @@ class System {
   struct alignas(64) KinematicSums { double u[3] = {0, 0, 0}; double uu[6] = {0, 0, 0, 0, 0, 0}; };
   struct alignas(64) ContactSums { double s[6] = {0, 0, 0, 0, 0, 0}; uint64_t contacts = 0; };
   struct alignas(64) CorrectorMax { double force2 = 0, disp2 = 0; };
-  // Evaluation point of one bead, one cache line: what the contact kernel reads for j.
-  struct alignas(64) BeadPoint { double x, y, z, pad0, vx, vy, vz, pad1; };
+  // A padded (x, y, z, 0) record: a position or velocity at the evaluation point (what the
+  // contact kernel reads for j, one 32-byte load), or a force.
   struct alignas(32) Force4 { double x, y, z, pad; };
+  using Point4 = Force4;
 
   void init(const PeriodicCell& cell);
   void updateTimeStep();
@@ -187,6 +191,7 @@ class System {
   void kinematicsRange(const PeriodicCell& c, uint32_t b, uint32_t e, KinematicSums& acc);
   void forceRows(const ImageTable& S, const ImageTable& V, int part, ContactSums& acc);
   void forceRowsSimd(int part, ContactSums& acc);
+  void gearArgs(const PeriodicCell& c, uint32_t b, uint32_t e, kernel::GearArgs& g);
   template <bool Correct>
   void reduceRange(const PeriodicCell& c, uint32_t b, uint32_t e, CorrectorMax& acc);
   template <bool Integrate>
@@ -203,6 +208,8 @@ class System {
   ContactLaw law_;
   std::string simdPath_ = "scalar";
   void (*contactFn_)(const kernel::ContactArgs&, kernel::ContactOut&) = nullptr;  ///< nullptr: scalar
+  void (*predictFn_)(const kernel::GearArgs&, bool, kernel::KinematicOut&) = nullptr;  ///< nullptr: scalar
+  void (*correctFn_)(const kernel::GearArgs&, bool, kernel::CorrectorOut&) = nullptr;  ///< nullptr: scalar
   alignas(64) double shift4_[kImageCodes][4] = {};     ///< padded image shifts for contactFn_
   alignas(64) double velocity4_[kImageCodes][4] = {};  ///< padded image velocities for contactFn_
   ControlDef control_;
@@ -216,9 +223,10 @@ class System {
   // id_[row] is the bead id).
   std::vector<uint32_t> id_;
   std::array<std::vector<double>, 3> s_, s1_, s2_, s3_;  ///< Gear values of scaled positions
-  std::vector<BeadPoint> point_;            ///< real positions, velocities at the evaluation point
+  std::vector<Point4> pos4_, vel4_;         ///< real positions, velocities at the evaluation point
   std::vector<std::vector<Force4>> fbuf_;   ///< per-thread force buffers (kept zero between steps)
   std::vector<Force4> force_;               ///< net contact forces [P a²] (sum of the buffers)
+  std::vector<double*> fbufPtr_;            ///< fbuf_[u].data(), for the dispatched Gear pass
   std::array<std::vector<double>, 3> sb_;   ///< scaled positions at the last list build
   std::array<std::vector<double>, 3> xs_;   ///< scratch: real positions for the list build
   std::vector<KinematicSums> kinSums_;
