@@ -1,9 +1,11 @@
-# beadpack_analysis: measurements built on engine snapshots that are not physics of the step
-# (the coarse-grained velocity field, shear localization). No GL, no HDF5: the layer between
-# the engine and io/render/app (docs/ARCHITECTURE.md).
+# beadpack_analysis: measurements built on engine snapshots and series that are not physics of
+# the step (the coarse-grained velocity field, shear localization, the run analysis behind
+# `beadpack analyze`). No GL, no HDF5, no JSON: the layer between the engine and io/render/app
+# (docs/ARCHITECTURE.md).
 add_library(beadpack_analysis STATIC
   src/velocity_field.cpp
   src/localization.cpp
+  src/run_analysis.cpp
 )
 target_include_directories(beadpack_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(beadpack_analysis PUBLIC beadpack_engine PRIVATE beadpack_warnings)

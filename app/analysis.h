@@ -1,25 +1,28 @@
-// The steady-state analysis behind `beadpack analyze` as a function, for `beadpack sweep`
-// and `beadpack report`: averages with blocking error bars (procedure D, or an imported
-// run), or the state of a packing; and the microstructure of the stored configurations.
+// The steady-state analysis behind `beadpack analyze`, at the app edge: the analysis layer's
+// view of a run file's data (analysisInput), the analysis with the CLI's error type
+// (analyzeRun), and the JSON document `beadpack analyze --json` prints (toJson). The numbers
+// are computed in analysis/ (beadpack/analysis/run_analysis.h); callers read its typed fields.
 #pragma once
 
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "beadpack/analysis/run_analysis.h"
 #include "beadpack/io/run_file.h"
 
 namespace bp::app {
 
-struct AnalysisOptions {
-  double fromStrain = -1;  ///< start of the steady part (< 0: detected)
-  int forceBins = 20;      ///< bins of the force distribution
-  double forceMax = 5.0;   ///< upper end of the force histogram [<F_N>]
-  bool microstructure = true;  ///< also analyse the snapshots (force distribution, fabric, bond order)
-  double dropThreshold = 1e-4; ///< procedure Q: a step whose μ falls by more than this is plastic
-};
+using AnalysisOptions = analysis::RunAnalysisOptions;
 
-/// The JSON document `beadpack analyze --json` prints. `file` is only reported and used in
-/// messages. Throws cli::InputError when the run has too few samples.
-nlohmann::json analyzeRun(const io::RunData& run, const std::string& file, const AnalysisOptions& o = {});
+/// The analysis layer's view of `run` (no copy of the series or snapshots: `run` must outlive
+/// it). `file` names the run in error messages.
+analysis::RunInput analysisInput(const io::RunData& run, const std::string& file);
+
+/// analysis::analyzeRun on a run file's data. Throws cli::InputError (one line naming `file`)
+/// when the run has too few samples or holds no state.
+analysis::RunAnalysis analyzeRun(const io::RunData& run, const std::string& file, const AnalysisOptions& o = {});
+
+/// The JSON document `beadpack analyze --json` prints; `file` is only reported.
+nlohmann::json toJson(const analysis::RunAnalysis& a, const std::string& file);
 
 }  // namespace bp::app

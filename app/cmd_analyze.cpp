@@ -1,5 +1,6 @@
 // beadpack analyze: steady-state averages with blocking error bars (procedure D), or the
 // state of a packing; and the microstructure of the stored configurations.
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -28,54 +29,53 @@ int runAnalyze(const AnalyzeOptions& o) {
   ao.forceMax = o.forceMax;
   ao.dropThreshold = o.dropThreshold;
   ao.microstructure = !o.noMicrostructure;
-  nlohmann::json j = analyzeRun(run, o.input, ao);
+  const analysis::RunAnalysis a = analyzeRun(run, o.input, ao);
   if (o.json) {
-    cli::printJson(j);
+    cli::printJson(toJson(a, o.input));
     return 0;
   }
   std::printf("%s: procedure %s, N = %u\n", o.input.c_str(), run.params.procedure.c_str(), run.params.n);
-  if (j.contains("mu_err")) {
-    std::printf("  steady state from strain %.3f%s (%zu samples)\n", j["steady_from_strain"].get<double>(),
-                j["steady_detected"].get<bool>() ? "" : " (no trend-free window found: run longer)",
-                j["samples_used"].get<size_t>());
-    std::printf("  mu*              %.4f ± %.4f   (dmu/mu %.3f, top-percentile mean %.4f)\n", j["mu"].get<double>(),
-                j["mu_err"].get<double>(), j["dmu_over_mu"].get<double>(), j["mu_top_percentile"].get<double>());
-    std::printf("  Phi              %.5f ± %.5f\n", j["phi"].get<double>(), j["phi_err"].get<double>());
-    std::printf("  z                %.4f ± %.4f\n", j["z"].get<double>(), j["z_err"].get<double>());
-    std::printf("  de_c/(m a² g²)   %.4g ± %.2g\n", j["fluct_energy"].get<double>(), j["fluct_energy_err"].get<double>());
-    std::printf("  sigma11/P        %.4f ± %.4f,  sigma33/P %.4f ± %.4f\n", j["sigma11"].get<double>(),
-                j["sigma11_err"].get<double>(), j["sigma33"].get<double>(), j["sigma33_err"].get<double>());
-    std::printf("  fabric F12 %.4f, F11-F22 %.4f, F33-1/3 %.4f\n", j["fabric"]["F12"].get<double>(),
-                j["fabric"]["F11_F22"].get<double>(), j["fabric"]["F33"].get<double>());
+  const std::array<double, 13>* pn = nullptr;
+  if (a.steady) {
+    const analysis::SteadyState& s = *a.steady;
+    std::printf("  steady state from strain %.3f%s (%zu samples)\n", s.window.fromStrain,
+                s.window.detected ? "" : " (no trend-free window found: run longer)", s.window.samples);
+    std::printf("  mu*              %.4f ± %.4f   (dmu/mu %.3f, top-percentile mean %.4f)\n", s.mu.mean, s.mu.error,
+                s.dmuOverMu, s.muTopPercentile);
+    std::printf("  Phi              %.5f ± %.5f\n", s.phi.mean, s.phi.error);
+    std::printf("  z                %.4f ± %.4f\n", s.z.mean, s.z.error);
+    std::printf("  de_c/(m a² g²)   %.4g ± %.2g\n", s.fluctEnergy.mean, s.fluctEnergy.error);
+    std::printf("  sigma11/P        %.4f ± %.4f,  sigma33/P %.4f ± %.4f\n", s.sigma11.mean, s.sigma11.error,
+                s.sigma33.mean, s.sigma33.error);
+    std::printf("  fabric F12 %.4f, F11-F22 %.4f, F33-1/3 %.4f\n", s.fabric.f12.mean, s.fabric.f11MinusF22.mean,
+                s.fabric.f33MinusThird.mean);
+    pn = &s.pn;
   } else {
-    std::printf("  Phi %.5f   z %.4f   z* %.4f   rattlers %.4f\n", j["phi"].get<double>(), j["z"].get<double>(),
-                j["z_backbone"].get<double>(), j["rattlers"].get<double>());
+    const Sample& s = *a.state;
+    std::printf("  Phi %.5f   z %.4f   z* %.4f   rattlers %.4f\n", s.phi, s.z, s.zBackbone, s.pn[0]);
+    pn = &s.pn;
   }
-  if (j.contains("stress_drops")) {
-    const auto& q = j["quasistatic"];
-    const auto& sd = j["stress_drops"];
-    std::printf("  FIRE iterations  %.0f per elastic step, %.0f per plastic step; %zu not converged\n",
-                q["iterations_elastic_mean"].get<double>(), q["iterations_plastic_mean"].get<double>(),
-                q["not_converged"].get<size_t>());
-    std::printf("  stress drops     %zu in the steady part (%.1f per unit strain, dmu > %g)", sd["count"].get<size_t>(),
-                sd["per_unit_strain"].get<double>(), sd["threshold_dmu"].get<double>());
-    if (sd["count"].get<size_t>() > 0)
-      std::printf(": dmu mean %.2e, max %.2e; energy released %.2e per bead; %.1f beads moved",
-                  sd["dmu"]["mean"].get<double>(), sd["dmu"]["max"].get<double>(),
-                  sd["energy_released_per_bead"]["mean"].get<double>(), sd["moved_beads"]["mean"].get<double>());
+  if (a.quasistatic) {
+    const analysis::IterationStats& q = a.quasistatic->window;
+    const analysis::StressDropSummary& sd = a.quasistatic->drops;
+    std::printf("  FIRE iterations  %.0f per elastic step, %.0f per plastic step; %zu not converged\n", q.elasticMean,
+                q.plasticMean, q.notConverged);
+    std::printf("  stress drops     %zu in the steady part (%.1f per unit strain, dmu > %g)", sd.count, sd.perUnitStrain,
+                sd.thresholdDmu);
+    if (sd.count > 0)
+      std::printf(": dmu mean %.2e, max %.2e; energy released %.2e per bead; %.1f beads moved", sd.dmu->mean,
+                  sd.dmu->max, sd.energyReleasedPerBead->mean, sd.movedBeads->mean);
     std::printf("\n");
   }
-  const auto& pn = j["p_n"];
   std::printf("  p_n:");
-  for (int n = 0; n < 13; ++n) std::printf(" %.3f", pn[n].get<double>());
+  for (int n = 0; n < 13; ++n) std::printf(" %.3f", (*pn)[n]);
   std::printf("\n");
-  if (j.contains("microstructure")) {
-    const auto& m = j["microstructure"];
-    std::printf("  bond order: Q6 %.3f, fcc-like %.1f %%, hcp-like %.1f %%%s\n", m["bond_order"]["Q6_mean"].get<double>(),
-                100 * m["bond_order"]["fcc_fraction"].get<double>(), 100 * m["bond_order"]["hcp_fraction"].get<double>(),
-                m["bond_order"]["crystallised"].get<bool>() ? "  CRYSTALLISED" : "");
-    std::printf("  force distribution over %zu contacts; <f^2> = %.3f\n", m["force_distribution"]["contacts"].get<size_t>(),
-                m["force_distribution"]["moments"]["f2"].get<double>());
+  if (a.microstructure) {
+    const analysis::Microstructure& m = *a.microstructure;
+    std::printf("  bond order: Q6 %.3f, fcc-like %.1f %%, hcp-like %.1f %%%s\n", m.bondOrder.q6Mean,
+                100 * m.bondOrder.fccFraction, 100 * m.bondOrder.hcpFraction,
+                m.bondOrder.crystallised ? "  CRYSTALLISED" : "");
+    std::printf("  force distribution over %zu contacts; <f^2> = %.3f\n", m.forces.contacts, m.forces.f2);
   }
   return 0;
 }

@@ -103,9 +103,13 @@ nlohmann::json summary(const io::RunData& run, const std::string& path, double w
   if (run.series.size() >= 16) {
     AnalysisOptions ao;
     ao.microstructure = false;
-    nlohmann::json a = analyzeRun(run, path, ao);
-    for (const char* k : {"mu", "mu_err", "phi", "phi_err", "z", "z_err", "steady_from_strain"}) j[k] = a[k];
-    if (a.contains("stress_drops")) j["stress_drops"] = a["stress_drops"]["count"];
+    const analysis::RunAnalysis a = analyzeRun(run, path, ao);
+    const analysis::SteadyState& st = a.steady.value();  // procedure Q: a sheared run
+    j["mu"] = st.mu.mean, j["mu_err"] = st.mu.error;
+    j["phi"] = st.phi.mean, j["phi_err"] = st.phi.error;
+    j["z"] = st.z.mean, j["z_err"] = st.z.error;
+    j["steady_from_strain"] = st.window.fromStrain;
+    if (a.quasistatic) j["stress_drops"] = a.quasistatic->drops.count;
   }
   return j;
 }

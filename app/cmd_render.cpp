@@ -350,10 +350,10 @@ std::unique_ptr<AnalogyRig> runAnalogyRig(const RenderOptions& o, const io::RunD
     AnalysisOptions ao;
     ao.microstructure = false;
     if (q) ao.fromStrain = qWindowStart(run.series.back().strain);
-    nlohmann::json j = analyzeRun(run, o.input, ao);
-    if (!q && !j.value("steady_detected", false))
+    const analysis::RunAnalysis a = analyzeRun(run, o.input, ao);
+    if (!a.steady || (!q && !a.steady->window.detected))
       throw cli::InputError("'" + o.input + "' has no steady part for μ* (shear it longer, or give --mu-dynamic)");
-    return j["mu"].get<double>();
+    return a.steady->mu.mean;
   });
   std::vector<double> mu, drops;
   if (q) {

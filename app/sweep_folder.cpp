@@ -92,15 +92,16 @@ nlohmann::json cachedAnalysis(const fs::path& cache, const io::RunData& run, dou
 nlohmann::json pointAnalysis(const Folder& F, const Point& p, const io::RunData& run, double discard) {
   const double strain = run.checkpoint ? run.checkpoint->strain : 0.0;
   return cachedAnalysis(F.analysis(p), run, discard, [&] {
-    nlohmann::json j = analyzeRun(run, F.run(p).string());
-    if (j["steady_from_strain"].get<double>() < discard && discard < 0.8 * strain) {
+    const std::string file = F.run(p).string();
+    analysis::RunAnalysis a = analyzeRun(run, file);
+    if (a.steady.value().window.fromStrain < discard && discard < 0.8 * strain) {
       AnalysisOptions ao;
       ao.fromStrain = discard;
-      const bool detected = j["steady_detected"].get<bool>();
-      j = analyzeRun(run, F.run(p).string(), ao);
-      j["steady_detected"] = detected;
+      const bool detected = a.steady->window.detected;
+      a = analyzeRun(run, file, ao);
+      a.steady.value().window.detected = detected;  // reported: whether the detector found a window
     }
-    return j;
+    return toJson(a, file);
   });
 }
 
@@ -137,9 +138,10 @@ nlohmann::json qAnalysis(const Folder& F, const QPoint& q, const io::RunData& ru
   return cachedAnalysis(F.analysis(q), run, from, [&] {
     AnalysisOptions ao;
     ao.fromStrain = from;
-    nlohmann::json j = analyzeRun(run, F.quasistatic(q).string(), ao);
-    j["steady_detected"] = true;  // a fixed window, not a detection
-    return j;
+    const std::string file = F.quasistatic(q).string();
+    analysis::RunAnalysis a = analyzeRun(run, file, ao);
+    a.steady.value().window.detected = true;  // a fixed window, not a detection
+    return toJson(a, file);
   });
 }
 

@@ -7,7 +7,8 @@ foreach(src ${BEADPACK_TESTS})
   # Tests of a layer that is not part of this build are left out (see BEADPACK_LAYERS).
   if((name MATCHES "^test_toymodel" AND NOT TARGET beadpack_toymodel) OR
      (name MATCHES "^test_(run_file|io)" AND NOT TARGET beadpack_io) OR
-     (name MATCHES "^test_render" AND NOT TARGET beadpack_render))
+     (name MATCHES "^test_render" AND NOT TARGET beadpack_render) OR
+     (name STREQUAL "test_run_analysis" AND NOT TARGET beadpack_app_common))
     continue()
   endif()
   add_executable(${name} ${src})
@@ -17,6 +18,10 @@ foreach(src ${BEADPACK_TESTS})
       target_link_libraries(${name} PRIVATE ${lib})
     endif()
   endforeach()
+  # The run analysis is tested with its app edge (RunData adapter, toJson, cli::InputError).
+  if(name STREQUAL "test_run_analysis" AND TARGET beadpack_app_common)
+    target_link_libraries(${name} PRIVATE beadpack_app_common)
+  endif()
   target_compile_definitions(${name} PRIVATE BEADPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              BEADPACK_BINARY_DIR="${PROJECT_BINARY_DIR}")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)

@@ -81,9 +81,9 @@ std::shared_ptr<AnalogyRun> loadAnalogyRun(const std::string& path) {
   try {
     app::AnalysisOptions o;
     o.microstructure = false;
-    const nlohmann::json j = app::analyzeRun(r->run, path, o);
-    r->mu = j.at("mu").get<double>();
-    r->steady = j.value("steady_detected", false);
+    const analysis::SteadyState st = app::analyzeRun(r->run, path, o).steady.value();  // D, Q or imported: sheared
+    r->mu = st.mu.mean;
+    r->steady = st.window.detected;
   } catch (const std::exception&) {
     r->mu = 0;  // too few samples to analyse: μ_D from the paper at the run's I (the note says so)
   }

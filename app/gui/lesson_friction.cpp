@@ -58,14 +58,14 @@ struct LawPoint {
 LawPoint analysePoint(const io::RunData& run, const std::string& source) {
   app::AnalysisOptions o;
   o.microstructure = false;
-  const nlohmann::json j = app::analyzeRun(run, source, o);
+  const analysis::SteadyState st = app::analyzeRun(run, source, o).steady.value();  // throws for an unsheared run
   LawPoint p;
   p.quasistatic = run.params.procedure == "Q";
   p.inertia = p.quasistatic ? 0.0 : run.params.inertia;
-  p.mu = j.at("mu").get<double>(), p.muErr = j.at("mu_err").get<double>();
-  p.phi = j.at("phi").get<double>(), p.phiErr = j.at("phi_err").get<double>();
-  p.z = j.at("z").get<double>();
-  p.steadyFrom = j.at("steady_from_strain").get<double>();
+  p.mu = st.mu.mean, p.muErr = st.mu.error;
+  p.phi = st.phi.mean, p.phiErr = st.phi.error;
+  p.z = st.z.mean;
+  p.steadyFrom = st.window.fromStrain;
   p.source = source;
   return p;
 }
