@@ -30,7 +30,7 @@ Sample shearedSample(double strain, double mu, double sigma22, double phi, doubl
   s.z = z;
   s.zBackbone = z;
   s.fluctEnergy = 1e-4 * (1 + 0.1 * std::sin(strain * 37));
-  s.shearRate = 0.05;
+  s.shearRate = 0.07;  // ≠ the run's I = 0.05: procedure D scales δe_c by I
   s.fabric = {0.34, 0.33, 0.33, -0.02, 0, 0};
   s.pn[4] = 0.3, s.pn[5] = 0.5, s.pn[6] = 0.2;
   return s;
@@ -90,7 +90,7 @@ TEST(RunAnalysis, AveragesAreBlockingOverTheSteadyPartFromStrain) {
   // σ11 and σ33 are reported over P (= 2 here).
   EXPECT_NEAR(a.steady->sigma11.mean, 1.05, 1e-12);
   EXPECT_NEAR(a.steady->sigma33.mean, 0.95, 1e-12);
-  // δe_c over I² (procedure D scales by the run's I, not the sample's γ̇).
+  // δe_c over I² (procedure D scales by the run's I = 0.05, not the sample's γ̇ = 0.07).
   const auto dec = stats::blocking(tailOf(run, w.start, [](const Sample& s) { return s.fluctEnergy / (0.05 * 0.05); }));
   EXPECT_NEAR(a.steady->fluctEnergy.mean, dec.mean, 1e-12 * std::abs(dec.mean));
   EXPECT_NEAR(a.steady->pn[5], 0.5, 1e-12);
