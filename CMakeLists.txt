@@ -64,7 +64,7 @@ if(BEADPACK_FUZZ AND BEADPACK_FUZZ_ENGINE)
 else()
   add_subdirectory(engine)
 endif()
-# The analysis layer (engine only, no GL/HDF5): velocity field, localization.
+# The analysis layer (engine only, no GL/HDF5/JSON): velocity field, localization, the run analysis.
 add_subdirectory(analysis)
 # Layers above the engine; each is added when present (they are built up issue by issue).
 set(BEADPACK_LAYERS "toymodel;io;render;app" CACHE STRING "Layers above the engine to build (when present)")

@@ -326,4 +326,11 @@ TEST(RunAnalysis, TooFewSamplesOrNoStateThrow) {
   io::RunData empty;
   empty.params.procedure = "O";
   EXPECT_THROW(app::analyzeRun(empty, "empty.h5"), cli::InputError);
+  // Snapshots but no sample of the state (no series row, no increment): an error, not a read
+  // past the end of the series.
+  io::RunData snapshotsOnly;
+  snapshotsOnly.params.procedure = "O";
+  snapshotsOnly.params.n = 108;
+  snapshotsOnly.snapshots = {fixture::shakenFcc(3, 0.985, 8, 0.0, 0.0)};
+  EXPECT_THROW(app::analyzeRun(snapshotsOnly, "snapshots.h5"), cli::InputError);
 }

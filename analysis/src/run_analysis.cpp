@@ -331,7 +331,8 @@ RunAnalysis analyzeRun(const RunInput& run, const RunAnalysisOptions& o) {
     if (run.procedure == "Q") a.quasistatic = quasistaticAnalysis(run, a.steady->window.start, o.dropThreshold);
   } else {
     // A packing (procedure O) or a static run: the last state.
-    if (run.series.empty() && run.snapshots.empty()) throw AnalysisError("'" + run.label + "' holds no state to analyse");
+    // The state is the last increment's or series row's sample; snapshots alone carry none.
+    if (run.series.empty() && run.increments.empty()) throw AnalysisError("'" + run.label + "' holds no state to analyse");
     a.state = !run.increments.empty() ? run.increments.back() : run.series.back();
     if (!run.snapshots.empty() && o.microstructure) {
       const Snapshot* last = &run.snapshots.back();
