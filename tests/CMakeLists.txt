@@ -1,6 +1,14 @@
 # One GoogleTest executable per test_*.cpp; each links the libraries it may need.
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# The sanitizer build (make asan, -O1 with ASan + UBSan) runs the same tests 2-5× slower than the
+# release build; their time limits scale with it (docs/exit-codes.md "Sanitizers").
+if(BEADPACK_SANITIZE)
+  set(BEADPACK_TIMEOUT_SCALE 3)
+else()
+  set(BEADPACK_TIMEOUT_SCALE 1)
+endif()
+math(EXPR BEADPACK_UNIT_TIMEOUT "300 * ${BEADPACK_TIMEOUT_SCALE}")
 file(GLOB BEADPACK_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(src ${BEADPACK_TESTS})
   get_filename_component(name ${src} NAME_WE)
@@ -25,7 +33,7 @@ foreach(src ${BEADPACK_TESTS})
   target_compile_definitions(${name} PRIVATE BEADPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              BEADPACK_BINARY_DIR="${PROJECT_BINARY_DIR}")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS unit)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${BEADPACK_UNIT_TIMEOUT} LABELS unit)
 endforeach()
 # Command-line tests (bad input, JSON keys) live in tests/cli/*.sh, one ctest each; only
 # when the app layer (the beadpack executable) is part of this build.
@@ -128,6 +136,7 @@ if(TARGET beadpack AND TARGET beadpack_io)
            COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/badinput/run_corpus.py --beadpack $<TARGET_FILE:beadpack>
                    --gui "${BEADPACK_BADINPUT_GUI}" --helper $<TARGET_FILE:badinput_fixtures>
                    --cases ${CMAKE_CURRENT_SOURCE_DIR}/badinput/cases.txt --work ${CMAKE_BINARY_DIR}/badinput)
-  set_tests_properties(badinput.corpus PROPERTIES LABELS badinput TIMEOUT 600)
+  math(EXPR BEADPACK_CORPUS_TIMEOUT "600 * ${BEADPACK_TIMEOUT_SCALE}")
+  set_tests_properties(badinput.corpus PROPERTIES LABELS badinput TIMEOUT ${BEADPACK_CORPUS_TIMEOUT})
 endif()
 # ---- end of bad-input corpus --------------------------------------------------------------
