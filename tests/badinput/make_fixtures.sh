@@ -13,7 +13,7 @@ rm -f "$f/prepare.log"
 printf 'not an HDF5 file\n' >"$f/foreign.h5"
 : >"$f/empty.h5"
 head -c $(( $(stat -c %s "$f/pack.h5") / 2 )) "$f/pack.h5" >"$f/truncated.h5"
-ln -s "$f/pack.h5" "$f/pack-link.h5"
+ln -sfn "$f/pack.h5" "$f/pack-link.h5"  # -f: the fixtures may be remade in place
 
 # LAMMPS dumps: 20 frames of the packing sheared affinely, and damaged variants.
 "$bp" export-lammps "$f/pack.h5" -o "$f/deck" --run none >/dev/null

@@ -8,13 +8,24 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <deque>
 
 namespace bp::fuzz {
 
-/// A scratch file of this process ($TMPDIR or /tmp), rewritten with each input.
+/// Removes its file when the process exits normally (libFuzzer ends a timed run with exit()).
+struct ScratchRemover {
+  std::string path;
+  ~ScratchRemover() { std::remove(path.c_str()); }
+};
+
+/// A scratch file of this process ($TMPDIR or /tmp), rewritten with each input and removed at
+/// exit (a crashing input leaves it, beside the crash file libFuzzer writes).
 inline std::string scratchFile(const char* ext) {
+  static std::deque<ScratchRemover> made;  // a deque never moves its elements
   const char* dir = std::getenv("TMPDIR");
-  return std::string(dir && *dir ? dir : "/tmp") + "/beadpack-fuzz-" + std::to_string(getpid()) + ext;
+  std::string& path = made.emplace_back().path;
+  path = std::string(dir && *dir ? dir : "/tmp") + "/beadpack-fuzz-" + std::to_string(getpid()) + ext;
+  return path;
 }
 
 inline void writeScratch(const std::string& path, const uint8_t* data, size_t size) {
