@@ -63,6 +63,92 @@ TEST(ProcedureO, ReportsNotEquilibratedWhenBudgetTooSmall) {
   EXPECT_EQ(r.steps, 500u);
 }
 
+// The steppable driver (what the GUI runs, a tick at a time) against one call to the end
+// (what `beadpack prepare` runs): the same tests on the same grid, the same trajectory.
+TEST(ProcedureO, DriverInUnevenChunksFollowsTheOneCallTrajectory) {
+  AssembleDef a;
+  a.n = 100;
+  a.seed = 3;
+  a.maxSteps = 3000000;
+  System one = makeGasSystem(smallDef(), a);
+  std::vector<uint64_t> reported;
+  DriverCallbacks cb;
+  cb.progress = [&](const System& s) { reported.push_back(s.stepCount()); return true; };
+  const AssembleResult r = runProcedureO(one, a, cb);
+  ASSERT_TRUE(r.equilibrated);
+  ASSERT_FALSE(reported.empty());
+  EXPECT_EQ(reported.front(), 0u);  // reported before the first step, as the loop it replaced
+  for (uint64_t s : reported) EXPECT_EQ(s % a.checkEvery, 0u);
+
+  System chunked = makeGasSystem(smallDef(), a);
+  AssembleDriver drv(chunked, a);
+  const uint64_t chunks[] = {1, 37, 0, 523, 200, 7, 4096};
+  for (size_t k = 0; !drv.done(); ++k) {
+    ASSERT_LT(k, 100000u);
+    drv.advance(chunks[k % 7]);
+  }
+  EXPECT_TRUE(drv.equilibrated());
+  EXPECT_EQ(drv.steps(), r.steps);
+  EXPECT_EQ(drv.steps() % a.checkEvery, 0u);  // equilibrium is only ever found on the grid
+  EXPECT_EQ(drv.status().maxForce, r.status.maxForce);
+  EXPECT_EQ(chunked.stateHash(), one.stateHash());
+  EXPECT_TRUE(drv.advance(1000));  // done: it takes no more steps
+  EXPECT_EQ(chunked.stepCount(), one.stepCount());
+}
+
+TEST(ProcedureO, DriverStopsAtItsBudgetWithAFinalTest) {
+  AssembleDef a;
+  a.n = 100;
+  a.maxSteps = 500;
+  System sys = makeGasSystem(smallDef(), a);
+  AssembleDriver drv(sys, a);
+  EXPECT_EQ(drv.progress(), 0.0);
+  while (!drv.advance(300)) {}
+  EXPECT_FALSE(drv.equilibrated());
+  EXPECT_EQ(drv.steps(), 500u);  // the budget is not a multiple of checkEvery: tested at 500 too
+  EXPECT_EQ(drv.progress(), 1.0);
+  EXPECT_GT(drv.status().maxForce, a.criteria.force);
+}
+
+TEST(ProcedureD, DriverInUnevenChunksGivesTheSameSamplesSnapshotsAndState) {
+  System base = assembled(150, 8);
+  const SystemState s0 = base.state();
+  ShearDef d;
+  d.inertia = 0.05;
+  d.targetStrain = 0.05;
+  d.snapshotEveryStrain = 0.01;
+  std::vector<Sample> samples[2];
+  std::vector<uint64_t> snaps[2];
+  DriverCallbacks cb[2];
+  for (int k = 0; k < 2; ++k) {
+    cb[k].sample = [&, k](const Sample& s) { samples[k].push_back(s); };
+    cb[k].snapshot = [&, k](const System& s) { snaps[k].push_back(s.stepCount()); };
+  }
+  System one(smallDef(), s0);
+  runProcedureD(one, d, cb[0]);
+
+  System chunked(smallDef(), s0);
+  ShearDriver drv(chunked, d);
+  EXPECT_EQ(drv.progress(), 0.0);
+  const uint64_t chunks[] = {1, 13, 0, 250, 77};
+  for (size_t k = 0; !drv.done(); ++k) {
+    ASSERT_LT(k, 100000u);
+    drv.advance(chunks[k % 5], cb[1]);
+  }
+  EXPECT_EQ(drv.progress(), 1.0);
+  EXPECT_EQ(chunked.stateHash(), one.stateHash());
+  EXPECT_GE(chunked.shearStrain(), d.targetStrain);
+  ASSERT_EQ(samples[0].size(), samples[1].size());
+  ASSERT_GT(samples[0].size(), 10u);
+  for (size_t k = 0; k < samples[0].size(); ++k) {
+    EXPECT_EQ(samples[0][k].step, samples[1][k].step);
+    EXPECT_EQ(samples[0][k].stress.xy, samples[1][k].stress.xy);  // exact
+  }
+  EXPECT_EQ(snaps[0], snaps[1]);
+  EXPECT_GE(snaps[0].size(), 4u);  // γ = 0.01 … 0.04, and 0.05 if the last step reaches it exactly
+  EXPECT_LE(snaps[0].size(), 5u);
+}
+
 TEST(ProcedureD, ShortRunHoldsSigma22AndShearsMonotonically) {
   System sys = assembled(200, 5);
   ShearDef d;
@@ -160,11 +246,14 @@ TEST(ProcedureS, RaisesTauEquilibratesEachIncrementAndStops) {
     EXPECT_LT(inc.state.kineticEnergy / 100, 1e-8);
     EXPECT_TRUE(r.log[k].equilibrated);
     EXPECT_EQ(r.log[k].steps, inc.steps);
-    if (inc.tau <= r.summary.muFirstFlow + 1e-12)
+    if (inc.tau <= r.summary.muFirstFlow + 1e-12) {
       EXPECT_NEAR(inc.state.phi, r.increments.front().state.phi, 0.01 * r.increments.front().state.phi);
+    }
     // A random packing of frictionless beads has Φ ≤ Φ_RCP ≈ 0.64; well above it the sample
     // has ordered, and the bond-order detector must say so.
-    if (inc.state.phi > 0.665) EXPECT_TRUE(r.log[k].crystallised) << "tau " << inc.tau << " phi " << inc.state.phi;
+    if (inc.state.phi > 0.665) {
+      EXPECT_TRUE(r.log[k].crystallised) << "tau " << inc.tau << " phi " << inc.state.phi;
+    }
   }
   EXPECT_FALSE(r.lastStatus.ok);  // the next τ did not equilibrate
   EXPECT_FALSE(r.log.back().equilibrated);

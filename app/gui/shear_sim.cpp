@@ -86,7 +86,7 @@ void ShearRun::reset(const ShearSettings& settings) {
   a.seed = s.seed;
   a.phi0 = s.phi0;
   sys = std::make_unique<System>(makeGasSystem(def, a));
-  sys->setControl(isotropicControl(1.0));
+  assemble = std::make_unique<AssembleDriver>(*sys, a);
   rateClock = oStart = std::chrono::steady_clock::now();
 }
 
@@ -97,26 +97,29 @@ void ShearRun::tick() {
   uint64_t done = 0;
   while (done < chunk && !finished) {
     if (phase == 'O') {
-      // Equilibrium is tested every 200 steps, as in runProcedureO.
-      uint64_t k = std::min<uint64_t>(chunk - done, 200 - sy.stepCount() % 200);
-      sy.step(k);
-      done += k;
-      if (sy.stepCount() % 200 == 0) {
-        oSeries.push_back(measure(sy));
-        EquilibriumStatus st = checkEquilibrium(sy, EquilibriumCriteria{});
-        if (st.ok || skipO) startShear();
-      }
+      // The driver of `beadpack prepare`: equilibrium tested every 200 steps; each test point
+      // also gives a row of the O series.
+      const uint64_t k = std::min<uint64_t>(chunk - done, 200 - assemble->steps() % 200);
+      const uint64_t before = sy.stepCount();
+      assemble->advance(k);
+      done += std::max<uint64_t>(1, sy.stepCount() - before);
+      const bool onGrid = assemble->steps() % 200 == 0 && assemble->steps() > 0;
+      if (onGrid && sy.stepCount() != before) oSeries.push_back(measure(sy));
+      if (assemble->done() || (skipO && onGrid)) startShear();
     } else if (phase == 'D') {
-      uint64_t k = std::min<uint64_t>(chunk - done, sampleEvery - sy.stepCount() % sampleEvery);
-      sy.step(k);
-      done += k;
-      if (sy.stepCount() % sampleEvery == 0) sampleShear();
+      // The driver of `beadpack shear`, with the lesson's samples (and band columns).
+      const uint64_t before = sy.stepCount();
+      DriverCallbacks cb;
+      cb.sample = [this](const Sample& smp) { sampleShear(smp); };
+      shear->advance(chunk - done, cb);
+      done += std::max<uint64_t>(1, sy.stepCount() - before);
+      if (shear->done()) finished = true;
     } else {  // S: the driver of `beadpack static`, sampled every 200 steps
       const uint64_t before = sy.stepCount();
       const uint64_t k = std::min<uint64_t>(chunk - done, 200 - sy.stepCount() % 200);
       const StaticDriver::Event ev = statics->advance(k);
       done += std::max<uint64_t>(1, sy.stepCount() - before);
-      if (sy.stepCount() % 200 == 0 || ev != StaticDriver::Event::Running) sampleShear();
+      if (sy.stepCount() % 200 == 0 || ev != StaticDriver::Event::Running) sampleShear(measure(sy));
       tau = statics->tau();
       tauMax = statics->summary().tauMax;
       incrementStart = statics->state().incrementStartStep;
@@ -162,12 +165,18 @@ void ShearRun::startShear() {
     phiIso = sy.packingFraction();
     zIso = oSeries.empty() ? 0.0 : oSeries.back().z;
   }
+  if (assemble) {  // leaving O (a reshear starts from `packed`, without a driver)
+    oEquilibrated = assemble->equilibrated();
+    assemble.reset();
+  }
   phase = s.procedureS ? 'S' : 'D';
   if (phase == 'D') {
-    sy.setControl(shearRateControl(s.inertia, 1.0));
     ShearDef sd;
     sd.inertia = s.inertia;
-    sampleEvery = std::max<uint64_t>(1, sampleInterval(sy, sd));
+    sd.sigma22 = 1.0;
+    sd.targetStrain = s.strain;
+    shear = std::make_unique<ShearDriver>(sy, sd);
+    sampleEvery = shear->sampleEvery();
   } else {
     sStart = std::chrono::steady_clock::now();
     oSeconds = std::chrono::duration<double>(sStart - oStart).count();
@@ -179,19 +188,18 @@ void ShearRun::startShear() {
   }
   incrementStart = sy.stepCount();
   nextBand = sy.shearStrain();
-  sampleShear();
+  sampleShear(measure(sy));
 }
 
-void ShearRun::sampleShear() {
+void ShearRun::sampleShear(const Sample& smp) {
   System& sy = *sys;
-  series.push_back(measure(sy));
+  series.push_back(smp);
   const double g = sy.shearStrain();
   if (g >= nextBand && phase == 'D') {
     render::SnapshotView sv = render::analyseSnapshot(takeSnapshot(sy), sy.contactLaw(), 20, false);
     bands.push_back(render::bandColumn(sv));
     nextBand = g + 0.02;
   }
-  if (phase == 'D' && std::abs(g) >= s.strain) finished = true;  // S ends by its own rules
 }
 
 bool ShearRun::publishDue(bool force) {
@@ -206,7 +214,11 @@ std::string ShearRun::status() const {
   std::string st;
   if (phase == 'O')
     st = fmt("Procedure O: compressing the gas, Φ = %.3f, step %llu", sy.packingFraction(),
-             (unsigned long long)sy.stepCount());
+             (unsigned long long)sy.stepCount()) +
+         (assemble && assemble->steps() > 0
+              ? fmt(", largest net force %.1e P a² (equilibrium below %.0e)", assemble->status().maxForce,
+                    assemble->def().criteria.force)
+              : std::string());
   else if (phase == 'D')
     st = fmt("Procedure D: shearing at I = %g, γ = %.3f of %.2f", s.inertia, sy.shearStrain(), s.strain);
   else
@@ -214,6 +226,7 @@ std::string ShearRun::status() const {
              "budget %.2g (paper: 5e7)",
              tau, tauMax, sy.shearStrain(), (unsigned long long)statics->stepsInIncrement(), double(s.sBudget)) +
          fmt("; %zu increments in equilibrium", increments.size());
+  if (phase != 'O' && !oEquilibrated && !skipO) st += " (O's step budget ran out before equilibrium)";
   if (phase == 'S' && !finished)
     st += fmt("; O took %.0f s, S running %.0f s", oSeconds,
               std::chrono::duration<double>(std::chrono::steady_clock::now() - sStart).count());

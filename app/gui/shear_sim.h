@@ -58,7 +58,10 @@ struct ShearRun {
   uint64_t sampleEvery = 100;
   double nextBand = 0;
   double tau = 0, tauMax = 0;            ///< S: current and largest equilibrated τ [P]
+  std::unique_ptr<AssembleDriver> assemble; ///< O: the same driver as `beadpack prepare` (null after O)
+  std::unique_ptr<ShearDriver> shear;    ///< D: the same driver as `beadpack shear`
   std::unique_ptr<StaticDriver> statics; ///< S: the same driver as `beadpack static`
+  bool oEquilibrated = false;            ///< O ended in equilibrium (false: budget spent, or skipped)
   /// S: the equilibrated increments so far (the driver's StaticIncrement at each
   /// IncrementDone, τ ascending, τ = 0 first): Φ, z and γ against τ/P (Fig. 11).
   std::vector<StaticIncrement> increments;
@@ -94,7 +97,7 @@ struct ShearRun {
 
  private:
   void startShear();
-  void sampleShear();
+  void sampleShear(const Sample& smp);
 };
 
 }  // namespace bp::gui

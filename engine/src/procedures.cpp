@@ -46,19 +46,55 @@ ControlDef isotropicControl(double pressure) {
   return c;
 }
 
-AssembleResult runProcedureO(System& sys, const AssembleDef& a, const DriverCallbacks& cb) {
-  sys.setControl(isotropicControl(a.pressure));
-  AssembleResult r;
-  const uint64_t start = sys.stepCount();
-  const uint64_t every = std::max<uint64_t>(1, a.checkEvery);
-  while (true) {
-    r.status = checkEquilibrium(sys, a.criteria);
-    r.steps = sys.stepCount() - start;
-    if (r.status.ok) { r.equilibrated = true; break; }
-    if (r.steps >= a.maxSteps) break;
-    if (cb.progress && !cb.progress(sys)) { r.interrupted = true; break; }
-    sys.step(std::min(every, a.maxSteps - r.steps));
+AssembleDriver::AssembleDriver(System& sys, AssembleDef a) : sys_(sys), a_(std::move(a)) {
+  sys_.setControl(isotropicControl(a_.pressure));
+  start_ = sys_.stepCount();
+}
+
+uint64_t AssembleDriver::steps() const { return sys_.stepCount() - start_; }
+
+double AssembleDriver::progress() const {
+  return a_.maxSteps > 0 ? std::min(1.0, double(steps()) / double(a_.maxSteps)) : 1.0;
+}
+
+bool AssembleDriver::advance(uint64_t maxSteps) {
+  const uint64_t every = std::max<uint64_t>(1, a_.checkEvery);
+  const uint64_t end = sys_.stepCount() + maxSteps;
+  while (!done_) {
+    const uint64_t s = steps();
+    if (s == nextTest_) {
+      status_ = checkEquilibrium(sys_, a_.criteria);
+      if (status_.ok) equilibrated_ = done_ = true;
+      else if (s >= a_.maxSteps) done_ = true;
+      else nextTest_ = std::min(s + every, a_.maxSteps);
+      if (done_) break;
+    }
+    if (sys_.stepCount() >= end) break;
+    sys_.step(std::min(nextTest_ - s, end - sys_.stepCount()));
   }
+  return done_;
+}
+
+AssembleResult AssembleDriver::result() const {
+  AssembleResult r;
+  r.equilibrated = equilibrated_;
+  r.steps = steps();
+  r.status = status_;
+  return r;
+}
+
+AssembleResult runProcedureO(System& sys, const AssembleDef& a, const DriverCallbacks& cb) {
+  AssembleDriver drv(sys, a);
+  // Test, report, step to the next test: the order of the loop this driver replaced, so that
+  // a progress callback sees the same states (and can stop before the first step).
+  drv.advance(0);
+  bool interrupted = false;
+  while (!drv.done()) {
+    if (cb.progress && !cb.progress(sys)) { interrupted = true; break; }
+    drv.advance(std::max<uint64_t>(1, a.checkEvery));
+  }
+  AssembleResult r = drv.result();
+  r.interrupted = interrupted;
   return r;
 }
 
@@ -80,31 +116,51 @@ uint64_t estimateShearSteps(double timeStep, double inertia, double strain) {
   return uint64_t(std::ceil(strain / (inertia * timeStep)));
 }
 
-ShearResult runProcedureD(System& sys, const ShearDef& d, const DriverCallbacks& cb) {
-  if (!(d.inertia > 0) || !std::isfinite(d.inertia)) throw std::invalid_argument("inertial number must be > 0");
-  const ControlDef want = shearRateControl(d.inertia, d.sigma22);
-  const ControlDef& have = sys.control();
+ShearDriver::ShearDriver(System& sys, ShearDef d) : sys_(sys), d_(std::move(d)) {
+  if (!(d_.inertia > 0) || !std::isfinite(d_.inertia)) throw std::invalid_argument("inertial number must be > 0");
+  const ControlDef want = shearRateControl(d_.inertia, d_.sigma22);
+  const ControlDef& have = sys_.control();
   // A resumed run already has this control (and its Δt): do not touch it, so that the
   // continuation stays bit-identical.
   if (have.shear != ShearControl::Rate || have.shearRate != want.shearRate ||
       have.stressControlled != want.stressControlled || have.targetStress[1] != want.targetStress[1])
-    sys.setControl(want);
-  const uint64_t every = sampleInterval(sys, d);
+    sys_.setControl(want);
+  every_ = sampleInterval(sys_, d_);
+  startStrain_ = sys_.shearStrain();
+  if (d_.snapshotEveryStrain > 0)
+    nextSnap_ = (std::floor(startStrain_ / d_.snapshotEveryStrain + 1e-9) + 1) * d_.snapshotEveryStrain;
+}
+
+bool ShearDriver::done() const { return !(sys_.shearStrain() < d_.targetStrain); }
+
+double ShearDriver::progress() const {
+  const double span = d_.targetStrain - startStrain_;
+  if (!(span > 0)) return 1.0;
+  return std::clamp((sys_.shearStrain() - startStrain_) / span, 0.0, 1.0);
+}
+
+bool ShearDriver::advance(uint64_t maxSteps, const DriverCallbacks& cb) {
+  // One step at a time: the target strain and the snapshot strains are crossed at a step.
+  for (uint64_t k = 0; k < maxSteps && !done(); ++k) {
+    sys_.step(1);
+    if (cb.sample && sys_.stepCount() % every_ == 0) cb.sample(measure(sys_));
+    if (sys_.shearStrain() >= nextSnap_) {
+      if (cb.snapshot) cb.snapshot(sys_);
+      nextSnap_ += d_.snapshotEveryStrain;
+    }
+  }
+  return done();
+}
+
+ShearResult runProcedureD(System& sys, const ShearDef& d, const DriverCallbacks& cb) {
+  ShearDriver drv(sys, d);
   const uint64_t progressEvery = std::max<uint64_t>(1, cb.progressEvery);
   ShearResult r;
   const uint64_t start = sys.stepCount();
-  double nextSnap = d.snapshotEveryStrain > 0
-                        ? (std::floor(sys.shearStrain() / d.snapshotEveryStrain + 1e-9) + 1) * d.snapshotEveryStrain
-                        : 1e300;
-  while (sys.shearStrain() < d.targetStrain) {
-    sys.step(1);
-    const uint64_t s = sys.stepCount();
-    if (cb.sample && s % every == 0) cb.sample(measure(sys));
-    if (sys.shearStrain() >= nextSnap) {
-      if (cb.snapshot) cb.snapshot(sys);
-      nextSnap += d.snapshotEveryStrain;
-    }
-    if (s % progressEvery == 0 && cb.progress && !cb.progress(sys)) { r.interrupted = true; break; }
+  while (!drv.done()) {
+    // Up to the next multiple of progressEvery (counted from step 0), then report.
+    drv.advance(progressEvery - sys.stepCount() % progressEvery, cb);
+    if (sys.stepCount() % progressEvery == 0 && cb.progress && !cb.progress(sys)) { r.interrupted = true; break; }
   }
   r.steps = sys.stepCount() - start;
   return r;

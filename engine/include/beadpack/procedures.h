@@ -66,7 +66,37 @@ struct AssembleResult {
 System makeGasSystem(const SystemDef& def, const AssembleDef& a);
 /// All three edges controlled to P, γ̇ = 0.
 ControlDef isotropicControl(double pressure);
-/// Procedure O: compress until equilibrium or the budget is spent.
+
+/// Procedure O as a steppable driver: compress under P on all three edges, testing
+/// equilibrium every `checkEvery` steps from the driver's start (and once more when the budget
+/// is spent), until equilibrium or the budget. The tests fall on that grid whatever the lengths
+/// of the advance() calls, so a caller that draws or polls between calls (the GUI) follows the
+/// same trajectory as one call to the end.
+class AssembleDriver {
+ public:
+  /// Sets the isotropic control on `sys`; the first advance() tests the starting state.
+  AssembleDriver(System& sys, AssembleDef a);
+  /// Tests equilibrium if a test is due at the current step, then steps up to `maxSteps`
+  /// (advance(0) only runs a due test). Returns done().
+  bool advance(uint64_t maxSteps);
+  bool done() const { return done_; }
+  bool equilibrated() const { return equilibrated_; }
+  uint64_t steps() const;                 ///< steps since the driver started
+  /// Fraction of the step budget spent, in [0, 1] (O has no better measure of how far it is).
+  double progress() const;
+  const EquilibriumStatus& status() const { return status_; }  ///< of the last test
+  const AssembleDef& def() const { return a_; }
+  AssembleResult result() const;          ///< equilibrated, steps and the last test (interrupted false)
+
+ private:
+  System& sys_;
+  AssembleDef a_;
+  uint64_t start_ = 0, nextTest_ = 0;
+  bool done_ = false, equilibrated_ = false;
+  EquilibriumStatus status_;
+};
+
+/// Procedure O to the end in one call: the driver, with cb.progress after every test.
 AssembleResult runProcedureO(System& sys, const AssembleDef& a, const DriverCallbacks& cb = {});
 
 // ---------------------------------------------------------------------------------------
@@ -90,9 +120,33 @@ struct ShearResult {
 ControlDef shearRateControl(double inertia, double sigma22);
 /// Steps between samples for a ShearDef on a System (resolves sampleEvery = 0).
 uint64_t sampleInterval(const System& sys, const ShearDef& d);
-/// Procedure D from the System's current state up to d.targetStrain (resumable: it
-/// continues from whatever strain the System has; samples fall on multiples of the
-/// interval counted from step 0, snapshots on multiples of snapshotEveryStrain).
+/// Procedure D as a steppable driver, from the System's current state up to d.targetStrain
+/// (resumable: it continues from whatever strain the System has; samples fall on multiples of
+/// the sample interval counted from step 0, snapshots on multiples of snapshotEveryStrain,
+/// whatever the lengths of the advance() calls).
+class ShearDriver {
+ public:
+  /// Sets the D control on `sys` unless it already has it (a resumed run keeps its Δt and
+  /// stays bit-identical). Throws std::invalid_argument for I ≤ 0 or non-finite.
+  ShearDriver(System& sys, ShearDef d);
+  /// Steps up to `maxSteps` or to the target strain, calling cb.sample and cb.snapshot when
+  /// they are due (cb.progress is not called: the caller polls between calls). Returns done().
+  bool advance(uint64_t maxSteps, const DriverCallbacks& cb = {});
+  bool done() const;                      ///< the target strain is reached
+  /// Strain covered since the driver started over the strain it set out to cover, in [0, 1].
+  double progress() const;
+  uint64_t sampleEvery() const { return every_; }
+  const ShearDef& def() const { return d_; }
+
+ private:
+  System& sys_;
+  ShearDef d_;
+  uint64_t every_ = 1;
+  double startStrain_ = 0, nextSnap_ = 1e300;
+};
+
+/// Procedure D to the end in one call: the driver, with cb.progress every cb.progressEvery
+/// steps (counted from step 0).
 ShearResult runProcedureD(System& sys, const ShearDef& d, const DriverCallbacks& cb = {});
 
 /// Estimated steps to shear by `strain` at inertial number I: strain / (I Δt).
