@@ -27,6 +27,7 @@
 
 #include "analysis.h"
 #include "beadpack/io/run_file.h"
+#include "beadpack/reference/paper.h"
 #include "beadpack/render/analogy.h"
 #include "beadpack/render/views.h"
 #include "beadpack/toymodel/experiments.h"
@@ -199,10 +200,13 @@ class AnalogyLesson : public Lesson {
   }
 
   std::string Keys() const override {
+    const auto& k1 = reference::kTable5[0];  // Eq. 12 with Table V's κ1 row, as render's paperDynamicFriction
     return std::string(kShearKeys) +
-           " (as in lesson shear),\n"
-           "profile (equivalent|sawtooth|sine), mu_static (μ_S, 0 = paper's 0.091 + 2.87/√N),\n"
-           "mu_dynamic (μ_D, 0 = paper's 0.101 + 0.40 I^0.38), strain_period (strain per slider wavelength),\n"
+           " (as in lesson shear),\n" +
+           fmt("profile (equivalent|sawtooth|sine), mu_static (μ_S, 0 = paper's %.3f + %.2f/√N, Eq. 20),\n",
+               reference::kEq20MuInf, reference::kEq20D) +
+           fmt("mu_dynamic (μ_D, 0 = paper's %.3f + %.2f I^%.2f, Eq. 12), strain_period (strain per slider wavelength),\n",
+               k1.p0, k1.c, k1.a) +
            "file (a D or Q run file to replay instead of simulating: μ_D is its μ of analyze, each stress drop a fall),\n"
            "replay_speed (file: 0.25..4, 1 = one slider wavelength every 2 s),\n"
            "camera (oblique|front|side|top), orbit (deg), zoom";

@@ -10,6 +10,7 @@
 #include <imgui.h>
 
 #include "beadpack/procedures.h"
+#include "beadpack/reference/paper.h"
 #include "beadpack/render/plot.h"
 #include "beadpack/render/views.h"
 #include "beadpack/statistics.h"
@@ -229,10 +230,17 @@ class ShearLesson : public Lesson {
       ImGui::TextWrapped("Φ: %.4f at τ = 0, %.4f at τ = %.3f P (ΔΦ = %+.4f); γ grew by %.3f", a.phi, b.phi, b.tau,
                          b.phi - a.phi, b.strain - a.strain);
     }
-    if (d.failedTau >= 0)
+    if (d.failedTau >= 0) {
+      // The paper's value at the nearest size of Table VII, and Eq. 20 at this N.
+      const auto& rows = reference::kTable7;
+      const auto* near = &rows[0];
+      for (const auto& r : rows)
+        if (std::abs(std::log(double(r.n) / d.info.n)) < std::abs(std::log(double(near->n) / d.info.n))) near = &r;
       ImGui::TextWrapped("Done: τ = %.3f P did not equilibrate; μ_stat = τ_max/P = %.3f (Eq. 19; Table VII: "
-                         "0.246 ± 0.022 at N = 256, 0.210 ± 0.007 at N = 500)",
-                         d.failedTau, d.muStat);
+                         "%.3f ± %.3f at N = %u; Eq. 20 at N = %u: %.3f)",
+                         d.failedTau, d.muStat, near->mu, near->sd, near->n, unsigned(d.info.n),
+                         reference::eq20StaticFriction(double(d.info.n)));
+    }
   }
 
   /// "2×10⁵" for 200000 (a budget on screen).
