@@ -6,6 +6,7 @@ add_library(beadpack_analysis STATIC
   src/velocity_field.cpp
   src/localization.cpp
   src/run_analysis.cpp
+  src/stress_drops.cpp
 )
 target_include_directories(beadpack_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(beadpack_analysis PUBLIC beadpack_engine PRIVATE beadpack_warnings)

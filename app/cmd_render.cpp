@@ -322,29 +322,12 @@ RenderSetup parseRenderSetup(const RenderOptions& o) {
   return r;
 }
 
-// A procedure-Q run's stress drops as `analyze` defines them (app/analysis.cpp: bp::detectStressDrops,
-// engine/include/beadpack/quasistatic.h, with AnalysisOptions::dropThreshold on the strain, μ,
-// energy and moved-bead columns of the run): in the analogy view each is one fall of the slider.
-std::vector<render::StressDropRows> quasistaticDrops(const io::RunData& run) {
-  std::vector<double> strain, mu;
-  for (const Sample& s : run.series) strain.push_back(s.strain), mu.push_back(s.mu);
-  const auto col = [&](const char* name) {
-    auto it = run.columns.find(name);
-    return it != run.columns.end() ? it->second : std::vector<double>(run.series.size(), 0.0);
-  };
-  std::vector<render::StressDropRows> rows;
-  for (const bp::StressDrop& d :
-       bp::detectStressDrops(strain, mu, col("energy"), col("moved_beads"), AnalysisOptions{}.dropThreshold))
-    rows.push_back({d.begin, d.end});
-  return rows;
-}
-
 // The analogy view's slider for a run file: its μ* (unless given) and the strain → travel map
 // from the stress drops of the whole series, phased so the first fall meets the first drop.
 // A procedure-Q run (I = 0): μ* is μ_Q, averaged from qWindowStart (the sweep's window), and the
-// drops are analyze's (quasistaticDrops), returned in `given` for the view to draw.
+// drops are analyze's (analysis::quasistaticStressDrops), returned in `given` for the view to draw.
 std::unique_ptr<AnalogyRig> runAnalogyRig(const RenderOptions& o, const io::RunData& run,
-                                          std::optional<std::vector<render::StressDropRows>>& given) {
+                                          std::optional<std::vector<analysis::StressDrop>>& given) {
   const bool q = run.params.procedure == "Q";
   AnalogyChoice c = chooseAnalogySlider(o, [&] {
     AnalysisOptions ao;
@@ -357,11 +340,12 @@ std::unique_ptr<AnalogyRig> runAnalogyRig(const RenderOptions& o, const io::RunD
   });
   std::vector<double> mu, drops;
   if (q) {
-    given = quasistaticDrops(run);
-    for (const render::StressDropRows& k : *given) drops.push_back(run.series[k.peak].strain);
+    // analyze's drops (its definition and threshold) on the whole series: each is one slider fall.
+    given = analysis::quasistaticStressDrops(analysisInput(run, o.input), AnalysisOptions{}.dropThreshold);
+    for (const analysis::StressDrop& k : *given) drops.push_back(run.series[k.begin].strain);
   } else {
     for (const Sample& s : run.series) mu.push_back(shearStressRatio(s));
-    for (const render::StressDrop& k : detectStressDrops(mu)) drops.push_back(run.series[k.peak].strain);
+    for (const analysis::StressDrop& k : analogyStressDrops(mu)) drops.push_back(run.series[k.begin].strain);
   }
   const double L = c.profile->wavelength();
   render::StrainToTravel map = chooseStrainToTravel(drops, run.series.front().strain, o.strainPeriod,
@@ -466,7 +450,7 @@ int renderRunFile(const RenderOptions& o, RenderSetup& r) {
   if ((view == View::Series || view == View::Analogy) && run.series.empty())
     throw cli::InputError("the " + o.view + " view needs a time series and " + o.input + " has none");
   std::unique_ptr<AnalogyRig> analogy;
-  std::optional<std::vector<render::StressDropRows>> givenDrops;  // a Q run's: analyze's definition
+  std::optional<std::vector<analysis::StressDrop>> givenDrops;  // a Q run's: analyze's definition
   render::AnalogyData qAnalogy;  // the rig's AnalogyData with those drops
   if (view == View::Analogy) analogy = runAnalogyRig(o, run, givenDrops);
   const std::vector<size_t> frames = selectFrames(o, r.kind, nSnap);
@@ -520,7 +504,7 @@ int renderRunFile(const RenderOptions& o, RenderSetup& r) {
   progress.finish();
   if (givenDrops) {
     size_t shown = 0;  // the drops up to the last frame's strain
-    for (const StressDropRows& k : *givenDrops) shown += run.series[k.foot].strain <= data.strain + 1e-12 ? 1 : 0;
+    for (const analysis::StressDrop& k : *givenDrops) shown += run.series[k.end].strain <= data.strain + 1e-12 ? 1 : 0;
     std::fprintf(stderr,
                  "beadpack render: analogy on a procedure-Q run: %zu stress drops (analyze's definition, %zu up to the "
                  "last frame) as slider falls, strain %.3g per wavelength; the slider fell %zu times\n",

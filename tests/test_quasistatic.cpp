@@ -9,6 +9,7 @@
 #include "snapshot_fixture.h"
 #include "beadpack/procedures.h"
 #include "beadpack/quasistatic.h"
+#include "beadpack/analysis/stress_drops.h"
 
 using namespace bp;
 
@@ -167,30 +168,20 @@ TEST(ProcedureQ, StressStrainCurveIsASawtooth) {
     if (k > 0 && mu[k] > mu[k - 1]) ++rises;
   }
   EXPECT_NEAR(strain.back(), 0.15, 1e-9);
-  auto drops = detectStressDrops(strain, mu, U, moved, 1e-3);
+  auto drops = analysis::detectStressDrops({.mu = mu, .strain = strain, .energy = U, .moved = moved},
+                                          analysis::fixedStepRule(1e-3));
   EXPECT_GE(drops.size(), 2u);   // plastic events
   EXPECT_GT(rises, 75);          // mostly elastic loading between them
   double muMean = 0;
   for (size_t k = 50; k < mu.size(); ++k) muMean += mu[k] / double(mu.size() - 50);
   EXPECT_GT(muMean, 0.03);       // a shear strength in the imposed sense
-  for (const StressDrop& s : drops) {
+  for (const analysis::StressDrop& s : drops) {
     EXPECT_GT(s.dmu, 1e-3);
     EXPECT_GT(s.end, s.begin);
   }
   // A drop rearranges beads: at least one event moved some beyond the threshold.
   uint32_t maxMoved = 0;
-  for (const StressDrop& s : drops) maxMoved = std::max(maxMoved, s.moved);
+  for (const analysis::StressDrop& s : drops) maxMoved = std::max(maxMoved, s.moved);
   EXPECT_GT(maxMoved, 0u);
 }
 
-TEST(ProcedureQ, DropDetectionMergesConsecutiveFalls) {
-  std::vector<double> g{0, 1, 2, 3, 4, 5, 6}, mu{0.10, 0.11, 0.12, 0.09, 0.07, 0.08, 0.0795};
-  std::vector<double> U{1, 2, 3, 1.5, 1.0, 1.2, 1.19}, mv{0, 0, 0, 10, 30, 0, 0};
-  auto d = detectStressDrops(g, mu, U, mv, 1e-3);
-  ASSERT_EQ(d.size(), 1u);
-  EXPECT_EQ(d[0].begin, 2u);
-  EXPECT_EQ(d[0].end, 4u);
-  EXPECT_NEAR(d[0].dmu, 0.05, 1e-12);
-  EXPECT_NEAR(d[0].energyReleased, 2.0, 1e-12);
-  EXPECT_EQ(d[0].moved, 30u);
-}

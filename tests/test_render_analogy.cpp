@@ -1,4 +1,4 @@
-// The analogy view without GL (issue 10): the stress-drop detector, the strain → travel
+// The analogy view without GL (paper §III E 3): the stress drops it marks, the strain → travel
 // mapping, the slider whose piston follows the strain, and the frame builder (primitive
 // counts, markers at the drops of a synthetic μ(γ) series, the slider's falls).
 #include <gtest/gtest.h>
@@ -11,23 +11,14 @@
 #include "beadpack/scene.h"
 #include "beadpack/toymodel/profile.h"
 #include "beadpack/toymodel/slider_frame.h"
+#include "series_fixture.h"
 #include "snapshot_fixture.h"
 
 using namespace bp;
 using namespace bp::render;
 
 namespace {
-// μ(γ): a slow rise with small deterministic wiggles, and sharp falls after the given indices.
-std::vector<double> sawSeries(size_t n, const std::vector<size_t>& dropAfter, double fall = 0.05) {
-  std::vector<double> mu(n);
-  double v = 0.15;
-  for (size_t i = 0; i < n; ++i) {
-    mu[i] = v + 0.001 * std::sin(1.7 * double(i));
-    v += 0.002;
-    if (std::find(dropAfter.begin(), dropAfter.end(), i) != dropAfter.end()) v -= fall;
-  }
-  return mu;
-}
+using bp::fixture::sawSeries;
 
 Snapshot testSnapshot() { return bp::fixture::jitteredShearedFcc(3, 5, 0.5, 0.3); }
 
@@ -55,75 +46,51 @@ std::vector<float> markerXs(const Frame& f, const Rgba& c, float xMin, float xMa
 }
 }  // namespace
 
-TEST(StressDrops, FindsTheSharpFallsOfASawtooth) {
-  const std::vector<size_t> after = {20, 45, 71};
-  auto mu = sawSeries(100, after);
-  auto drops = detectStressDrops(mu);
-  ASSERT_EQ(drops.size(), after.size());
-  for (size_t k = 0; k < after.size(); ++k) {
-    // The fall is the increment after index `after`: the peak is that sample (or the one before,
-    // when a wiggle already points down).
-    EXPECT_GE(drops[k].peak + 1, after[k]);
-    EXPECT_LE(drops[k].peak, after[k]);
-    EXPECT_GT(drops[k].foot, drops[k].peak);
-    EXPECT_NEAR(drops[k].fall, mu[drops[k].peak] - mu[drops[k].foot], 1e-15);
-    EXPECT_GT(drops[k].fall, 0.04);
+// The view marks the drops of analysis/stress_drops.h under its noise rule ...
+TEST(AnalogyStressDrops, ADynamicSeriesGetsTheNoiseRule) {
+  auto mu = sawSeries(100, {20, 45, 71});
+  auto view = analogyStressDrops(mu);
+  auto rule = analysis::detectStressDrops({.mu = mu}, analysis::noiseRule(mu, StressDropDef{}.sigmas, StressDropDef{}.minRelative));
+  ASSERT_EQ(view.size(), 3u);
+  ASSERT_EQ(view.size(), rule.size());
+  for (size_t k = 0; k < view.size(); ++k) {
+    EXPECT_EQ(view[k].begin, rule[k].begin);
+    EXPECT_EQ(view[k].end, rule[k].end);
   }
-}
-
-TEST(StressDrops, NoDropInARiseOrInSmallNoise) {
-  std::vector<double> rise, noise;
-  for (int i = 0; i < 50; ++i) rise.push_back(0.1 + 0.001 * i);
-  EXPECT_TRUE(detectStressDrops(rise).empty());
-  // Noise of relative amplitude 0.5 %: every fall is below 2 % of the mean.
-  for (int i = 0; i < 50; ++i) noise.push_back(0.2 * (1 + 0.005 * std::sin(2.3 * i)));
-  EXPECT_TRUE(detectStressDrops(noise).empty());
-  // ... but counted once the relative floor is lowered (the σ test alone is not met by
-  // every wiggle, so fewer drops than wiggles).
+  // With no floor every fall of a wiggly series is marked.
+  for (size_t i = 0; i < mu.size(); ++i) mu[i] += 0.003 * std::sin(2.3 * double(i));
   StressDropDef loose;
-  loose.sigmas = 0.5;
   loose.minRelative = 0;
-  auto d = detectStressDrops(noise, loose);
-  EXPECT_FALSE(d.empty());
-  EXPECT_LT(d.size(), 25u);
-  EXPECT_TRUE(detectStressDrops(std::vector<double>{0.3, 0.1}).empty());  // too short
+  loose.sigmas = 0;
+  EXPECT_EQ(analogyStressDrops(mu).size(), 3u);
+  EXPECT_GT(analogyStressDrops(mu, loose).size(), 3u);
 }
 
-TEST(StressDrops, NonFiniteSamplesBreakRuns) {
-  auto mu = sawSeries(60, {30});
-  auto clean = detectStressDrops(mu);
-  ASSERT_EQ(clean.size(), 1u);
-  mu[clean[0].foot] = NAN;  // the fall now ends at a hole: the run stops before it
-  for (const StressDrop& d : detectStressDrops(mu)) {
-    EXPECT_TRUE(std::isfinite(mu[d.peak]));
-    EXPECT_TRUE(std::isfinite(mu[d.foot]));
-  }
-}
-
-// A procedure-Q run's drops are analyze's (StressDropDef::given): returned as given, inside the
-// series the caller passes (a frame's prefix), with no statistical test of their own.
-TEST(StressDrops, GivenDropsReplaceTheDetector) {
+// ... and a procedure-Q run's drops are analyze's (StressDropDef::given): returned as given,
+// inside the series the caller passes (a frame's prefix), with no test of their own.
+TEST(AnalogyStressDrops, GivenDropsReplaceTheDetector) {
   auto mu = sawSeries(100, {20, 45, 71});
   StressDropDef def;
-  // Two tiny falls that the statistical test would never pass, one big one, one past the end.
-  def.given = std::vector<StressDropRows>{{5, 6}, {33, 35}, {45, 46}, {99, 120}};
-  auto d = detectStressDrops(mu, def);
+  // Two tiny falls that the noise rule would never pass, one big one, one past the end.
+  std::vector<analysis::StressDrop> given(4);
+  const size_t rows[4][2] = {{5, 6}, {33, 35}, {45, 46}, {99, 120}};
+  for (size_t k = 0; k < 4; ++k) given[k].begin = rows[k][0], given[k].end = rows[k][1];
+  def.given = given;
+  auto d = analogyStressDrops(mu, def);
   ASSERT_EQ(d.size(), 3u);
-  EXPECT_EQ(d[0].peak, 5u);
-  EXPECT_EQ(d[0].foot, 6u);
-  EXPECT_EQ(d[1].peak, 33u);
-  EXPECT_EQ(d[1].foot, 35u);
-  EXPECT_NEAR(d[1].fall, mu[33] - mu[35], 1e-15);
-  EXPECT_NEAR(d[2].fall, mu[45] - mu[46], 1e-15);
-  EXPECT_GT(d[2].fall, 0.04);
-  // A frame's prefix of the series: only the drops whose foot it holds.
-  auto prefix = detectStressDrops(std::span<const double>(mu).first(35), def);
+  EXPECT_EQ(d[0].begin, 5u);
+  EXPECT_EQ(d[0].end, 6u);
+  EXPECT_EQ(d[1].begin, 33u);
+  EXPECT_EQ(d[1].end, 35u);
+  EXPECT_EQ(d[2].begin, 45u);
+  // A frame's prefix of the series: only the drops whose last row it holds.
+  auto prefix = analogyStressDrops(std::span<const double>(mu).first(35), def);
   ASSERT_EQ(prefix.size(), 1u);
-  EXPECT_EQ(prefix[0].peak, 5u);
-  // Given and empty: no drop, even where the detector would find three.
-  def.given = std::vector<StressDropRows>{};
-  EXPECT_TRUE(detectStressDrops(mu, def).empty());
-  EXPECT_EQ(detectStressDrops(mu).size(), 3u);
+  EXPECT_EQ(prefix[0].begin, 5u);
+  // Given and empty: no drop, even where the noise rule finds three.
+  def.given = std::vector<analysis::StressDrop>{};
+  EXPECT_TRUE(analogyStressDrops(mu, def).empty());
+  EXPECT_EQ(analogyStressDrops(mu).size(), 3u);
 }
 
 TEST(StrainToTravel, LinearMapAndItsInverse) {
@@ -205,7 +172,7 @@ struct AnalogyFixture {
     MaterialDef m;
     m.stiffnessNumber = 8400;
     sv = analyseSnapshot(testSnapshot(), ContactLaw(m), 6);
-    for (const StressDrop& d : detectStressDrops(mu)) dropStrains.push_back(series[d.peak].strain);
+    for (const analysis::StressDrop& d : analogyStressDrops(mu)) dropStrains.push_back(series[d.begin].strain);
     StrainToTravel map = chooseStrainToTravel(dropStrains, 0, 0, 0.05, 1.0, profile->stats().lowestX,
                                               crestPosition(*profile));
     slider = std::make_unique<AnalogySlider>(profile, toy::defaultSliderDef(), map);
@@ -297,7 +264,10 @@ TEST(RenderAnalogy, GivenDropsAreTheMarkers) {
   ViewDef def;
   const int W = 1280, H = 720;
   AnalogyData a = *fx.data.analogy;
-  a.drops.given = std::vector<StressDropRows>{{10, 11}, {30, 32}};  // not the fixture's sawtooth drops
+  std::vector<analysis::StressDrop> given(2);  // not the fixture's sawtooth drops
+  given[0].begin = 10, given[0].end = 11;
+  given[1].begin = 30, given[1].end = 32;
+  a.drops.given = given;
   FrameData d = fx.data;
   d.analogy = &a;
   Frame f = buildFrame(View::Analogy, d, def, W, H);

@@ -6,7 +6,6 @@
 #include <numeric>
 
 #include "beadpack/analysis/localization.h"
-#include "beadpack/quasistatic.h"
 #include "beadpack/statistics.h"
 
 namespace bp::analysis {
@@ -125,8 +124,7 @@ QuasistaticAnalysis quasistaticAnalysis(const RunInput& run, size_t start, doubl
   }
   const size_t rows = run.series.size();
   const auto iters = columnOrZeros(run.iterations, rows), conv = columnOrZeros(run.converged, rows);
-  const auto energy = columnOrZeros(run.energy, rows), moved = columnOrZeros(run.movedBeads, rows);
-  const auto drops = detectStressDrops(strain, mu, energy, moved, threshold);
+  const auto drops = quasistaticStressDrops(run, threshold);
   std::vector<char> plastic(mu.size(), 0);
   for (const StressDrop& d : drops)
     for (size_t k = d.begin + 1; k <= d.end; ++k) plastic[k] = 1;
@@ -314,6 +312,13 @@ SteadyState steadyState(const RunInput& run, const RunAnalysisOptions& o) {
 }
 
 }  // namespace
+
+std::vector<StressDrop> quasistaticStressDrops(const RunInput& run, double threshold) {
+  std::vector<double> strain, mu;
+  for (const Sample& s : run.series) strain.push_back(s.strain), mu.push_back(s.mu);
+  return detectStressDrops({.mu = mu, .strain = strain, .energy = run.energy, .moved = run.movedBeads},
+                           fixedStepRule(threshold));
+}
 
 RunAnalysis analyzeRun(const RunInput& run, const RunAnalysisOptions& o) {
   ContactLaw law(run.material);

@@ -1,4 +1,4 @@
-// Lesson "analogy" — the packing and its slider side by side (paper §III E 3, issue 10).
+// Lesson "analogy" — the packing and its slider side by side (paper §III E 3, Fig. 12).
 // The packing shears live (the shear lesson's simulation, shear_sim.h: procedure O, then D);
 // beside it the equivalent slider of Fig. 12(b) — rise of slope μ_S over f = μ_D/μ_S of the
 // wavelength, then a drop of μ_D λ — is pushed by a piston whose travel follows the packing's
@@ -59,7 +59,7 @@ struct AnalogyRun {
   std::unique_ptr<ContactLaw> law;
   double mu = 0;                   ///< μ of `beadpack analyze` (0: too few samples to analyse)
   bool steady = false;             ///< analyze detected a steady part (else μ is over its fallback window)
-  std::vector<double> dropStrains; ///< strains of the stress drops (render::detectStressDrops)
+  std::vector<double> dropStrains; ///< strains of the stress drops (render::analogyStressDrops)
 };
 
 /// Reads and analyses a run file for the lesson; SettingError (one line) if it cannot be
@@ -89,7 +89,8 @@ std::shared_ptr<AnalogyRun> loadAnalogyRun(const std::string& path) {
   }
   std::vector<double> mu;
   for (const Sample& s : r->run.series) mu.push_back(render::shearStressRatio(s));
-  for (const render::StressDrop& k : render::detectStressDrops(mu)) r->dropStrains.push_back(r->run.series[k.peak].strain);
+  for (const analysis::StressDrop& k : render::analogyStressDrops(mu))
+    r->dropStrains.push_back(r->run.series[k.begin].strain);
   return r;
 }
 

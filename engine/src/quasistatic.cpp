@@ -227,32 +227,4 @@ SystemState QuasistaticDriver::state() const {
   return st;
 }
 
-std::vector<StressDrop> detectStressDrops(const std::vector<double>& strain, const std::vector<double>& mu,
-                                          const std::vector<double>& energy, const std::vector<double>& moved,
-                                          double threshold) {
-  const size_t n = mu.size();
-  if (strain.size() != n || energy.size() != n || moved.size() != n)
-    throw std::invalid_argument("detectStressDrops: series of different lengths");
-  std::vector<StressDrop> out;
-  size_t k = 1;
-  while (k < n) {
-    if (mu[k - 1] - mu[k] <= threshold) {
-      ++k;
-      continue;
-    }
-    StressDrop d;
-    d.begin = k - 1;
-    d.strain = strain[k - 1];
-    while (k < n && mu[k - 1] - mu[k] > threshold) {
-      d.moved = std::max(d.moved, uint32_t(std::max(0.0, moved[k])));
-      ++k;
-    }
-    d.end = k - 1;
-    d.dmu = mu[d.begin] - mu[d.end];
-    d.energyReleased = energy[d.begin] - energy[d.end];
-    out.push_back(d);
-  }
-  return out;
-}
-
 }  // namespace bp

@@ -1,4 +1,4 @@
-// The packing ↔ slider analogy: stress-drop detection, the strain → travel mapping and the
+// The packing ↔ slider analogy: the stress drops the view marks, the strain → travel mapping and the
 // slider that follows the packing. No GL.
 #include "beadpack/render/analogy.h"
 
@@ -10,42 +10,9 @@
 
 namespace bp::render {
 
-std::vector<StressDrop> detectStressDrops(std::span<const double> mu, const StressDropDef& def) {
-  std::vector<StressDrop> out;
-  if (def.given) {
-    for (const StressDropRows& r : *def.given)
-      if (r.peak < r.foot && r.foot < mu.size()) out.push_back({r.peak, r.foot, mu[r.peak] - mu[r.foot]});
-    return out;
-  }
-  if (mu.size() < 3) return out;
-  // Statistics of the finite increments and of |μ|.
-  double sum = 0, sum2 = 0, absSum = 0;
-  size_t n = 0, nv = 0;
-  for (size_t i = 0; i < mu.size(); ++i) {
-    if (std::isfinite(mu[i])) absSum += std::abs(mu[i]), ++nv;
-    if (i + 1 < mu.size() && std::isfinite(mu[i]) && std::isfinite(mu[i + 1])) {
-      const double d = mu[i + 1] - mu[i];
-      sum += d, sum2 += d * d, ++n;
-    }
-  }
-  if (n < 2) return out;
-  const double mean = sum / double(n);
-  const double sd = std::sqrt(std::max(0.0, sum2 / double(n) - mean * mean));
-  const double threshold = std::max(def.sigmas * sd, def.minRelative * absSum / double(nv));
-  // Maximal runs of negative increments.
-  size_t i = 0;
-  while (i + 1 < mu.size()) {
-    if (!(std::isfinite(mu[i]) && std::isfinite(mu[i + 1]) && mu[i + 1] < mu[i])) {
-      ++i;
-      continue;
-    }
-    size_t j = i + 1;
-    while (j + 1 < mu.size() && std::isfinite(mu[j + 1]) && mu[j + 1] < mu[j]) ++j;
-    const double fall = mu[i] - mu[j];
-    if (fall > threshold && fall > 0) out.push_back({i, j, fall});
-    i = j;
-  }
-  return out;
+std::vector<analysis::StressDrop> analogyStressDrops(std::span<const double> mu, const StressDropDef& def) {
+  if (def.given) return analysis::dropsWithin(*def.given, mu.size());
+  return analysis::detectStressDrops({.mu = mu}, analysis::noiseRule(mu, def.sigmas, def.minRelative));
 }
 
 double StrainToTravel::travel(double g) const {

@@ -459,7 +459,7 @@ void addAnalogyPanels(Frame& f, const Rect& rect, const FrameData& d, const View
                 "Packing: force chains, f > " + fmt("%g", def.forceThreshold));
   std::vector<double> mu, drops;
   for (const Sample& s : d.series) mu.push_back(shearStressRatio(s));
-  for (const StressDrop& k : detectStressDrops(mu, a.drops)) drops.push_back(d.series[k.peak].strain);
+  for (const analysis::StressDrop& k : analogyStressDrops(mu, a.drops)) drops.push_back(d.series[k.begin].strain);
   double g0 = d.series.empty() ? 0 : d.series.front().strain, g1 = d.series.empty() ? 1 : d.series.back().strain;
   g1 = std::max({g1, d.strainEnd, d.strain});
   if (!(g1 > g0)) g1 = g0 + 1;

@@ -141,19 +141,4 @@ class QuasistaticDriver {
   uint64_t index_;
 };
 
-/// A plastic event of a Q series: a run of consecutive steps over each of which μ fell by more
-/// than the detection threshold (the elastic response of a step is a rise, G Δγ / P).
-struct StressDrop {
-  size_t begin = 0, end = 0;  ///< series rows: the state before the drop and the last row of it
-  double strain = 0;          ///< strain at the start of the drop
-  double dmu = 0;             ///< μ(begin) - μ(end) > 0
-  double energyReleased = 0;  ///< U(begin) - U(end) [P a³] (may be < 0 for small drops: loading goes on)
-  uint32_t moved = 0;         ///< the largest per-step count of moved beads over the drop
-};
-
-/// Stress drops of a series (strain, μ, U, moved beads per row; rows in strain order).
-std::vector<StressDrop> detectStressDrops(const std::vector<double>& strain, const std::vector<double>& mu,
-                                          const std::vector<double>& energy, const std::vector<double>& moved,
-                                          double threshold);
-
 }  // namespace bp

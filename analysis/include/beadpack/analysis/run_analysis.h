@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "beadpack/analysis/stress_drops.h"
 #include "beadpack/contact.h"
 #include "beadpack/measure.h"
 #include "beadpack/procedures.h"
@@ -217,6 +218,10 @@ struct RunAnalysis {
 /// The analysis of a run. Throws AnalysisError when a sheared run has too few series rows
 /// (fewer than kMinSteadySamples, also after fromStrain) or a packing holds no state.
 RunAnalysis analyzeRun(const RunInput& run, const RunAnalysisOptions& o = {});
+
+/// A procedure-Q run's stress drops as `analyze` counts them: analysis::fixedStepRule(threshold)
+/// on the series' strain and μ with the run's energy and moved-bead columns (zeros when absent).
+std::vector<StressDrop> quasistaticStressDrops(const RunInput& run, double threshold);
 
 /// Force distribution, fabrics of the strong and weak sub-networks, gap network and bond order,
 /// averaged over the snapshots (at least one).

@@ -1,13 +1,14 @@
-// The packing ↔ slider analogy of paper §III E 3 (issue 10): shear stress σ12 ↔ push F,
+// The packing ↔ slider analogy of paper §III E 3 (Fig. 12): shear stress σ12 ↔ push F,
 // normal stress σ22 ↔ weight W, shear strain γ ↔ horizontal travel x, volume ↔ height; a
 // contact network holding the load ↔ the slider climbing, a rearrangement ↔ the free fall.
 //
 // Three small pieces shared by `beadpack render --view analogy` and the GUI lesson `analogy`:
-//  - detectStressDrops: the rearrangements, as falls of the μ(γ) series (pure function);
+//  - analogyStressDrops: the rearrangements the view marks on the μ(γ) series (the definition
+//    is analysis/stress_drops.h's);
 //  - StrainToTravel: the piston travel of the slider as a function of the packing's strain;
 //  - AnalogySlider: a toy-model slider whose piston follows the packing's strain, with the
 //    F/W and height history and the travels at which it fell.
-// No GL, no engine dependency beyond plain numbers.
+// No GL; what a stress drop is, is defined once in analysis/stress_drops.h.
 #pragma once
 
 #include <cstddef>
@@ -18,6 +19,8 @@
 #include <string>
 #include <vector>
 
+#include "beadpack/analysis/stress_drops.h"
+
 #ifdef BEADPACK_RENDER_HAVE_TOYMODEL
 #include "beadpack/toymodel/profile.h"
 #include "beadpack/toymodel/slider.h"
@@ -27,36 +30,21 @@ namespace bp::render {
 
 // --- Stress drops (rearrangements) ---
 
-/// One drop found elsewhere, as rows of the whole series (see StressDropDef::given).
-struct StressDropRows {
-  size_t peak = 0, foot = 0;  ///< the row before the fall, the last row of it
-};
-
-/// Detector settings (Box2D style: one line and unit per field).
+/// Which drops the analogy view marks. A stress drop has one definition
+/// (analysis/stress_drops.h); on a procedure-D series the view applies its noise rule with
+/// these numbers, and a procedure-Q run's drops are `analyze`'s (its fixed step rule),
+/// found by the caller on the whole series and handed over in `given`.
 struct StressDropDef {
   double sigmas = 2.5;         ///< a fall counts if larger than this many standard deviations of the increments [-]
   double minRelative = 0.02;   ///< ... and larger than this fraction of the mean |μ| (flat, noiseless series) [-]
-  /// The drops when another definition holds: a procedure-Q run's are `analyze`'s (every step
-  /// whose μ fell by more than a threshold; bp::detectStressDrops in
-  /// engine/include/beadpack/quasistatic.h), computed by the caller on the whole series. When
-  /// set, detectStressDrops returns those that lie inside the series it is given (a frame sees
-  /// the series up to its strain) and applies no test of its own; empty vector: no drop.
-  std::optional<std::vector<StressDropRows>> given;
+  /// The drops of the whole series when they were found elsewhere; empty vector: no drop.
+  std::optional<std::vector<analysis::StressDrop>> given;
 };
 
-/// One drop: a maximal run of consecutive decreasing samples whose total fall passed the test.
-struct StressDrop {
-  size_t peak = 0;   ///< index of the last sample before the fall (the marker goes here)
-  size_t foot = 0;   ///< index of the lowest sample of the run
-  double fall = 0;   ///< mu[peak] − mu[foot] > 0
-};
-
-/// The drops of a series mu (e.g. |σ12|/σ22 sampled along the strain). A drop is a maximal
-/// run of negative increments mu[i+1] − mu[i] whose sum exceeds both sigmas × the standard
-/// deviation of all increments and minRelative × mean |mu|. Fewer than 3 samples: none.
-/// Non-finite samples end a run and are left out of the statistics. With def.given: those drops
-/// (foot inside mu), their fall from mu.
-std::vector<StressDrop> detectStressDrops(std::span<const double> mu, const StressDropDef& def = {});
+/// The drops of a series mu (e.g. |σ12|/σ22 sampled along the strain) that the view marks:
+/// analysis::detectStressDrops under analysis::noiseRule(mu, sigmas, minRelative); with
+/// def.given, those of them that lie inside mu (a frame sees the series up to its strain).
+std::vector<analysis::StressDrop> analogyStressDrops(std::span<const double> mu, const StressDropDef& def = {});
 
 // --- Strain → piston travel ---
 
