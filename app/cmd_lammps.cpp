@@ -1,5 +1,5 @@
 // beadpack export-lammps / import-lammps: the scale-out path to LAMMPS and back
-// (issue 8; docs/lammps.md). The geometry and contact-law mapping is in
+// (docs/lammps.md). The geometry and contact-law mapping is in
 // io/include/beadpack/io/lammps.h; this file writes the input deck and builds run files.
 #include <algorithm>
 #include <cmath>
@@ -345,7 +345,7 @@ int runImport(const ImportOptions& o) {
     Snapshot s = io::frameToSnapshot(atForces, rate[k]);
     s.time = time[k];
     s.strain = strain[k];
-    run.series.push_back(io::measureSnapshot(s, law, halfStep && !setupFrame
+    run.series.push_back(bp::measureSnapshot(s, law, halfStep && !setupFrame
                                                          ? io::halfStepVelocities(atForces, rate[k], dtRun)
                                                          : std::vector<Vec3>{}));
     if (k % size_t(o.snapshotEvery) == 0 || k + 1 == frames.size()) run.snapshots.push_back(std::move(s));

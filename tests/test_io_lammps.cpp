@@ -247,7 +247,7 @@ TEST(LammpsImport, MeasureSnapshotMatchesEngine) {
   System sys(def, s.cell, s.positions, s.velocities);
   Sample e = measure(sys);
   Snapshot t = takeSnapshot(sys);
-  Sample m = io::measureSnapshot(t, sys.contactLaw());
+  Sample m = measureSnapshot(t, sys.contactLaw());
   const double scale = std::abs(e.stress.trace()) / 3;
   ASSERT_GT(scale, 0);
   for (int i = 0; i < 3; ++i)
@@ -258,7 +258,7 @@ TEST(LammpsImport, MeasureSnapshotMatchesEngine) {
   EXPECT_NEAR(m.kineticEnergy, e.kineticEnergy, 1e-12 * e.kineticEnergy);
   EXPECT_NEAR(m.phi, e.phi, 1e-15);
   // Per-bead net forces from the snapshot contacts equal the engine's.
-  auto fs = io::snapshotForces(t, sys.contactLaw());
+  auto fs = snapshotForces(t, sys.contactLaw());
   auto fe = sys.forces();
   double fscale = 0;
   for (const Contact& c : sys.contacts()) fscale = std::max(fscale, std::abs(c.force));

@@ -1,6 +1,6 @@
 // reference/: the paper's tables and fit laws (beadpack/reference/paper.h) agree with each
-// other the way the paper says they do — a check on their transcription — and units.h's Φ of
-// a cell is the engine's to the last bit.
+// other the way the paper says they do — a check on their transcription — and the Φ of a
+// cell (units.h, the engine's) is N π a³ / (6 Ω) to the last bit.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,17 +13,19 @@
 using namespace bp;
 namespace ref = bp::reference;
 
-TEST(Units, PackingFractionIsTheEngines) {
+// The engine's Φ is units.h's (System::packingFraction calls units::packingFraction): the
+// value of N π a³ / (6 Ω) with a = 1, to the last bit, and the Φ the scenes were built at.
+TEST(Units, PackingFractionOfACell) {
   SystemDef def;
   for (double phi : {0.05, 0.2, 0.35}) {
     const Configuration cfg = randomGas(257, phi, 3);
     System sys(def, cfg.cell, cfg.positions);
-    EXPECT_EQ(units::packingFraction(sys.size(), sys.cell().volume()), sys.packingFraction());
+    EXPECT_EQ(sys.packingFraction(), double(sys.size()) * M_PI / (6.0 * sys.cell().volume()));
     EXPECT_NEAR(sys.packingFraction(), phi, 1e-12);
   }
   const Configuration fcc = fccLattice(3, 0.99);  // dense: Φ = π/(3√2) / 0.99³
   System sys(def, fcc.cell, fcc.positions);
-  EXPECT_EQ(units::packingFraction(sys.size(), sys.cell().volume()), sys.packingFraction());
+  EXPECT_EQ(sys.packingFraction(), double(sys.size()) * M_PI / (6.0 * sys.cell().volume()));
   EXPECT_NEAR(sys.packingFraction(), M_PI / (3 * std::sqrt(2.0)) / (0.99 * 0.99 * 0.99), 1e-12);
   EXPECT_NEAR(units::kDensity * M_PI / 6.0, 1.0, 1e-15);  // m = ρ π a³ / 6 = 1
 }

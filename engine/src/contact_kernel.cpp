@@ -33,6 +33,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "beadpack/reference/units.h"
 #include "contact_kernel.h"
 
 // The 4-wide helpers below are inline within each target: no call crosses an ABI boundary.
@@ -55,7 +56,7 @@ inline void store4(double* p, V4 v) { std::memcpy(p, &v, sizeof v); }
 
 // Contacts buffered between the passes (per call, on the stack: 256 × 64 bytes = 16 KB).
 constexpr uint32_t kBuf = 256;
-constexpr double kDiameter = 1.0;
+using units::kDiameter;  // a (beadpack/reference/units.h)
 
 struct Buffer {
   alignas(64) double d[kBuf][4];  // r_ij (x, y, z, 0)

@@ -6,9 +6,27 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "beadpack/force_network.h"
 #include "beadpack/neighbor_list.h"
+#include "beadpack/reference/units.h"
 
 namespace bp {
+
+namespace {
+// The parts of a row every measurement fills the same way: the contact network's p_n, z, z*,
+// N_c and fabric (Appendix B), and the cell's edges, offset and γ̇.
+void putNetworkAndCell(Sample& s, const std::vector<Contact>& contacts, uint32_t n, const PeriodicCell& cell) {
+  const Connectivity c = connectivity(contacts, n);
+  s.z = c.z;
+  s.zBackbone = c.zBackbone;
+  s.pn = c.pn;
+  s.contacts = c.contacts;
+  s.fabric = fabricTensor(contacts);
+  s.L = cell.L;
+  s.offset = cell.offset;
+  s.shearRate = cell.shearRate();
+}
+}  // namespace
 
 Sample measure(System& sys) {
   sys.evaluate();
@@ -20,19 +38,9 @@ Sample measure(System& sys) {
   s.stress = o.stress;
   s.mu = o.stress.yy != 0 ? -o.stress.xy / o.stress.yy : 0.0;
   s.phi = sys.packingFraction();
-  const auto contacts = sys.contacts();
-  Connectivity c = connectivity(contacts, sys.size());
-  s.z = c.z;
-  s.zBackbone = c.zBackbone;
-  s.pn = c.pn;
-  s.contacts = c.contacts;
-  s.fabric = fabricTensor(contacts);
+  putNetworkAndCell(s, sys.contacts(), sys.size(), sys.cell());
   s.kineticEnergy = o.kineticEnergy;
   s.fluctEnergy = o.kineticEnergy / sys.size();
-  PeriodicCell cell = sys.cell();
-  s.L = cell.L;
-  s.offset = cell.offset;
-  s.shearRate = cell.shearRate();
   s.maxNetForce = o.maxNetForce;
   return s;
 }
@@ -98,6 +106,87 @@ std::vector<Contact> snapshotContacts(const Snapshot& snap, const ContactLaw& la
     out.push_back(ct);
   });
   return out;
+}
+
+std::vector<Vec3> contactNetForces(const std::vector<Contact>& contacts, size_t n) {
+  std::vector<Vec3> f(n, Vec3{0, 0, 0});
+  for (const Contact& c : contacts) {
+    const Vec3 g = (c.force / c.distance) * c.branch;  // on j (repulsive along i → j)
+    f[c.j] = f[c.j] + g;
+    f[c.i] = f[c.i] - g;
+  }
+  return f;
+}
+
+std::vector<Vec3> snapshotForces(const Snapshot& snap, const ContactLaw& law) {
+  return contactNetForces(snapshotContacts(snap, law), snap.positions.size());
+}
+
+namespace {
+// Σ F_N r n⊗n over the contacts (Eq. 5 without 1/Ω).
+SymTensor contactStressSum(const std::vector<Contact>& contacts) {
+  SymTensor cs;
+  for (const Contact& ct : contacts) {
+    const double fr = ct.force / ct.distance;
+    const Vec3& d = ct.branch;
+    const Vec3 g = fr * d;
+    cs.xx += g[0] * d[0]; cs.yy += g[1] * d[1]; cs.zz += g[2] * d[2];
+    cs.xy += g[0] * d[1]; cs.xz += g[0] * d[2]; cs.yz += g[1] * d[2];
+  }
+  return cs;
+}
+
+// Σ m ṽ⊗ṽ with ṽ the velocity relative to the affine flow less its mean (zero without velocities).
+SymTensor kineticStressSum(const Snapshot& snap) {
+  SymTensor kin;
+  const size_t n = snap.positions.size();
+  if (snap.velocities.size() != n || n == 0) return kin;
+  double u[3] = {0, 0, 0}, uu[6] = {0, 0, 0, 0, 0, 0};
+  for (size_t i = 0; i < n; ++i) {
+    const Vec3 v = nonAffineVelocity(snap.cell, snap.positions[i], snap.velocities[i]);
+    u[0] += v[0]; u[1] += v[1]; u[2] += v[2];
+    uu[0] += v[0] * v[0]; uu[1] += v[1] * v[1]; uu[2] += v[2] * v[2];
+    uu[3] += v[0] * v[1]; uu[4] += v[0] * v[2]; uu[5] += v[1] * v[2];
+  }
+  const double in = 1.0 / double(n);
+  kin.xx = units::kMass * (uu[0] - u[0] * u[0] * in);
+  kin.yy = units::kMass * (uu[1] - u[1] * u[1] * in);
+  kin.zz = units::kMass * (uu[2] - u[2] * u[2] * in);
+  kin.xy = units::kMass * (uu[3] - u[0] * u[1] * in);
+  kin.xz = units::kMass * (uu[4] - u[0] * u[2] * in);
+  kin.yz = units::kMass * (uu[5] - u[1] * u[2] * in);
+  return kin;
+}
+}  // namespace
+
+Sample measureSnapshot(const Snapshot& snap, const ContactLaw& law, const std::vector<Vec3>& contactVelocities) {
+  Sample s;
+  s.step = snap.step;
+  s.time = snap.time;
+  s.strain = snap.strain;
+  const uint32_t n = uint32_t(snap.positions.size());
+  const PeriodicCell& c = snap.cell;
+  std::vector<Contact> contacts;
+  if (contactVelocities.size() == n && n > 0) {
+    Snapshot forSnap = snap;
+    forSnap.velocities = contactVelocities;
+    contacts = snapshotContacts(forSnap, law);
+  } else {
+    contacts = snapshotContacts(snap, law);
+  }
+  const double iv = 1.0 / c.volume();
+  const SymTensor kin = kineticStressSum(snap);
+  s.stress = contactStressSum(contacts) * iv;
+  s.stress += kin * iv;
+  s.kineticEnergy = 0.5 * kin.trace();
+  s.fluctEnergy = n > 0 ? s.kineticEnergy / n : 0.0;
+  s.mu = s.stress.yy != 0 ? -s.stress.xy / s.stress.yy : 0.0;
+  s.phi = units::packingFraction(n, c.volume());
+  putNetworkAndCell(s, contacts, n, c);
+  double mx = 0;
+  for (const Vec3& f : contactNetForces(contacts, n)) mx = std::max(mx, norm(f));
+  s.maxNetForce = mx;
+  return s;
 }
 
 Connectivity connectivity(const std::vector<Contact>& contacts, uint32_t n, double threshold) {

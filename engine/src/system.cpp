@@ -5,6 +5,8 @@
 
 #include <omp.h>
 
+#include "beadpack/reference/units.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -19,8 +21,8 @@ using Clock = std::chrono::steady_clock;
 double seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
-constexpr double kMass = 1.0;      // bead mass m (reduced units)
-constexpr double kDiameter = 1.0;  // bead diameter a (reduced units)
+using units::kDiameter;  // a, m: the reduced units (beadpack/reference/units.h)
+using units::kMass;
 }  // namespace
 
 System::System(const SystemDef& def, const PeriodicCell& cell, const std::vector<Vec3>& positions,
@@ -191,7 +193,7 @@ PeriodicCell System::cell() const {
 
 double System::packingFraction() const {
   PeriodicCell c = cell();
-  return n_ * M_PI * kDiameter * kDiameter * kDiameter / (6.0 * c.volume());
+  return units::packingFraction(n_, c.volume());
 }
 
 // Real positions and velocities from the scaled variables (Eq. A3): r = L s,

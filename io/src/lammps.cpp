@@ -522,17 +522,6 @@ Snapshot frameToSnapshot(const DumpFrame& frame, double offsetRate) {
   return s;
 }
 
-std::vector<Vec3> snapshotForces(const Snapshot& snap, const ContactLaw& law) {
-  std::vector<Vec3> f(snap.positions.size(), Vec3{0, 0, 0});
-  for (const Contact& c : snapshotContacts(snap, law)) {
-    const double fr = c.force / c.distance;
-    const Vec3 g = fr * c.branch;  // on j (repulsive along i → j)
-    f[c.j] = f[c.j] + g;
-    f[c.i] = f[c.i] - g;
-  }
-  return f;
-}
-
 std::vector<Vec3> halfStepVelocities(const DumpFrame& frame, double offsetRate, double dt) {
   const size_t n = frame.positions.size();
   if (frame.forces.size() != n || frame.velocities.size() != n || !(dt > 0)) return {};
@@ -546,73 +535,6 @@ std::vector<Vec3> halfStepVelocities(const DumpFrame& frame, double offsetRate, 
   half.velocities.resize(n);
   for (size_t i = 0; i < n; ++i) half.velocities[i] = frame.velocities[i] - (0.5 * dt) * frame.forces[i];
   return frameToSnapshot(half, offsetRate).velocities;
-}
-
-Sample measureSnapshot(const Snapshot& snap, const ContactLaw& law, const std::vector<Vec3>& contactVelocities) {
-  Sample s;
-  s.step = snap.step;
-  s.time = snap.time;
-  s.strain = snap.strain;
-  const uint32_t n = uint32_t(snap.positions.size());
-  const PeriodicCell& c = snap.cell;
-  const double iv = 1.0 / c.volume();
-  std::vector<Contact> contacts;
-  if (contactVelocities.size() == n && n > 0) {
-    Snapshot forSnap = snap;
-    forSnap.velocities = contactVelocities;
-    contacts = snapshotContacts(forSnap, law);
-  } else {
-    contacts = snapshotContacts(snap, law);
-  }
-  SymTensor cs;
-  std::vector<Vec3> net(n, Vec3{0, 0, 0});
-  for (const Contact& ct : contacts) {
-    const double fr = ct.force / ct.distance;
-    const Vec3& d = ct.branch;
-    const Vec3 g = fr * d;
-    cs.xx += g[0] * d[0]; cs.yy += g[1] * d[1]; cs.zz += g[2] * d[2];
-    cs.xy += g[0] * d[1]; cs.xz += g[0] * d[2]; cs.yz += g[1] * d[2];
-    net[ct.j] = net[ct.j] + g;
-    net[ct.i] = net[ct.i] - g;
-  }
-  SymTensor kin;
-  if (snap.velocities.size() == n && n > 0) {
-    const double gd = c.shearRate();
-    double u[3] = {0, 0, 0}, uu[6] = {0, 0, 0, 0, 0, 0};
-    for (uint32_t i = 0; i < n; ++i) {
-      const Vec3& v = snap.velocities[i];
-      const double fx = v[0] - gd * (snap.positions[i][1] - 0.5 * c.L[1]);
-      u[0] += fx; u[1] += v[1]; u[2] += v[2];
-      uu[0] += fx * fx; uu[1] += v[1] * v[1]; uu[2] += v[2] * v[2];
-      uu[3] += fx * v[1]; uu[4] += fx * v[2]; uu[5] += v[1] * v[2];
-    }
-    const double in = 1.0 / n;  // m = 1
-    kin.xx = uu[0] - u[0] * u[0] * in;
-    kin.yy = uu[1] - u[1] * u[1] * in;
-    kin.zz = uu[2] - u[2] * u[2] * in;
-    kin.xy = uu[3] - u[0] * u[1] * in;
-    kin.xz = uu[4] - u[0] * u[2] * in;
-    kin.yz = uu[5] - u[1] * u[2] * in;
-  }
-  s.stress = cs * iv;
-  s.stress += kin * iv;
-  s.kineticEnergy = 0.5 * kin.trace();
-  s.fluctEnergy = n > 0 ? s.kineticEnergy / n : 0.0;
-  s.mu = s.stress.yy != 0 ? -s.stress.xy / s.stress.yy : 0.0;
-  s.phi = units::packingFraction(n, c.volume());
-  Connectivity cn = connectivity(contacts, n);
-  s.z = cn.z;
-  s.zBackbone = cn.zBackbone;
-  s.pn = cn.pn;
-  s.contacts = cn.contacts;
-  s.fabric = fabricTensor(contacts);
-  s.L = c.L;
-  s.offset = c.offset;
-  s.shearRate = c.shearRate();
-  double mx = 0;
-  for (const Vec3& f : net) mx = std::max(mx, norm(f));
-  s.maxNetForce = mx;
-  return s;
 }
 
 }  // namespace bp::io

@@ -56,6 +56,24 @@ Snapshot takeSnapshot(const System& sys);
 /// stored velocities; i < j are bead ids.
 std::vector<Contact> snapshotContacts(const Snapshot& snap, const ContactLaw& law);
 
+/// Net contact force on each of n beads (by id): Σ F_N r/|r| on j, its opposite on i, in
+/// the contacts' order.
+std::vector<Vec3> contactNetForces(const std::vector<Contact>& contacts, size_t n);
+/// contactNetForces of snapshotContacts(snap, law).
+std::vector<Vec3> snapshotForces(const Snapshot& snap, const ContactLaw& law);
+
+/// A time-series row measured on a snapshot, with the definitions of `measure` (a System's
+/// row): contacts by snapshotContacts; the stress of Eq. 5, Σ F_N r n⊗n / Ω, plus the kinetic
+/// part Σ m ṽ⊗ṽ / Ω (ṽ relative to the affine flow γ̇ (x2 − L2/2) e1 (nonAffineVelocity) and
+/// the mean); μ, Φ, z, z*, p_n, fabric, δe_c; maxNetForce from the contacts. step, time and
+/// strain are copied from the snapshot. `contactVelocities` (by id, when not empty) are the
+/// velocities the contact (damping) forces are evaluated with instead of the snapshot's: for
+/// a LAMMPS velocity-Verlet dump, the half-step velocities its force evaluation used
+/// (io::halfStepVelocities; docs/lammps.md); the kinetic part always uses the snapshot's.
+/// Used by `import-lammps`; the engine's own row (`measure`) sums the same terms in its
+/// step kernel, and tests/test_io_lammps.cpp checks the two agree.
+Sample measureSnapshot(const Snapshot& snap, const ContactLaw& law, const std::vector<Vec3>& contactVelocities = {});
+
 /// A contact carries force when F_N exceeds this [P a²]: procedure O's force tolerance.
 /// Below it a force cannot be told from zero in an equilibrated state (a rattler resting
 /// against a neighbour), which is why equilibrated packings have p1 = p2 = p3 = 0.

@@ -1,4 +1,4 @@
-// LAMMPS scale-out: data files out, custom dumps back in (issue 8; docs/lammps.md).
+// LAMMPS scale-out: data files out, custom dumps back in (docs/lammps.md).
 //
 // Geometry. beadpack's cell is rectangular with a Lees-Edwards offset Δ of the image at
 // x2 + L2; LAMMPS's triclinic box has edge vectors a = (lx, 0, 0), b = (xy, ly, 0),
@@ -112,23 +112,13 @@ std::vector<double> unwrapTilt(const std::vector<DumpFrame>& frames);
 /// velocities as dumped plus the Lees-Edwards image velocity of the wrap.
 Snapshot frameToSnapshot(const DumpFrame& frame, double offsetRate);
 
-/// A time-series row measured on a snapshot with beadpack's own definitions: contacts by
-/// snapshotContacts, stress Σ F_N r n⊗n / Ω plus the kinetic part Σ m ṽ⊗ṽ / Ω (ṽ relative
-/// to the affine flow γ̇ (x2 − L2/2) e1 and the mean), μ, Φ, z, z*, p_n, fabric, δe_c.
-/// step, time and strain are copied from the snapshot. maxNetForce from the contacts.
-/// `contactVelocities` (by id, when not empty) are the velocities the contact (damping)
-/// forces are evaluated with instead of the snapshot's: for a velocity-Verlet dump, the
-/// half-step velocities v − (Δt/2) f/m that LAMMPS's force evaluation used (see
-/// halfStepVelocities); the kinetic part always uses the snapshot's full-step velocities.
-Sample measureSnapshot(const Snapshot& snap, const ContactLaw& law, const std::vector<Vec3>& contactVelocities = {});
-
 /// The velocities a velocity-Verlet integrator (LAMMPS fix nve/sphere, nph/sphere) used to
 /// evaluate the forces dumped with a frame: v(t − Δt/2) = v(t) − (Δt/2) f(t)/m (m = 1), in
 /// the snapshot's frame (same wrap and Lees-Edwards image velocity as frameToSnapshot).
-/// Empty when the frame has no forces or no velocities.
+/// Empty when the frame has no forces or no velocities. (The measurement of an imported
+/// snapshot is the engine's bp::measureSnapshot, beadpack/measure.h, given these as the
+/// contact velocities.)
 std::vector<Vec3> halfStepVelocities(const DumpFrame& frame, double offsetRate, double dt);
 
-/// Net contact force on each bead of a snapshot (by id) from snapshotContacts.
-std::vector<Vec3> snapshotForces(const Snapshot& snap, const ContactLaw& law);
 
 }  // namespace bp::io

@@ -13,8 +13,8 @@ inline constexpr double kPressure = 1.0;  ///< P: the controlled normal stress �
 inline constexpr double kDensity = 6.0 / std::numbers::pi;
 
 /// Packing fraction Φ = N π a³ / (6 Ω) of N beads of diameter a in a cell of volume Ω.
-/// (Written as n π a³ / (6 Ω) in this order, the engine's System::packingFraction, so the
-/// two agree to the last bit.)
+/// The one definition: System::packingFraction, the measurement of a snapshot and the
+/// LAMMPS importer call it.
 inline double packingFraction(double n, double volume) {
   return n * std::numbers::pi * kDiameter * kDiameter * kDiameter / (6.0 * volume);
 }
