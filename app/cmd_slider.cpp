@@ -29,7 +29,7 @@ struct SliderOptions {
   std::string sweep;
   bool heightGiven = false;
   bool wavelengthGiven = false;
-  // The equivalent slider of a packing (issue 10): from a D run (μ*) and an S run (μ_stat),
+  // The equivalent slider of a packing (paper Fig. 12b): from a D run (μ*) and an S run (μ_stat),
   // or given directly.
   std::string fromRun, staticFile;
   double muStatic = 0, muDynamic = 0;
@@ -137,7 +137,7 @@ struct SliderRun {
   toy::SliderDef def;
   bool doForce = true, doPiston = true;
   double muSExp = 0, muDExp = 0;
-  toy::StaticResult st;
+  toy::StaticFrictionResult st;
   SliderRun(const SliderOptions& opts, std::shared_ptr<const toy::Profile> p) : o(opts), profile(std::move(p)) {}
 
   toy::DynamicResult piston(double V, const std::string& label) const {

@@ -1,4 +1,4 @@
-// The equivalent slider of a packing (paper Fig. 12b, issue 10): built from (μ_S, μ_D), its
+// The equivalent slider of a packing (paper Fig. 12b, §III E 3): built from (μ_S, μ_D), its
 // simulated static and dynamic friction come back to the packing's values within 2 %.
 #include <gtest/gtest.h>
 
@@ -43,7 +43,7 @@ TEST(EquivalentSlider, RoundTripThroughTheSliderWithinTwoPercent) {
   for (auto& c : cases) {
     auto p = makeEquivalentProfile(c[0], c[1], 1.0);
     const SliderDef d = slowDef(p->peakToTrough(), 1.0);
-    StaticResult st = measureStaticFriction(p, d);
+    StaticFrictionResult st = measureStaticFriction(p, d);
     DynamicResult dy = measureDynamicFriction(p, d, {2, 8});
     EXPECT_NEAR(st.muStatic / c[0], 1.0, 0.02) << c[0] << " " << c[1];
     EXPECT_NEAR(dy.muDynamic / c[1], 1.0, 0.02) << c[0] << " " << c[1];

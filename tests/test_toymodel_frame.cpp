@@ -65,7 +65,7 @@ TEST(ToyFrame, ForceDriveAtRestReactionBalances) {
   EXPECT_NEAR(f.reaction.vector.y + f.weight.vector.y + f.drive.vector.y, 0, 1e-8);
   EXPECT_NEAR(p->slope(f.slider.x), 0.2, 1e-8);
   EXPECT_NEAR(f.muApplied, 0.2, 1e-15);
-  EXPECT_EQ(f.contact, Contact::Slide);
+  EXPECT_EQ(f.contact, ContactState::Slide);
 }
 
 TEST(ToyFrame, FlightHasNoReaction) {
@@ -77,12 +77,12 @@ TEST(ToyFrame, FlightHasNoReaction) {
   bool sawFlight = false;
   for (int i = 0; i < 4000 && !sawFlight; ++i) {
     s.step(0.001 / d.pistonVelocity);
-    if (s.state().contact == Contact::Flight) {
+    if (s.state().contact == ContactState::Flight) {
       sawFlight = true;
       const SliderFrame f = buildSliderFrame(s);
       EXPECT_FALSE(f.reaction.visible);
       EXPECT_GT(f.slider.y, p->h(f.slider.x));
-      EXPECT_EQ(f.contact, Contact::Flight);
+      EXPECT_EQ(f.contact, ContactState::Flight);
     }
   }
   EXPECT_TRUE(sawFlight);

@@ -474,7 +474,7 @@ class SliderLesson : public Lesson {
     if (!profile_) return;
     status_ = "measuring μ_S...";
     publish();
-    toy::StaticResult r = toy::measureStaticFriction(profile_, slider_->def());
+    toy::StaticFrictionResult r = toy::measureStaticFriction(profile_, slider_->def());
     muStatic_ = r.muStatic;
     status_.clear();
     publish();

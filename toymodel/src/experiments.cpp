@@ -26,9 +26,9 @@ double inertiaNumber(const Profile& profile, const SliderDef& def) {
          std::sqrt(def.mass * profile.peakToTrough() / def.weight);
 }
 
-StaticResult measureStaticFriction(std::shared_ptr<const Profile> profile, const SliderDef& def,
+StaticFrictionResult measureStaticFriction(std::shared_ptr<const Profile> profile, const SliderDef& def,
                                    const ForceRampDef& ramp) {
-  StaticResult r;
+  StaticFrictionResult r;
   r.muStaticExpected = expectedStaticFriction(*profile, def.friction);
   Slider good(profile, def);
   good.setForce(0);

@@ -31,12 +31,12 @@ enum { X = 0, YPOS = 1, VX = 2, VY = 3, WORK = 4, VISC = 5, FRIC = 6, IVX = 7, I
 constexpr double kCatchSlack = 1e-12;  // [λ] piston catch hysteresis, avoids chattering at release
 }  // namespace
 
-const char* contactName(Contact c) {
+const char* contactName(ContactState c) {
   switch (c) {
-    case Contact::Flight: return "flight";
-    case Contact::Slide: return "slide";
-    case Contact::Stick: return "stick";
-    case Contact::Corner: return "corner";
+    case ContactState::Flight: return "flight";
+    case ContactState::Slide: return "slide";
+    case ContactState::Stick: return "stick";
+    case ContactState::Corner: return "corner";
   }
   return "?";
 }
@@ -73,7 +73,7 @@ Slider::Slider(std::shared_ptr<const Profile> profile, const SliderDef& def, dou
   if (bad(x0)) throw std::invalid_argument("slider: start position is not finite");
   s_.position = {x0, profile_->h(x0)};
   startX_ = x0;
-  s_.contact = Contact::Slide;
+  s_.contact = ContactState::Slide;
   hTry_ = 0.01 * t0_;
   stopIfStuck();
   resolve();
@@ -115,10 +115,10 @@ Slider::Y Slider::rhs(double, const Y& y) const {
   const double M = def_.mass, W = def_.weight, mu = def_.friction;
   const double fh = drive_ == Drive::Force ? s_.force : 0.0;
   switch (s_.contact) {
-    case Contact::Stick:
-    case Contact::Corner:
+    case ContactState::Stick:
+    case ContactState::Corner:
       return d;  // at rest; a piston catch is found from x_p(t) by the event search
-    case Contact::Flight: {
+    case ContactState::Flight: {
       double ax = s_.pushed ? 0.0 : fh / M;  // the piston holds v1 = V (it exerts no force in flight)
       d[X] = y[VX];
       d[YPOS] = y[VY];
@@ -130,7 +130,7 @@ Slider::Y Slider::rhs(double, const Y& y) const {
       d[IV2] = y[VX] * y[VX] + y[VY] * y[VY];
       return d;
     }
-    case Contact::Slide: break;
+    case ContactState::Slide: break;
   }
   const double x = y[X];
   const double p = profile_->slope(x), k = profile_->curvature(x), q = 1 + p * p, sq = std::sqrt(q);
@@ -212,11 +212,11 @@ unsigned Slider::events(double t, const Y& y) const {
   const double x = y[X];
   const bool behind = piston && !s_.pushed && x - pistonAt(t) < -kCatchSlack * lambda_;
   switch (s_.contact) {
-    case Contact::Flight:
+    case ContactState::Flight:
       if (y[YPOS] < profile_->h(x)) ev |= kLand;
       if (behind) ev |= kCatch;
       break;
-    case Contact::Slide:
+    case ContactState::Slide:
       if (s_.pushed) {
         double P = pistonForce(x);
         if (normalForce(x, def_.pistonVelocity, P) < 0) ev |= kTakeoff;
@@ -227,13 +227,13 @@ unsigned Slider::events(double t, const Y& y) const {
         if (def_.friction > 0 && y[VX] * slideDir_ < 0) ev |= kReverse;
       }
       break;
-    case Contact::Stick:
-    case Contact::Corner: {
+    case ContactState::Stick:
+    case ContactState::Corner: {
       if (behind) ev |= kCatch;
       double p = profile_->slope(x), sq = std::sqrt(1 + p * p);
       double qt = (fh - def_.weight * p) / sq, n0 = (def_.weight + fh * p) / sq;
       double hold = def_.friction * n0;
-      if (s_.contact == Contact::Stick ? std::abs(qt) > hold : qt > hold) ev |= kSlip;
+      if (s_.contact == ContactState::Stick ? std::abs(qt) > hold : qt > hold) ev |= kSlip;
       break;
     }
   }
@@ -242,24 +242,24 @@ unsigned Slider::events(double t, const Y& y) const {
 
 int Slider::dropCrossing(const Y& a, const Y& b) const {
   if (!profile_->hasDrop()) return 0;
-  if (s_.contact != Contact::Slide && s_.contact != Contact::Flight) return 0;
+  if (s_.contact != ContactState::Slide && s_.contact != ContactState::Flight) return 0;
   double ka = profile_->period(a[X]), kb = profile_->period(b[X]);
-  if (kb > ka) return s_.contact == Contact::Slide ? 1 : 0;
+  if (kb > ka) return s_.contact == ContactState::Slide ? 1 : 0;
   if (kb < ka) return -1;
   return 0;
 }
 
 // At rest (u = 0): held at the foot of a drop, stuck by friction, or sliding off.
 void Slider::stopIfStuck() {
-  if (s_.contact != Contact::Slide || s_.pushed || s_.velocity.x != 0) return;
+  if (s_.contact != ContactState::Slide || s_.pushed || s_.velocity.x != 0) return;
   const double x = s_.position.x, fh = drive_ == Drive::Force ? s_.force : 0.0;
   const double p = profile_->slope(x), sq = std::sqrt(1 + p * p);
   const double qt = (fh - def_.weight * p) / sq, hold = def_.friction * (def_.weight + fh * p) / sq;
   const double s = x - lambda_ * profile_->period(x);
   if (profile_->hasDrop() && s < 1e-12 * lambda_ && qt <= hold) {
-    s_.contact = Contact::Corner;
+    s_.contact = ContactState::Corner;
   } else if (def_.friction > 0 && std::abs(qt) <= hold) {
-    s_.contact = Contact::Stick;
+    s_.contact = ContactState::Stick;
   } else {
     slideDir_ = qt >= 0 ? 1.0 : -1.0;
   }
@@ -274,7 +274,7 @@ void Slider::catchPiston() {
   const double E0 = mechanicalEnergy(), V = def_.pistonVelocity, M = def_.mass;
   snapToPiston();
   double J = 0;
-  if (s_.contact == Contact::Flight) {
+  if (s_.contact == ContactState::Flight) {
     if (s_.velocity.x < V) {
       J = M * (V - s_.velocity.x);
       s_.velocity.x = V;
@@ -282,8 +282,8 @@ void Slider::catchPiston() {
     }
   } else {
     const double x = s_.position.x, p = profile_->slope(x), q = 1 + p * p;
-    double u = s_.contact == Contact::Slide ? s_.velocity.x : 0.0;
-    s_.contact = Contact::Slide;
+    double u = s_.contact == ContactState::Slide ? s_.velocity.x : 0.0;
+    s_.contact = ContactState::Slide;
     if (u < V) {
       J = M * q * (V - u);  // horizontal impulse = jump of the generalised momentum M q u
       u = V;
@@ -310,7 +310,7 @@ void Slider::resolve() {
       const double u = (s_.velocity.x + p * s_.velocity.y) / q;
       s_.position.y = profile_->h(x);
       s_.velocity = {u, p * u};
-      s_.contact = Contact::Slide;
+      s_.contact = ContactState::Slide;
       ++s_.landings;
       s_.impactLoss += E0 - mechanicalEnergy();
       if (s_.pushed) {
@@ -322,7 +322,7 @@ void Slider::resolve() {
     } else if (ev & kCatch) {
       catchPiston();
     } else if (ev & kTakeoff) {
-      s_.contact = Contact::Flight;
+      s_.contact = ContactState::Flight;
       ++s_.takeoffs;
     } else if (ev & kRelease) {
       s_.pushed = false;  // the slider runs ahead of the piston
@@ -332,14 +332,14 @@ void Slider::resolve() {
       if (std::abs(qt) <= def_.friction * n0) {
         const double E0 = mechanicalEnergy();
         s_.velocity = {0, 0};
-        s_.contact = Contact::Stick;
+        s_.contact = ContactState::Stick;
         s_.frictionLoss += E0 - mechanicalEnergy();  // the last sliver of kinetic energy
       } else {
         slideDir_ = -slideDir_;
       }
     } else if (ev & kSlip) {
       const double qt = (fh - def_.weight * p) / sq;
-      s_.contact = Contact::Slide;
+      s_.contact = ContactState::Slide;
       s_.velocity = {0, 0};
       slideDir_ = qt >= 0 ? 1.0 : -1.0;
     }
@@ -356,19 +356,19 @@ void Slider::applyDrop(int direction) {
     while (profile_->period(f) < k) f = std::nextafter(f, INFINITY);
     return f;
   };
-  if (s_.contact == Contact::Slide && direction > 0) {
+  if (s_.contact == ContactState::Slide && direction > 0) {
     // Off the top of the cliff: the velocity is the surface velocity there.
-    s_.contact = Contact::Flight;
+    s_.contact = ContactState::Flight;
     ++s_.takeoffs;
-  } else if (s_.contact == Contact::Slide && direction < 0) {
+  } else if (s_.contact == ContactState::Slide && direction < 0) {
     // Back into the cliff face: plastic impact with the wall, rest in the corner.
     const double E0 = mechanicalEnergy();
     s_.position.x = foot();
     s_.position.y = profile_->h(s_.position.x);
     s_.velocity = {0, 0};
-    s_.contact = Contact::Corner;
+    s_.contact = ContactState::Corner;
     s_.impactLoss += E0 - mechanicalEnergy();
-  } else if (s_.contact == Contact::Flight && direction < 0) {
+  } else if (s_.contact == ContactState::Flight && direction < 0) {
     const double top = profile_->h(std::nextafter(foot(), -INFINITY));
     if (s_.position.y < top) {
       const double E0 = mechanicalEnergy();
@@ -396,7 +396,7 @@ void Slider::substep(double tEnd) {
   const double t = s_.time;
   const double V = drive_ == Drive::Piston ? def_.pistonVelocity : 0.0;
   double hmax;
-  if (s_.contact == Contact::Stick || s_.contact == Contact::Corner) {
+  if (s_.contact == ContactState::Stick || s_.contact == ContactState::Corner) {
     hmax = V > 0 ? def_.maxStepTravel * lambda_ / V : tEnd - t;
   } else {
     const double speed = std::max({std::abs(s_.velocity.x), V, 1e-300});
@@ -410,7 +410,7 @@ void Slider::substep(double tEnd) {
       y[X] = pistonAt(tt);
       y[VX] = def_.pistonVelocity;
     }
-    if (s_.contact == Contact::Slide) {
+    if (s_.contact == ContactState::Slide) {
       y[YPOS] = profile_->h(y[X]);
       y[VY] = profile_->slope(y[X]) * y[VX];
     }
@@ -500,8 +500,8 @@ RelaxOutcome Slider::relax(double maxTravel, double maxTime) {
   const double vTol = 1e-10 * std::sqrt(g_ * profile_->peakToTrough()), fTol = 1e-10 * def_.weight;
   const double fh = drive_ == Drive::Force ? s_.force : 0.0;
   for (;;) {
-    if (s_.contact == Contact::Stick || s_.contact == Contact::Corner) return RelaxOutcome::Equilibrium;
-    if (s_.contact == Contact::Slide && !s_.pushed) {
+    if (s_.contact == ContactState::Stick || s_.contact == ContactState::Corner) return RelaxOutcome::Equilibrium;
+    if (s_.contact == ContactState::Slide && !s_.pushed) {
       const double p = profile_->slope(s_.position.x);
       const double sq = std::sqrt(1 + p * p);
       const double qt = (fh - def_.weight * p) / sq, hold = def_.friction * (def_.weight + fh * p) / sq;
@@ -521,19 +521,19 @@ SliderForces Slider::forces() const {
   const double x = s_.position.x, p = profile_->slope(x), q = 1 + p * p, sq = std::sqrt(q);
   double fh = 0;
   if (drive_ == Drive::Force) fh = s_.force;
-  if (drive_ == Drive::Piston && s_.pushed && s_.contact == Contact::Slide) {
+  if (drive_ == Drive::Piston && s_.pushed && s_.contact == ContactState::Slide) {
     f.piston = pistonForce(x);
     fh = f.piston;
   }
   f.drive = {fh, 0};
   switch (s_.contact) {
-    case Contact::Flight: break;
-    case Contact::Stick:
-    case Contact::Corner:
+    case ContactState::Flight: break;
+    case ContactState::Stick:
+    case ContactState::Corner:
       f.reaction = {-fh, W};  // statics: R balances the weight and the drive
       f.normal = (W + fh * p) / sq;
       break;
-    case Contact::Slide: {
+    case ContactState::Slide: {
       const double u = s_.pushed ? def_.pistonVelocity : s_.velocity.x;
       f.normal = normalForce(x, u, fh);
       const Vec2 n{-p / sq, 1 / sq}, tt{1 / sq, p / sq};

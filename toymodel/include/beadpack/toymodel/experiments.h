@@ -20,7 +20,7 @@ struct ForceRampDef {
 };
 
 /// Result of the force ramp.
-struct StaticResult {
+struct StaticFrictionResult {
   double muStatic = 0;          ///< largest F/W with an equilibrium (measured) [-]
   double muStaticExpected = 0;  ///< tan(φ0 + ψ_max), = max h′ for μ0 = 0 [-]
   double position = 0;          ///< x1 of the last equilibrium (the point S of Fig. 12) [m]
@@ -30,7 +30,7 @@ struct StaticResult {
 
 /// Raises F in steps of forceStep·W from 0, re-equilibrating the slider at each (Slider::relax),
 /// then bisects the last step. The slider starts at rest at the lowest point of the profile.
-StaticResult measureStaticFriction(std::shared_ptr<const Profile> profile, const SliderDef& def,
+StaticFrictionResult measureStaticFriction(std::shared_ptr<const Profile> profile, const SliderDef& def,
                                    const ForceRampDef& ramp = {});
 
 /// The piston run.

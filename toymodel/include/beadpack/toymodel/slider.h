@@ -23,15 +23,15 @@ struct Vec2 {
   double y = 0;  ///< vertical component
 };
 
-/// Contact of the slider with the surface.
-enum class Contact {
+/// State of the slider's contact with the surface (not the engine's bp::Contact, a bead pair).
+enum class ContactState {
   Flight,  ///< off the surface, ballistic
   Slide,   ///< on the surface, moving (or at rest without friction)
   Stick,   ///< on the surface at rest, held by Coulomb friction (μ0 > 0)
   Corner,  ///< at rest at the foot of a vertical drop, held against the cliff face
 };
 /// Name of a contact state ("flight", "slide", "stick", "corner").
-const char* contactName(Contact c);
+const char* contactName(ContactState c);
 
 /// What pushes the slider horizontally.
 enum class Drive {
@@ -59,7 +59,7 @@ struct SliderState {
   double time = 0;             ///< t [s]
   Vec2 position;               ///< (x1, x2) [m]; x1 is the unbounded travel, x2 = h(x1) on the surface
   Vec2 velocity;               ///< (v1, v2) [m/s]
-  Contact contact = Contact::Slide;  ///< contact with the surface
+  ContactState contact = ContactState::Slide;  ///< contact with the surface
   bool pushed = false;         ///< the piston touches the slider (piston drive)
   double pistonX = 0;          ///< piston position x_p [m] (the slider stays at x1 ≥ x_p)
   double force = 0;            ///< F [N], the applied horizontal force (force drive)

@@ -46,7 +46,7 @@ struct SliderFrame {
   double travel = 0;              ///< piston travel (piston drive) or slider travel from start [m]
   double height = 0;              ///< H [m], for scaling
   double wavelength = 0;          ///< λ [m], for scaling
-  Contact contact = Contact::Slide;  ///< contact state
+  ContactState contact = ContactState::Slide;  ///< contact state
   long takeoffs = 0;              ///< take-offs so far [-]
 };
 
