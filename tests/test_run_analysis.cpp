@@ -323,6 +323,14 @@ TEST(RunAnalysis, TooFewSamplesOrNoStateThrow) {
   app::AnalysisOptions o;
   o.fromStrain = 0.9;  // 100 rows to γ = 0.99: 9 left
   EXPECT_THROW(app::analyzeRun(shearedRun(100, 0.01, 0.0, 9), "late.h5", o), cli::InputError);
+  try {  // named by the parameter's value, not by a command-line flag
+    app::analyzeRun(shearedRun(100, 0.01, 0.0, 9), "late.h5", o);
+  } catch (const cli::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'late.h5' has fewer than 16 time-series rows from the given start of the "
+                                         "steady part (strain 0.9) on"),
+              std::string::npos)
+        << e.what();
+  }
   io::RunData empty;
   empty.params.procedure = "O";
   EXPECT_THROW(app::analyzeRun(empty, "empty.h5"), cli::InputError);

@@ -3,6 +3,7 @@
 #include "beadpack/analysis/run_analysis.h"
 
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 
 #include "beadpack/analysis/localization.h"
@@ -262,7 +263,12 @@ SteadyWindow steadyWindow(const RunInput& run, const SeriesColumns& c, const Run
   if (o.fromStrain >= 0) {
     w.rule = SteadyRule::FromStrain;
     while (w.start < rows && c.strain[w.start] < o.fromStrain) ++w.start;
-    if (rows - w.start < kMinSteadySamples) throw AnalysisError("fewer than 16 samples after --from-strain");
+    if (rows - w.start < kMinSteadySamples) {
+      char from[32];
+      std::snprintf(from, sizeof from, "%g", o.fromStrain);
+      throw AnalysisError("'" + run.label + "' has fewer than " + std::to_string(kMinSteadySamples) +
+                          " time-series rows from the given start of the steady part (strain " + from + ") on");
+    }
   } else if (run.procedure == "Q") {
     w.rule = SteadyRule::QWindow;
     const double from = qWindowStart(c.strain.back());

@@ -34,7 +34,7 @@ EquilibriumStatus checkEquilibrium(System& sys, const EquilibriumCriteria& crit)
 }
 
 System makeGasSystem(const SystemDef& def, const AssembleDef& a) {
-  if (a.n < 2) throw std::invalid_argument("--n must be >= 2");
+  if (a.n < 2) throw std::invalid_argument("bead count N must be >= 2");
   Configuration cfg = randomGas(a.n, a.phi0, a.seed);
   return System(def, cfg.cell, cfg.positions);
 }
