@@ -30,5 +30,5 @@ if(TARGET beadpack_render)
   target_compile_definitions(beadpack PRIVATE BEADPACK_WITH_RENDER=1)
 endif()
 if(BEADPACK_GUI)
-  add_subdirectory(gui)  # beadpack-gui (issue 7); skipped quietly without GLFW/OpenGL/ImGui
+  add_subdirectory(gui)  # beadpack-gui (docs/gui.md); skipped quietly without GLFW/OpenGL/ImGui
 endif()

@@ -1,4 +1,4 @@
-// Procedure Q's command-line limits (issue 17, "Bad input"), shared by `beadpack quasistatic`
+// Procedure Q's command-line limits (docs/exit-codes.md, "Numbers"), shared by `beadpack quasistatic`
 // (cmd_quasistatic.cpp) and `beadpack sweep --quasistatic` (cmd_sweep.cpp): one definition.
 #pragma once
 

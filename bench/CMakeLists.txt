@@ -1,4 +1,4 @@
-# Google Benchmark microbenchmarks of the engine kernels (issue 8). Built with
+# Google Benchmark microbenchmarks of the engine kernels (docs/benchmarks.md). Built with
 #   cmake --preset bench   (or -DBEADPACK_BENCHMARKS=ON), run build-bench/bin/beadpack-micro.
 find_package(benchmark REQUIRED)
 add_executable(beadpack-micro micro_engine.cpp)

@@ -1,4 +1,4 @@
-// Microbenchmarks of the engine kernels (issue 8): the contact kernel (evaluate: kinematics
+// Microbenchmarks of the engine kernels (docs/benchmarks.md): the contact kernel (evaluate: kinematics
 // + forces + stress), the neighbour-list build, and a full Gear step under shear.
 //
 //   cmake --preset bench && cmake --build build-bench --target beadpack-micro

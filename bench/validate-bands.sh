@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Validation of the shear-band measurements against the paper (issue 15; results →
+# Validation of the shear-band measurements against the paper (docs/bands.md; results →
 # docs/validation.md, "Shear bands"). Figs. 3-5: N = 1372, κ2 = 8400, ζ = 0.98, one packing,
 # steady shear at I = 3.2e-2, 3.2e-3, 3.2e-4 (snapshots dense enough for Fig. 5's windows).
 #   bench/validate-bands.sh BEADPACK OUTDIR [stage]

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Validation of procedures O and D against the paper (issue 3; results → docs/validation.md).
+# Validation of procedures O and D against the paper (paper §II B, Table IV; results → docs/validation.md).
 #   bench/validate-procedures.sh BEADPACK OUTDIR [threads]
 # O: N = 1372, kappa = 39000, zeta = 0.98, seeds 1-3 (paper: Phi_iso = 0.6397 - 0.15/sqrt(N),
 #    z* in [5.95, 6.2], p1 = p2 = p3 = 0).

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Procedure Q, second campaign (issue 17, docs/validation.md "Procedure Q"): N = 1372 to a strain
+# Procedure Q, second campaign (docs/validation.md "Procedure Q"): N = 1372 to a strain
 # of 1 for κ2 (seeds 1, 2) and κ1 (seed 1), the N = 500 κ1 run continued to 0.5, and a force- and
 # stress-tolerance convergence run (10⁻⁵ instead of 10⁻⁴) at N = 500.
 #   bench/validate-quasistatic-long.sh BEADPACK RUNDIR OUTDIR

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Validation of procedure Q, athermal quasistatic shear (issue 17; results → docs/validation.md,
+# Validation of procedure Q, athermal quasistatic shear (results → docs/validation.md,
 # raw JSON in bench/results/quasistatic/).
 #   bench/validate-quasistatic.sh BEADPACK OUTDIR [threads]
 # Packings from procedure O (zeta = 0.98, seed 1): N = 500 and 1372 at kappa2 = 8400, N = 500 at

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Validation of procedure S and the microstructure (issue 4; results → docs/validation.md).
+# Validation of procedure S and the microstructure (paper §II B, §IV; results → docs/validation.md).
 #   bench/validate-static.sh BEADPACK OUTDIR [threads]
 # The capped protocol of session 2 (budget 4e6 steps, an increment straining more than 0.5 fails):
 # both rules are opt-in now (the paper's protocol is bench/validate-static-paper.sh), so they are

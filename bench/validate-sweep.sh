@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Validation of `beadpack sweep` (issue 9; results → docs/validation.md, section "Sweep").
+# Validation of `beadpack sweep` (paper Tables III, VI; results → docs/validation.md, section "Sweep").
 #   bench/validate-sweep.sh BEADPACK OUTDIR [threads]
 # N = 1372, kappa = 8400 (kappa2), zeta = 0.98, seed 1, I in {0.3, 0.1, 0.032, 0.01, 0.0032},
 # strain auto (24.8, 19.9, 15.8, 12.6, 10.0): about 30 min on one core at ~6e6

@@ -47,7 +47,7 @@ if(TARGET beadpack)
   endforeach()
 endif()
 
-# ---- LAMMPS cross-check (issue 8) -------------------------------------------------------
+# ---- LAMMPS cross-check (docs/lammps.md) -------------------------------------------------
 # tests/lammps_crosscheck.cpp compares beadpack's forces and stress with LAMMPS's on exported
 # configurations. It is built and registered only when `lmp` is installed (tools/install-deps
 # --dev installs the Debian package lammps): without lmp there is no such test, never a
@@ -63,14 +63,14 @@ if(BEADPACK_LMP AND TARGET beadpack_io AND TARGET beadpack)
   add_dependencies(lammps_crosscheck beadpack)
   add_test(NAME lammps.crosscheck COMMAND lammps_crosscheck)
   set_tests_properties(lammps.crosscheck PROPERTIES TIMEOUT 300)
-  # The round trip measures LAMMPS's own stress (issue 19): tests/lammps/roundtrip.sh.
+  # The round trip measures LAMMPS's own stress (docs/lammps.md, "Round trip"): tests/lammps/roundtrip.sh.
   add_test(NAME lammps.roundtrip COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lammps/roundtrip.sh $<TARGET_FILE:beadpack>
            ${BEADPACK_LMP} ${CMAKE_BINARY_DIR}/lammps-roundtrip)
   set_tests_properties(lammps.roundtrip PROPERTIES TIMEOUT 300)
 endif()
 # ---- end of LAMMPS cross-check ----------------------------------------------------------
 
-# ---- beadpack-gui (issue 7) ---------------------------------------------------------------
+# ---- beadpack-gui (docs/gui.md) -------------------------------------------------------------
 # tests/gui/*.sh run the GUI's automation flags under xvfb-run (screenshots non-blank and
 # changing with a setting, bad input, no display). Registered only when the GUI is built.
 if(TARGET beadpack-gui)
@@ -86,7 +86,7 @@ if(TARGET beadpack-gui)
 endif()
 # ---- end of beadpack-gui ------------------------------------------------------------------
 
-# ---- docs/examples (issue 21) -------------------------------------------------------------
+# ---- docs/examples ----------------------------------------------------------------------------
 # docs/examples/read_run.py, quoted by docs/interop.md, run on a fresh run file. Registered only
 # when python3 can import h5py, numpy and matplotlib (tools/install-deps --dev installs them):
 # without them there is no such test, never a skipping one.
@@ -120,7 +120,7 @@ if(BEADPACK_PY_VIEWERS AND TARGET beadpack)
   set_tests_properties(interop.viewers PROPERTIES TIMEOUT 300)
 endif()
 # ---- end of docs/examples -----------------------------------------------------------------
-# ---- bad-input corpus (issue 19) ----------------------------------------------------------
+# ---- bad-input corpus (docs/exit-codes.md) ----------------------------------------------------
 # tests/badinput/cases.txt run by run_corpus.py (label badinput): every command and the GUI
 # against bad flags, numbers, files, outputs, locks and full disks; exit code, one-line
 # message, no signal, no hang, no partial output, fixtures unchanged (docs/exit-codes.md).

@@ -1,4 +1,4 @@
-// Cross-check against LAMMPS (issue 8, item 5): a configuration written to a run file is
+// Cross-check against LAMMPS (docs/lammps.md, docs/benchmarks.md "Engine vs LAMMPS"): a configuration written to a run file is
 // exported with `beadpack export-lammps --run none`, LAMMPS evaluates it (run 0), and its
 // per-atom forces and stress tensor must agree with beadpack's engine to 1e-9 relative.
 // Built and registered only when `lmp` is installed (tests/CMakeLists.txt, LAMMPS block),

@@ -1,4 +1,4 @@
-// Exports for external viewers (io/export.h, issue 21): LAMMPS dumps read back bit-exactly by
+// Exports for external viewers (io/export.h, docs/interop.md): LAMMPS dumps read back bit-exactly by
 // the import path (readLammpsDump + frameToSnapshot), extended-XYZ frames that give back positions
 // and the sheared cell, force segments that cover each contact exactly once, and the network
 // counts against the time series' z. The VTK files are parsed by tests/cli/export.sh.

@@ -1,4 +1,4 @@
-// The output guard (io/output_guard.h, issue 19): devices, FIFOs, folders and inputs refused;
+// The output guard (io/output_guard.h, docs/exit-codes.md): devices, FIFOs, folders and inputs refused;
 // unwritable folders found before work; a second writer refused naming the holder; a failed
 // write (EFBIG under RLIMIT_FSIZE) leaves the previous file and no temporary file.
 #include <gtest/gtest.h>

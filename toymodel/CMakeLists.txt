@@ -1,4 +1,4 @@
-# The bumpy slider toy model (paper §III E 3, Fig. 12; SPEC §4). Standalone: no engine, GL or HDF5,
+# The bumpy slider toy model (paper §III E 3, Fig. 12). Standalone: no engine, GL or HDF5,
 # so the CLI, the renderer and the GUI all drive the same model.
 add_library(beadpack_toymodel STATIC
   src/profile.cpp

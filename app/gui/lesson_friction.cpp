@@ -6,7 +6,7 @@
 // (macroscopic friction), and Φ → Φ0 ≈ Φ_iso as I → 0 (the fall of Φ with I is inertial
 // dilation, not dilatancy). Run files (e.g. a `beadpack sweep` folder) add points too; a
 // procedure-Q run (`beadpack quasistatic`: athermal quasistatic shear, I = 0 exactly) adds
-// the I = 0 point, drawn on the left edge of the log I axis (issue 17).
+// the I = 0 point, drawn on the left edge of the log I axis (docs/validation.md, "Procedure Q").
 //
 // Every point, live or from a file, is the steady-state average of `beadpack analyze`
 // (app/analysis.h, analyzeRun): the same detection of the steady part (σ12, Φ, z, δe_c) and

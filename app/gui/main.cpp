@@ -231,7 +231,7 @@ std::unique_ptr<gui::Lesson> makeLesson(const Options& o, std::string& name, std
   return lesson;
 }
 
-// ---- the remembered UI scale (issue 18: "remembered") ----
+// ---- the remembered UI scale (docs/gui.md) ----
 
 /// The UI scale (a float) as the double a person would write: 1.3, not 1.2999999523162842.
 double scaleValue(float s) { return std::strtod(gui::settingNumber(s).c_str(), nullptr); }
@@ -879,7 +879,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   // Every option, preset, settings file and --set is checked before the window opens, with
-  // or without a display (issue 18): never a window that runs with defaults.
+  // or without a display (docs/gui.md, "Start it"): never a window that runs with defaults.
   if (!errors.empty()) return fail(errors);
   App app;
   std::optional<double> fileScale;

@@ -17,7 +17,7 @@
 
 namespace bp::gui {
 
-inline constexpr unsigned kMaxBeads = 4000;  // the GUI's limit (issue 7)
+inline constexpr unsigned kMaxBeads = 4000;  // the GUI's limit (docs/gui.md)
 inline constexpr unsigned kMinBeads = 50;
 inline constexpr unsigned long long kMinSBudget = 1000, kMaxSBudget = 50000000;  ///< S: steps per increment
 

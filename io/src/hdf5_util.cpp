@@ -8,7 +8,7 @@ namespace bp::io::h5 {
 
 namespace {
 // No HDF5 clean-up at exit: after a write that failed (ENOSPC, EFBIG) the file cannot be
-// closed, stays in HDF5's list, and H5_term_library segfaults on it at exit (issue 19).
+// closed, stays in HDF5's list, and H5_term_library segfaults on it at exit (docs/exit-codes.md, "Outputs: the output guard").
 // Every file is closed explicitly, so there is nothing for the clean-up to do. Must run
 // before any other HDF5 call: a static initialiser of the only library that links HDF5.
 const int kNoAtExit = (H5dont_atexit(), 0);

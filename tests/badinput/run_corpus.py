@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The bad-input corpus runner (issue 19; docs/exit-codes.md).
+"""The bad-input corpus runner (docs/exit-codes.md).
 
 Reads tests/badinput/cases.txt (one case a line, see its header), builds the fixtures once,
 runs every case in its own scratch folder, in parallel, and checks for each:

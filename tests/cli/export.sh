@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# beadpack export (issue 21): one-line exit-2 errors with nothing left behind; the VTK files
+# beadpack export (docs/interop.md): one-line exit-2 errors with nothing left behind; the VTK files
 # parse (python3 xml.etree; raw appended arrays decoded by their offsets) with the right
 # point/cell counts and values; the XYZ frames give the dump's positions and cell; the dump
 # round-trips through import-lammps bit-exactly (export → import → export gives the same text).

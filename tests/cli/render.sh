@@ -64,7 +64,7 @@ if command -v ffprobe >/dev/null; then
   [ -d nf_frames ] && [ "$(ls nf_frames | wc -l)" -eq "$snaps" ] || { echo "FAIL: PNG fallback frames"; fail=1; }
 fi
 
-# --view analogy on a procedure-Q run (issue 17): the equivalent slider's μ_D is μ_Q (no steady
+# --view analogy on a procedure-Q run (docs/validation.md, "Procedure Q"): the equivalent slider's μ_D is μ_Q (no steady
 # part to detect in a short Q run: that refused it before), and the drops are analyze's — each one
 # a slider fall, the slider's period their mean spacing.
 "$bp" prepare --n 100 --seed 1 -o p.h5 >/dev/null 2>&1 || { echo "FAIL: prepare p.h5"; exit 1; }

@@ -85,7 +85,7 @@ for p in pts:  # tiny, short test runs: check the record, not the physics
 assert "80" in d["fits"] and "range" in d["fits"]["80"], d["fits"]
 PY
 
-# --quasistatic (issue 17): a tiny sweep of N = 100 (N = 80 above packs as a crystal) with the
+# --quasistatic (docs/validation.md, "Procedure Q"): a tiny sweep of N = 100 (N = 80 above packs as a crystal) with the
 # procedure-Q run of its packing, the I = 0 point.
 Q="$scratch/swq"
 qargs=(--inertia 0.2,0.1,0.05 --n 100 --kappa 8400 --threads 1 --strain 0.6 --quasistatic --q-dgamma 1e-3)

@@ -1,4 +1,4 @@
-# libFuzzer targets (issue 19, tests/fuzz/README.md). Built only in a fuzz build:
+# libFuzzer targets (docs/exit-codes.md "Fuzzing", tests/fuzz/README.md). Built only in a fuzz build:
 #   CC=clang CXX=clang++ cmake -S . -B build-fuzz -DBEADPACK_FUZZ=ON     (or: make fuzz)
 # where every library is compiled with -fsanitize=fuzzer-no-link,address,undefined (top-level
 # CMakeLists.txt) and each target links libFuzzer's main. The ctests fuzz.<target> are
@@ -44,7 +44,7 @@ add_custom_target(fuzz_all DEPENDS ${fuzz_deps})
 # Smoke (ctest -L fuzz): the bad-input fixtures (tests/badinput/make_fixtures.sh, made once by
 # fuzz.fixtures with this build's beadpack) and the seed inputs of tests/fuzz/corpus are run
 # through each target once, then each target fuzzes for BEADPACK_FUZZ_SMOKE_SECONDS (5 targets
-# × 8 s ≤ 60 s, issue 19). Any crash, sanitizer report or broken invariant fails the test.
+# × 8 s ≤ 60 s, docs/exit-codes.md). Any crash, sanitizer report or broken invariant fails the test.
 set(BEADPACK_FUZZ_SMOKE_SECONDS 8 CACHE STRING "Seconds each fuzz target runs in the ctest smoke")
 set(fix ${CMAKE_BINARY_DIR}/fuzz-fixtures)
 add_test(NAME fuzz.fixtures COMMAND bash ${PROJECT_SOURCE_DIR}/tests/badinput/make_fixtures.sh

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# beadpack-gui in class (issue 18): recordings keep real time; a run file replays to its last
+# beadpack-gui in class (docs/gui.md): recordings keep real time; a run file replays to its last
 # snapshot (D, imported, Q); every lesson lays out at 1024x640 and 1920x1080 (non-blank, Help
 # button inside the window, no panel content wider than the panel) and at --scale 1.5 (1.3 at
 # 1024x640 for the slider); a Q run drives the analogy and gives the friction lesson its I = 0
-# point (issue 17). Procedure S's state: tests/gui/static.sh. Small N, few frames.
+# point (docs/validation.md, "Procedure Q"). Procedure S's state: tests/gui/static.sh. Small N, few frames.
 #   classroom.sh GUI SCRATCH BEADPACK
 set -u
 gui="$(realpath "$1")"; scratch="$2"; bp="$(realpath "$3")"
@@ -51,7 +51,7 @@ xrun --size 1280x720 pack.h5 --frames 3 >pack.out 2>pack.err || { echo "FAIL: re
 xrun --size 1280x720 imported.h5 --set replay_speed=4 --set loop=off --frames 120 >imp.out 2>imp.err \
   || { echo "FAIL: replay of an imported run rc=$?"; cat imp.err; fail=1; }
 grep -q "snapshot $snaps/$snaps, .*end of run" imp.err || { echo "FAIL: imported replay did not reach its end:"; cat imp.err; fail=1; }
-# A procedure-Q run (athermal quasistatic shear, I = 0; issue 17): it replays to its end, the
+# A procedure-Q run (athermal quasistatic shear, I = 0; docs/validation.md): it replays to its end, the
 # analogy lesson replays it with one slider fall per stress drop to its last strain, and the
 # friction lesson shows its I = 0 point with analyze's numbers (one analysis).
 "$bp" quasistatic pack.h5 --strain 0.05 --dgamma 1e-3 --snapshot-every-strain 0.01 -o q.h5 >q.log 2>&1 \

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# beadpack-gui under Xvfb (issue 7): each lesson's automation screenshot is non-blank and
+# beadpack-gui under Xvfb (docs/gui.md, "Automation"): each lesson's automation screenshot is non-blank and
 # changes when a setting changes; clean exits; bad input → one stderr line, exit 2; no
 # display → a one-line pointer to `beadpack render`, exit 2. Small N, few frames: seconds.
 set -u
@@ -58,7 +58,7 @@ check_bad --lesson analogy --set n=10 --frames 3
 check_bad --frames 0
 check_bad --screenshot x.png
 # With a display and no --frames (an interactive start): bad input must still exit 2 with one
-# line before any window opens, not run forever (issue 18). Bounded by timeout: 124 = it hung.
+# line before any window opens, not run forever (docs/gui.md, "Start it"). Bounded by timeout: 124 = it hung.
 check_bad_display() {  # args...
   timeout 30 xvfb-run -a -s "-screen 0 1280x800x24" "$gui" "$@" >badd.out 2>badd.err; rc=$?
   if [ $rc -ne 2 ] || [ "$(wc -l <badd.err)" -ne 1 ]; then echo "FAIL: with a display, '$*' gave rc=$rc:"; cat badd.err; fail=1; fi

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # beadpack-gui settings files, presets menu, remembered scale and the friction-law lesson
-# (issue 18, docs/gui.md):
+# (docs/gui.md):
 #  - --save-settings writes the lesson, its settings and the scale; --settings reads them back
 #    to the same picture; bad settings files exit 2 with one line (with a display);
 #  - every classroom preset opens its lesson; a bad remembered file is a message in the window;

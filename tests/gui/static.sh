@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Procedure S in class (issue 18 item 3, docs/gui.md): the shear lesson drives the StaticDriver
+# Procedure S in class (docs/gui.md, lesson `shear`): the shear lesson drives the StaticDriver
 # of `beadpack static`; its bottom plots show Φ, z and γ against τ/P, one point per increment
 # in equilibrium. Checked here:
 #  - the classroom-static preset opens the shear lesson in procedure S with its budget (2e5

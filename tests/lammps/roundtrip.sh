@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The LAMMPS round trip measures LAMMPS's own stress (issue 19): a short exported procedure-D
+# The LAMMPS round trip measures LAMMPS's own stress (docs/lammps.md, "Round trip"): a short exported procedure-D
 # run (N = 256, kappa = 8400, I = 0.032) in LAMMPS, imported back; the imported run's mean mu
 # and Phi must match the time average of LAMMPS's own -pxy/pyy and N pi/6/vol over the same
 # frames, within their blocking errors (and per frame to a fraction of a per cent).
@@ -55,7 +55,7 @@ print("LAMMPS  mu %.5f +- %.5f  phi %.6f +- %.6f  (%d thermo rows)" % (mu_l, emu
 print("import  mu %.5f +- %.5f  phi %.6f +- %.6f  (%d frames)" % (mu_i, emu_i, phi_i, ephi_i, frames))
 # Within the blocking errors, and tighter: both series sample the same instants, so their
 # fluctuations are common and a difference of the means is a bias, not noise (the importer
-# before issue 19 gave mu 11 % above LAMMPS's here, ~1.7 blocking errors).
+# before the half-step contact velocities gave mu 11 % above LAMMPS's here, ~1.7 blocking errors).
 ok = True
 if abs(mu_i - mu_l) > min(2 * math.hypot(emu_i, emu_l), max(0.1 * emu_l, 0.002 * mu_l)):
     print("FAIL: mu differs: %.5f vs %.5f" % (mu_i, mu_l)); ok = False

@@ -1,4 +1,4 @@
-// Exports of snapshots for external viewers (issue 21; docs/interop.md): VTK XML for ParaView,
+// Exports of snapshots for external viewers (docs/interop.md): VTK XML for ParaView,
 // extended XYZ and LAMMPS custom dumps for OVITO (and ASE, and beadpack import-lammps).
 //
 // Every format carries, per bead (by bead id): position, radius a/2, velocity v, the

@@ -1,4 +1,4 @@
-// The one place every beadpack writer goes through (issue 19): checks on an output path made
+// The one place every beadpack writer goes through (docs/exit-codes.md, "Outputs: the output guard"): checks on an output path made
 // before any work starts, an advisory lock against a second writer, and the atomic
 // temp-then-rename write that leaves either the old file or the complete new one.
 //

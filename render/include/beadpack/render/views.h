@@ -26,7 +26,8 @@
 
 namespace bp::render {
 
-/// The views of issue 6.
+/// The views of `beadpack render --view` (the packing, its forces and profiles, the slider,
+/// the analogy of paper §III E 3).
 enum class View {
   Packing,    ///< 3D spheres in the periodic cell, coloured
   Forces,     ///< force chains: segments between contacting centres, f = F_N/⟨F_N⟩ > threshold
