@@ -1,5 +1,11 @@
 #include "analysis.h"
 
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <tuple>
+#include <utility>
+
 #include "cli.h"
 #include "run_common.h"
 
@@ -183,6 +189,166 @@ nlohmann::json toJson(const analysis::RunAnalysis& a, const std::string& file) {
   if (a.microstructure) j["microstructure"] = microstructureJson(*a.microstructure);
   if (a.quasistatic) quasistaticJson(*a.quasistatic, j);
   return j;
+}
+
+// ---- The inverse of toJson (analysisFromJson) ----
+namespace {
+
+// A number as toJson wrote it: a NaN (or infinity) is stored as JSON null.
+double value(const nlohmann::json& v) { return v.is_null() ? std::numeric_limits<double>::quiet_NaN() : v.get<double>(); }
+double num(const nlohmann::json& j, const char* key) { return value(j.at(key)); }
+std::vector<double> numbers(const nlohmann::json& a) {
+  if (!a.is_array()) throw std::invalid_argument("a list of numbers expected");
+  std::vector<double> out;
+  for (const nlohmann::json& v : a) out.push_back(value(v));
+  return out;
+}
+// The two numbers of a [first, last] pair.
+std::pair<double, double> range(const nlohmann::json& j, const char* key) {
+  const nlohmann::json& r = j.at(key);
+  if (r.size() != 2) throw std::invalid_argument(std::string(key) + " is not a pair");
+  return {value(r[0]), value(r[1])};
+}
+
+std::optional<analysis::SizeStats> sizeStatsFrom(const nlohmann::json& j) {
+  if (j.is_null()) return std::nullopt;
+  return analysis::SizeStats{num(j, "mean"), num(j, "median"), num(j, "max"), num(j, "total")};
+}
+
+analysis::FabricAnisotropy anisotropyFrom(const nlohmann::json& j) { return {num(j, "F12"), num(j, "F11_F22"), num(j, "F33")}; }
+
+analysis::Microstructure microstructureFrom(const nlohmann::json& j) {
+  analysis::Microstructure m;
+  const nlohmann::json& fd = j.at("force_distribution");
+  m.forces.binCentres = numbers(fd.at("bin_centres"));
+  m.forces.density = numbers(fd.at("density"));
+  m.forces.fractionAboveRange = num(fd, "fraction_above_range");
+  m.forces.f2 = num(fd.at("moments"), "f2");
+  m.forces.f3 = num(fd.at("moments"), "f3");
+  m.forces.contacts = fd.at("contacts").get<size_t>();
+  m.strong = anisotropyFrom(j.at("fabric_strong"));
+  m.weak = anisotropyFrom(j.at("fabric_weak"));
+  const nlohmann::json& g = j.at("gap_network");
+  m.gaps = {numbers(g.at("h")), numbers(g.at("z")), numbers(g.at("F12"))};
+  const nlohmann::json& b = j.at("bond_order");
+  m.bondOrder = {num(b, "Q4_mean"), num(b, "Q6_mean"), num(b, "fcc_fraction"), num(b, "hcp_fraction"),
+                 b.at("crystallised").get<bool>()};
+  m.snapshotsUsed = j.at("snapshots_used").get<size_t>();
+  return m;
+}
+
+analysis::QuasistaticAnalysis quasistaticFrom(const nlohmann::json& j) {
+  analysis::QuasistaticAnalysis q;
+  const nlohmann::json& qs = j.at("quasistatic");
+  const auto iterations = [&](analysis::IterationStats& s, const std::string& suffix) {
+    s.elasticMean = num(qs, ("iterations_elastic_mean" + suffix).c_str());
+    s.plasticMean = num(qs, ("iterations_plastic_mean" + suffix).c_str());
+    s.elasticSteps = qs.at("elastic_steps" + suffix).get<size_t>();
+    s.plasticSteps = qs.at("plastic_steps" + suffix).get<size_t>();
+    s.notConverged = qs.at("not_converged" + suffix).get<size_t>();
+  };
+  iterations(q.window, "");
+  iterations(q.wholeRun, "_whole_run");
+  q.strainStep = num(qs, "strain_step");
+  const nlohmann::json& sd = j.at("stress_drops");
+  analysis::StressDropSummary& d = q.drops;
+  d.thresholdDmu = num(sd, "threshold_dmu");
+  d.count = sd.at("count").get<size_t>();
+  d.countWholeRun = sd.at("count_whole_run").get<size_t>();
+  d.perUnitStrain = num(sd, "per_unit_strain");
+  d.dmu = sizeStatsFrom(sd.at("dmu"));
+  d.energyReleasedPerBead = sizeStatsFrom(sd.at("energy_released_per_bead"));
+  d.movedBeads = sizeStatsFrom(sd.at("moved_beads"));
+  d.histogramEdges = numbers(sd.at("dmu_histogram").at("edges"));
+  d.histogramCounts = sd.at("dmu_histogram").at("counts").get<std::vector<int>>();
+  return q;
+}
+
+analysis::StaticAnalysis staticFrom(const nlohmann::json& j) {
+  analysis::StaticAnalysis s;
+  for (const nlohmann::json& r : j.at("increments")) {
+    analysis::StaticIncrementState i;
+    i.tau = num(r, "tau");
+    i.phi = num(r, "phi");
+    i.z = num(r, "z");
+    i.zBackbone = num(r, "z_backbone");
+    i.strain = num(r, "strain");
+    for (int k = 0; k < 4; ++k) i.p[k] = num(r, ("p_" + std::to_string(k)).c_str());
+    if (r.contains("steps"))
+      i.log = analysis::StaticIncrementState::Log{r.at("steps").get<uint64_t>(), num(r, "increment_strain"),
+                                                  r.at("flowed").get<bool>(), num(r, "hcp_fraction"),
+                                                  num(r, "fcc_fraction"), r.at("crystallised").get<bool>()};
+    s.increments.push_back(i);
+  }
+  s.p123ZeroAtEveryIncrement = j.at("p123_zero_at_every_increment").get<bool>();
+  std::tie(s.phiMin, s.phiMax) = range(j, "phi_increment_range");
+  if (!j.contains("mu_stat")) return s;
+  analysis::StaticDriverResult d;
+  d.muStat = num(j, "mu_stat");
+  d.stoppedAtCrystal = j.at("stopped_at_crystal").get<bool>();
+  d.muFirstFlow = num(j, "mu_first_flow");
+  d.crystallised = j.at("crystallised").get<bool>();
+  if (!j.at("mu_stat_crystal").is_null()) d.muStatCrystal = value(j.at("mu_stat_crystal"));
+  d.rejammedIncrements = j.at("rejammed_increments").get<size_t>();
+  std::tie(d.phiRandomMin, d.phiRandomMax) = range(j, "phi_random_increment_range");
+  d.runFinished = j.at("run_finished").get<bool>();
+  s.driver = d;
+  return s;
+}
+
+analysis::SteadyRule ruleFrom(const std::string& name) {
+  if (name == "from_strain") return analysis::SteadyRule::FromStrain;
+  if (name == "q_window") return analysis::SteadyRule::QWindow;
+  if (name == "detected") return analysis::SteadyRule::Detected;
+  throw std::invalid_argument("unknown steady_rule '" + name + "'");
+}
+
+analysis::SteadyState steadyFrom(const nlohmann::json& j) {
+  analysis::SteadyState s;
+  const auto get = [&](const char* key) { return analysis::Estimate{num(j, key), num(j, (std::string(key) + "_err").c_str())}; };
+  s.mu = get("mu");
+  s.phi = get("phi");
+  s.z = get("z");
+  s.fluctEnergy = get("fluct_energy");
+  s.sigma11 = get("sigma11");
+  s.sigma33 = get("sigma33");
+  s.dmuOverMu = num(j, "dmu_over_mu");
+  s.muTopPercentile = num(j, "mu_top_percentile");
+  s.dphiOverPhi = num(j, "dphi_over_phi");
+  const nlohmann::json& pn = j.at("p_n");
+  if (pn.size() != s.pn.size()) throw std::invalid_argument("p_n has " + std::to_string(pn.size()) + " entries");
+  for (size_t k = 0; k < s.pn.size(); ++k) s.pn[k] = value(pn[k]);
+  const nlohmann::json& f = j.at("fabric");
+  s.fabric = {{num(f, "F12"), num(f, "F12_err")}, {num(f, "F11_F22"), num(f, "F11_F22_err")}, {num(f, "F33"), num(f, "F33_err")}};
+  if (j.contains("localization"))
+    s.localization = analysis::LocalizationEstimate{{num(j, "localization"), num(j, "localization_err")},
+                                                    j.at("localization_from").get<std::string>() == "snapshots",
+                                                    j.at("localization_samples").get<size_t>()};
+  analysis::SteadyWindow& w = s.window;
+  w.fromStrain = num(j, "steady_from_strain");
+  w.detected = j.at("steady_detected").get<bool>();
+  w.rule = ruleFrom(j.at("steady_rule").get<std::string>());
+  w.samples = j.at("samples_used").get<size_t>();
+  std::tie(w.strainFirst, w.strainLast) = range(j, "strain_range");
+  s.inertia = num(j, "inertia");
+  return s;
+}
+
+}  // namespace
+
+analysis::RunAnalysis analysisFromJson(const nlohmann::json& j, const std::string& what) {
+  try {
+    analysis::RunAnalysis a;
+    a.procedure = j.at("procedure").get<std::string>();
+    a.n = j.at("n").get<uint32_t>();
+    if (j.contains("increments")) a.statics = staticFrom(j);
+    if (j.contains("steady_rule")) a.steady = steadyFrom(j);
+    if (j.contains("microstructure")) a.microstructure = microstructureFrom(j.at("microstructure"));
+    if (j.contains("quasistatic")) a.quasistatic = quasistaticFrom(j);
+    return a;
+  } catch (const std::exception& e) {  // nlohmann::json::exception and the checks above
+    throw cli::InputError(what + " is not a run analysis (beadpack analyze --json): " + e.what());
+  }
 }
 
 }  // namespace bp::app

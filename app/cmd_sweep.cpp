@@ -543,9 +543,10 @@ void runOnePoint(SweepRun& R, const PointState& s, int k, int todo, cli::Progres
   if (!ok) return;
   io::RunData run = readRunOrFail(R.F.run(s.p).string());
   try {
-    auto j = pointAnalysis(R.F, s.p, run, o.discard);
-    std::fprintf(stderr, "       mu* = %.4f ± %.4f, Phi = %.5f ± %.5f, z = %.3f\n", j["mu"].get<double>(),
-                 j["mu_err"].get<double>(), j["phi"].get<double>(), j["phi_err"].get<double>(), j["z"].get<double>());
+    const CachedAnalysis a = pointAnalysis(R.F, s.p, run, o.discard);
+    const analysis::SteadyState& st = a.steady();
+    std::fprintf(stderr, "       mu* = %.4f ± %.4f, Phi = %.5f ± %.5f, z = %.3f\n", st.mu.mean, st.mu.error, st.phi.mean,
+                 st.phi.error, st.z.mean);
   } catch (const cli::InputError& e) {
     std::fprintf(stderr, "       analysis failed: %s\n", e.what());
   }
@@ -672,10 +673,10 @@ void runQuasistaticRuns(SweepRun& R) {
     if (rc == 3) std::fprintf(stderr, "  some steps did not converge within the FIRE budget (kept, counted in the report)\n");
     try {
       io::RunData run = readRunOrFail(qp.string());
-      auto j = qAnalysis(R.F, s.q, run);
-      std::fprintf(stderr, "  mu_Q = %.4f ± %.4f, Phi_Q = %.5f ± %.5f, z = %.3f (from strain %.3f)\n",
-                   j["mu"].get<double>(), j["mu_err"].get<double>(), j["phi"].get<double>(), j["phi_err"].get<double>(),
-                   j["z"].get<double>(), j["steady_from_strain"].get<double>());
+      const CachedAnalysis a = qAnalysis(R.F, s.q, run);
+      const analysis::SteadyState& st = a.steady();
+      std::fprintf(stderr, "  mu_Q = %.4f ± %.4f, Phi_Q = %.5f ± %.5f, z = %.3f (from strain %.3f)\n", st.mu.mean,
+                   st.mu.error, st.phi.mean, st.phi.error, st.z.mean, st.window.fromStrain);
     } catch (const cli::InputError& e) {
       std::fprintf(stderr, "  analysis failed: %s\n", e.what());
     }

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis.h"
 #include "beadpack/io/run_file.h"
 #include "quasistatic.h"
 
@@ -41,7 +42,7 @@ struct Point {
 };
 
 /// One procedure-Q run of a sweep (--quasistatic): athermal quasistatic shear of packing
-/// (N, seed) in steps Δγ to `strain` — the I = 0 point (issue 17, docs/validation.md).
+/// (N, seed) in steps Δγ to `strain` — the I = 0 point (docs/validation.md, "Procedure Q").
 struct QPoint {
   unsigned n = 0;
   unsigned long long seed = 1;
@@ -83,11 +84,20 @@ std::vector<QPoint> manifestQPoints(const nlohmann::json& manifest);
 /// Checks that an existing Q run belongs to this sweep (checkBelongs, procedure Q, the same Δγ).
 void checkBelongsQ(const io::RunData& d, const fs::path& path, const QPoint& q, double kappa, double zeta);
 
+/// A run's analysis as the sweep caches it: analysis/NAME.json holds app::toJson's document
+/// and the run's own cost (keys with a leading '_'); read back typed (app::analysisFromJson).
+struct CachedAnalysis {
+  analysis::RunAnalysis analysis;  ///< with `steady` (procedures D and Q) and, for Q, `quasistatic`
+  double wallSeconds = 0;          ///< the run's wall time over its sessions [s] (0: not recorded)
+  double steps = 0;                ///< its time steps (0: not recorded)
+  const analysis::SteadyState& steady() const { return analysis.steady.value(); }
+};
+
 /// Analysis of a Q run, cached in analysis/NAME-Q.json, averaged from qWindowStart (quasistatic.h).
-nlohmann::json qAnalysis(const Folder& F, const QPoint& q, const io::RunData& run);
+CachedAnalysis qAnalysis(const Folder& F, const QPoint& q, const io::RunData& run);
 
 /// Analysis of a finished run, cached in analysis/NAME.json (recomputed when the run moved on).
-nlohmann::json pointAnalysis(const Folder& F, const Point& p, const io::RunData& run, double discard);
+CachedAnalysis pointAnalysis(const Folder& F, const Point& p, const io::RunData& run, double discard);
 
 /// Writes DIR/report.md (with its figures) and DIR/report.json from the finished runs;
 /// returns report.json's content. `command` is quoted in the report.

@@ -60,16 +60,21 @@ std::vector<Point> manifestPoints(const nlohmann::json& m) {
 }
 
 namespace {
+/// The typed form of a cached document (CachedAnalysis).
+CachedAnalysis fromCache(const nlohmann::json& j, const fs::path& cache) {
+  return {analysisFromJson(j, cache.string()), j.value("_wall_seconds", 0.0), j.value("_steps", 0.0)};
+}
+
 /// The cached analysis in `cache` if it was made at this strain and window start, else the
 /// analysis of `run` from `analyse` (cached). The run's results add the wall time and steps.
-nlohmann::json cachedAnalysis(const fs::path& cache, const io::RunData& run, double discard,
+CachedAnalysis cachedAnalysis(const fs::path& cache, const io::RunData& run, double discard,
                               const std::function<nlohmann::json()>& analyse) {
   const double strain = run.checkpoint ? run.checkpoint->strain : 0.0;
   if (fs::exists(cache)) {
     auto j = readJsonFile(cache);
     if (j.contains("_strain_reached") && near(j["_strain_reached"].get<double>(), strain) &&
         j.contains("_discard") && near(j["_discard"].get<double>(), discard))
-      return j;
+      return fromCache(j, cache);
   }
   nlohmann::json j = analyse();
   j["_strain_reached"] = strain;
@@ -82,14 +87,14 @@ nlohmann::json cachedAnalysis(const fs::path& cache, const io::RunData& run, dou
     }
   }
   writeTextAtomic(cache, j.dump(1));
-  return j;
+  return fromCache(j, cache);
 }
 }  // namespace
 
 /// Analysis of a finished run, cached in analysis/NAME.json (recomputed when the run moved on).
 /// The steady part starts where `analyze` detects it, but never before `discard` (the start-up
 /// transient, γ ≲ 0.2–0.5, is shorter than the detector's 5 % step in long runs).
-nlohmann::json pointAnalysis(const Folder& F, const Point& p, const io::RunData& run, double discard) {
+CachedAnalysis pointAnalysis(const Folder& F, const Point& p, const io::RunData& run, double discard) {
   const double strain = run.checkpoint ? run.checkpoint->strain : 0.0;
   return cachedAnalysis(F.analysis(p), run, discard, [&] {
     const std::string file = F.run(p).string();
@@ -132,7 +137,7 @@ void checkBelongsQ(const io::RunData& d, const fs::path& path, const QPoint& q, 
 /// Averaged from qWindowStart (a fixed window, as docs/validation.md's procedure-Q runs: the
 /// steady-part detector is made for D's long, noisy series), with the stress drops and the
 /// minimiser's cost that `analyze` adds for Q runs.
-nlohmann::json qAnalysis(const Folder& F, const QPoint& q, const io::RunData& run) {
+CachedAnalysis qAnalysis(const Folder& F, const QPoint& q, const io::RunData& run) {
   const double strain = run.checkpoint ? run.checkpoint->strain : 0.0;
   const double from = qWindowStart(strain);
   return cachedAnalysis(F.analysis(q), run, from, [&] {

@@ -136,59 +136,66 @@ std::vector<size_t> fitSelection(const std::vector<Row>& rows, std::string& why,
 // ---------------------------------------------------------------------------------------
 // Reading the folder
 // ---------------------------------------------------------------------------------------
+/// One seed's analysis of a point and the strain its run was to reach.
+struct SeedAnalysis {
+  CachedAnalysis c;
+  double strainTarget = 0;
+};
+
 /// One (N, I) row from the analyses of its seeds.
-Row averageRow(unsigned n, double inertia, const std::vector<nlohmann::json>& js) {
+Row averageRow(unsigned n, double inertia, const std::vector<SeedAnalysis>& js) {
   Row r;
   r.n = n;
   r.inertia = inertia;
   r.seeds = int(js.size());
-  auto comb = [&](const char* k, const char* e, double& v, double& err) {
+  auto comb = [&](const analysis::Estimate analysis::SteadyState::*e, double& v, double& err) {
     std::vector<double> a, b;
-    for (auto& j : js) a.push_back(j[k].get<double>()), b.push_back(j[e].get<double>());
+    for (auto& j : js) a.push_back((j.c.steady().*e).mean), b.push_back((j.c.steady().*e).error);
     std::tie(v, err) = combine(a, b);
   };
-  auto combF = [&](const char* k, const char* e, double& v, double& err) {
+  auto combF = [&](const analysis::Estimate analysis::FabricEstimate::*e, double& v, double& err) {
     std::vector<double> a, b;
-    for (auto& j : js) a.push_back(j["fabric"][k].get<double>()), b.push_back(j["fabric"][e].get<double>());
+    for (auto& j : js) a.push_back((j.c.steady().fabric.*e).mean), b.push_back((j.c.steady().fabric.*e).error);
     std::tie(v, err) = combine(a, b);
   };
-  comb("mu", "mu_err", r.mu, r.muErr);
-  comb("phi", "phi_err", r.phi, r.phiErr);
-  comb("z", "z_err", r.z, r.zErr);
-  combF("F12", "F12_err", r.f12, r.f12Err);
-  combF("F11_F22", "F11_F22_err", r.f1122, r.f1122Err);
-  combF("F33", "F33_err", r.f33, r.f33Err);
+  comb(&analysis::SteadyState::mu, r.mu, r.muErr);
+  comb(&analysis::SteadyState::phi, r.phi, r.phiErr);
+  comb(&analysis::SteadyState::z, r.z, r.zErr);
+  combF(&analysis::FabricEstimate::f12, r.f12, r.f12Err);
+  combF(&analysis::FabricEstimate::f11MinusF22, r.f1122, r.f1122Err);
+  combF(&analysis::FabricEstimate::f33MinusThird, r.f33, r.f33Err);
   r.pn.assign(13, 0.0);
   for (auto& j : js) {
-    r.dmu += j["dmu_over_mu"].get<double>() / js.size();
-    r.mu100 += j["mu_top_percentile"].get<double>() / js.size();
-    r.dphi += j["dphi_over_phi"].get<double>() / js.size();
-    r.strain += j["_strain_target"].get<double>() / js.size();
-    r.steadyFrom = std::max(r.steadyFrom, j["steady_from_strain"].get<double>());
-    r.steady = r.steady && j["steady_detected"].get<bool>();
-    r.wall += j.value("_wall_seconds", 0.0);
-    r.steps += j.value("_steps", 0.0);
-    for (int k = 0; k < 13; ++k) r.pn[k] += j["p_n"][k].get<double>() / js.size();
+    const analysis::SteadyState& st = j.c.steady();
+    r.dmu += st.dmuOverMu / js.size();
+    r.mu100 += st.muTopPercentile / js.size();
+    r.dphi += st.dphiOverPhi / js.size();
+    r.strain += j.strainTarget / js.size();
+    r.steadyFrom = std::max(r.steadyFrom, st.window.fromStrain);
+    r.steady = r.steady && st.window.detected;
+    r.wall += j.c.wallSeconds;
+    r.steps += j.c.steps;
+    for (int k = 0; k < 13; ++k) r.pn[k] += st.pn[k] / js.size();
   }
   return r;
 }
 
 /// The Q row of one N from the analyses of its seeds' Q runs (`analyze` on a Q run adds the
-/// minimiser's cost and the stress drops, app/analysis.cpp).
-Row averageQRow(unsigned n, double dgamma, const std::vector<nlohmann::json>& js) {
+/// minimiser's cost and the stress drops, analysis::QuasistaticAnalysis).
+Row averageQRow(unsigned n, double dgamma, const std::vector<SeedAnalysis>& js) {
   Row r = averageRow(n, 0.0, js);
   r.q = true;
   r.dgamma = dgamma;
   for (auto& j : js) {
-    const auto& q = j["quasistatic"];
-    const auto& d = j["stress_drops"];
-    r.notConverged += q.value("not_converged_whole_run", 0.0);
-    r.qSteps += q.value("elastic_steps_whole_run", 0.0) + q.value("plastic_steps_whole_run", 0.0);
-    r.iterElastic += q.value("iterations_elastic_mean_whole_run", 0.0) / js.size();
-    r.iterPlastic += q.value("iterations_plastic_mean_whole_run", 0.0) / js.size();
-    r.drops += d.value("count", 0.0);
-    r.dropsPerStrain += d.value("per_unit_strain", 0.0) / js.size();
-    if (d.contains("dmu") && d["dmu"].contains("mean")) r.dropDmu += d["dmu"]["mean"].get<double>() / js.size();
+    const analysis::QuasistaticAnalysis& q = j.c.analysis.quasistatic.value();
+    const analysis::StressDropSummary& d = q.drops;
+    r.notConverged += double(q.wholeRun.notConverged);
+    r.qSteps += double(q.wholeRun.elasticSteps) + double(q.wholeRun.plasticSteps);
+    r.iterElastic += q.wholeRun.elasticMean / js.size();
+    r.iterPlastic += q.wholeRun.plasticMean / js.size();
+    r.drops += double(d.count);
+    r.dropsPerStrain += d.perUnitStrain / js.size();
+    if (d.dmu) r.dropDmu += d.dmu->mean / js.size();
   }
   return r;
 }
@@ -196,7 +203,7 @@ Row averageQRow(unsigned n, double dgamma, const std::vector<nlohmann::json>& js
 /// The procedure-Q runs of the manifest (--quasistatic): finished ones into C.qrows (averaged
 /// over seeds per N), the others into C.pending.
 void collectQ(const Folder& F, Collected& C) {
-  std::map<unsigned, std::vector<nlohmann::json>> byN;
+  std::map<unsigned, std::vector<SeedAnalysis>> byN;
   std::map<unsigned, double> dgamma;
   for (const QPoint& q : manifestQPoints(C.manifest)) {
     const fs::path qp = F.quasistatic(q);
@@ -213,11 +220,10 @@ void collectQ(const Folder& F, Collected& C) {
       C.pending.push_back(q.name() + b);
       continue;
     }
-    auto j = qAnalysis(F, q, run);
-    j["_strain_target"] = q.strain;
-    byN[q.n].push_back(j);
+    const CachedAnalysis a = qAnalysis(F, q, run);
+    byN[q.n].push_back({a, q.strain});
     dgamma[q.n] = q.dgamma;
-    C.qWallTotal += j.value("_wall_seconds", 0.0);
+    C.qWallTotal += a.wallSeconds;
   }
   for (auto& [n, js] : byN) C.qrows.push_back(averageQRow(n, dgamma[n], js));
 }
@@ -249,7 +255,7 @@ Collected collect(const Folder& F, double discard) {
   C.manifest = readJsonFile(F.manifest());
   C.kappa = C.manifest["kappa"].get<double>();
   C.zeta = C.manifest["zeta"].get<double>();
-  std::map<std::pair<unsigned, double>, std::vector<nlohmann::json>> byPoint;
+  std::map<std::pair<unsigned, double>, std::vector<SeedAnalysis>> byPoint;
   std::set<std::pair<unsigned, unsigned long long>> packs;
   for (const Point& p : manifestPoints(C.manifest)) {
     packs.insert({p.n, p.seed});
@@ -267,11 +273,10 @@ Collected collect(const Folder& F, double discard) {
       C.pending.push_back(p.name() + b);
       continue;
     }
-    auto j = pointAnalysis(F, p, run, discard);
-    j["_strain_target"] = p.strain;
-    byPoint[{p.n, p.inertia}].push_back(j);
-    C.wallTotal += j.value("_wall_seconds", 0.0);
-    C.stepsTotal += j.value("_steps", 0.0);
+    const CachedAnalysis a = pointAnalysis(F, p, run, discard);
+    byPoint[{p.n, p.inertia}].push_back({a, p.strain});
+    C.wallTotal += a.wallSeconds;
+    C.stepsTotal += a.steps;
   }
   for (auto& [key, js] : byPoint) C.rows.push_back(averageRow(key.first, key.second, js));
   std::sort(C.rows.begin(), C.rows.end(), [](const Row& a, const Row& b) {
@@ -576,7 +581,7 @@ void writeFits(std::ostream& md, const Collected& C, const FitsByN& fits, int k)
   }
 }
 
-/// The Q runs (--quasistatic): the minimiser's cost and the stress drops (issue 17), next to
+/// The Q runs (--quasistatic): the minimiser's cost and the stress drops (analysis/stress_drops.h), next to
 /// the paper's μ0* (Table V) and Φ0 (Table VI), the quasistatic limits they measure.
 void writeQuasistatic(std::ostream& md, const Collected& C, int k) {
   if (C.qrows.empty()) return;

@@ -342,3 +342,62 @@ TEST(RunAnalysis, TooFewSamplesOrNoStateThrow) {
   snapshotsOnly.snapshots = {fixture::shakenFcc(3, 0.985, 8, 0.0, 0.0)};
   EXPECT_THROW(app::analyzeRun(snapshotsOnly, "snapshots.h5"), cli::InputError);
 }
+
+// app::analysisFromJson is toJson's inverse (what the sweep reads its cached analyses with): a
+// document read back and written again is the same document, for procedures D (with the
+// microstructure of a snapshot), Q (with stress drops, and with none: null sizes) and S. A
+// packing's state summary is not read back, so the S run's is left out here.
+TEST(RunAnalysis, JsonDocumentReadsBackToTheSameDocument) {
+  io::RunData d = shearedRun(200, 0.01, 0.05, 11);
+  Snapshot snap = fixture::shakenFcc(3, 0.985, 8, 0.0, 0.0);
+  snap.strain = 1.5;
+  d.snapshots = {snap};
+  io::RunData q = shearedRun(100, 1e-3, 0.0, 6, "Q");
+  for (size_t k = 0; k < q.series.size(); ++k) q.series[k].mu = 0.1 + 1e-3 * double(k % 10) - (k % 10 == 0 ? 0.02 : 0.0);
+  app::AnalysisOptions none;
+  none.dropThreshold = 0.5;
+  io::RunData s;
+  s.params.procedure = "S";
+  s.params.n = 100;
+  StaticDriverState st;
+  for (int k = 0; k < 3; ++k) {
+    Sample x;
+    x.phi = 0.63 - 0.001 * k;
+    s.increments.push_back(x);
+    s.incrementTau.push_back(0.04 * k);
+    StaticIncrementRecord r;
+    r.tau = 0.04 * k, r.steps = 1000 + k, r.equilibrated = k < 2, r.flowed = k == 2;
+    st.log.push_back(r);
+  }
+  s.series = {s.increments.back()};
+  s.staticProgress = io::RunData::StaticProgress{StaticDef{}, st};
+  const std::vector<analysis::RunAnalysis> cases = {app::analyzeRun(d, "d.h5"), app::analyzeRun(q, "q.h5"),
+                                                     app::analyzeRun(q, "q.h5", none), app::analyzeRun(s, "s.h5")};
+  ASSERT_TRUE(cases[0].microstructure);
+  ASSERT_TRUE(cases[1].quasistatic && cases[1].quasistatic->drops.dmu);
+  ASSERT_FALSE(cases[2].quasistatic->drops.dmu);
+  ASSERT_TRUE(cases[3].statics && cases[3].statics->driver);
+  for (analysis::RunAnalysis a : cases) {
+    a.state.reset();
+    const std::string text = app::toJson(a, "run.h5").dump(1);  // as the sweep caches it
+    const analysis::RunAnalysis b = app::analysisFromJson(nlohmann::json::parse(text), "run.json");
+    EXPECT_EQ(app::toJson(b, "run.h5").dump(1), text) << a.procedure;
+    EXPECT_EQ(b.procedure, a.procedure);
+    EXPECT_EQ(b.steady.has_value(), a.steady.has_value());
+    if (a.steady) {
+      EXPECT_EQ(b.steady->mu.mean, a.steady->mu.mean);
+      EXPECT_EQ(b.steady->fabric.f11MinusF22.error, a.steady->fabric.f11MinusF22.error);
+      EXPECT_EQ(b.steady->window.rule, a.steady->window.rule);
+    }
+  }
+  // Not an analysis: one line naming the document.
+  nlohmann::json broken = app::toJson(cases[0], "d.h5");
+  broken.erase("mu_err");
+  try {
+    app::analysisFromJson(broken, "analysis/x.json");
+    ADD_FAILURE() << "no error";
+  } catch (const cli::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("analysis/x.json is not a run analysis"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(app::analysisFromJson(nlohmann::json::parse("{\"procedure\": \"D\"}"), "x.json"), cli::InputError);
+}
