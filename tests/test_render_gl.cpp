@@ -114,7 +114,7 @@ TEST(RenderGl, GoldenAnalogy) {
   }
   std::vector<double> mus, drops;
   for (const Sample& s : series) mus.push_back(shearStressRatio(s));
-  for (const analysis::StressDrop& d : analogyStressDrops(mus)) drops.push_back(series[d.begin].strain);
+  for (const bp::analysis::StressDrop& d : analogyStressDrops(mus)) drops.push_back(series[d.begin].strain);
   ASSERT_EQ(drops.size(), 3u);
   auto profile = bp::toy::makeEquivalentProfile(0.21, 0.14, 1.0);
   StrainToTravel map = chooseStrainToTravel(drops, 0, 0, 0.05, 1.0, profile->stats().lowestX, crestPosition(*profile));
