@@ -3,10 +3,10 @@
 #include "beadpack/analysis/run_analysis.h"
 
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 
 #include "beadpack/analysis/localization.h"
-#include "beadpack/quasistatic.h"
 #include "beadpack/statistics.h"
 
 namespace bp::analysis {
@@ -125,8 +125,7 @@ QuasistaticAnalysis quasistaticAnalysis(const RunInput& run, size_t start, doubl
   }
   const size_t rows = run.series.size();
   const auto iters = columnOrZeros(run.iterations, rows), conv = columnOrZeros(run.converged, rows);
-  const auto energy = columnOrZeros(run.energy, rows), moved = columnOrZeros(run.movedBeads, rows);
-  const auto drops = detectStressDrops(strain, mu, energy, moved, threshold);
+  const auto drops = quasistaticStressDrops(run, threshold);
   std::vector<char> plastic(mu.size(), 0);
   for (const StressDrop& d : drops)
     for (size_t k = d.begin + 1; k <= d.end; ++k) plastic[k] = 1;
@@ -264,7 +263,12 @@ SteadyWindow steadyWindow(const RunInput& run, const SeriesColumns& c, const Run
   if (o.fromStrain >= 0) {
     w.rule = SteadyRule::FromStrain;
     while (w.start < rows && c.strain[w.start] < o.fromStrain) ++w.start;
-    if (rows - w.start < kMinSteadySamples) throw AnalysisError("fewer than 16 samples after --from-strain");
+    if (rows - w.start < kMinSteadySamples) {
+      char from[32];
+      std::snprintf(from, sizeof from, "%g", o.fromStrain);
+      throw AnalysisError("'" + run.label + "' has fewer than " + std::to_string(kMinSteadySamples) +
+                          " time-series rows from the given start of the steady part (strain " + from + ") on");
+    }
   } else if (run.procedure == "Q") {
     w.rule = SteadyRule::QWindow;
     const double from = qWindowStart(c.strain.back());
@@ -314,6 +318,13 @@ SteadyState steadyState(const RunInput& run, const RunAnalysisOptions& o) {
 }
 
 }  // namespace
+
+std::vector<StressDrop> quasistaticStressDrops(const RunInput& run, double threshold) {
+  std::vector<double> strain, mu;
+  for (const Sample& s : run.series) strain.push_back(s.strain), mu.push_back(s.mu);
+  return detectStressDrops({.mu = mu, .strain = strain, .energy = run.energy, .moved = run.movedBeads},
+                           fixedStepRule(threshold));
+}
 
 RunAnalysis analyzeRun(const RunInput& run, const RunAnalysisOptions& o) {
   ContactLaw law(run.material);
