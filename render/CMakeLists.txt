@@ -11,18 +11,18 @@ find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)
 
 add_library(beadpack_render STATIC
-  src/analogy.cpp
-  src/colormap.cpp
-  src/frame_builder.cpp
-  src/plot.cpp
-  src/views.cpp
+  scene/src/analogy.cpp
+  scene/src/colormap.cpp
+  scene/src/frame_builder.cpp
+  scene/src/plot.cpp
+  scene/src/views.cpp
   src/font.cpp
   src/image_io.cpp
   src/movie.cpp
   src/gl_renderer.cpp
   src/osmesa_context.cpp
 )
-target_include_directories(beadpack_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(beadpack_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/scene/include)
 target_link_libraries(beadpack_render PUBLIC beadpack_engine beadpack_io beadpack_analysis PRIVATE beadpack_reference PNG::PNG Freetype::Freetype beadpack_warnings)
 if(TARGET PkgConfig::OSMESA)
   target_link_libraries(beadpack_render PRIVATE PkgConfig::OSMESA)
