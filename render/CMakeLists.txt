@@ -1,8 +1,12 @@
-# beadpack_render: frames and movies. Two parts:
-#  - the frame description and its builders (frame.h, views.h, colormap.h): plain data, no GL,
-#    tested without a context;
-#  - the GL renderer (gl_renderer.h), which assumes a current OpenGL 3.3 core context from any
-#    source, and the one file that creates an offscreen OSMesa context (osmesa_context.cpp).
+# The render layer: two libraries (docs/ARCHITECTURE.md, "render/"), as MuJoCo separates the
+# abstract scene (mjv) from the GL renderer (mjr):
+#  - beadpack_scene (render/scene/): the frame description and its builders; plain data, no GL;
+#  - beadpack_render (here): draws a frame with OpenGL 3.3 core (gl_renderer.h, with the
+#    FreeType glyph atlas of font.h), the one file that creates an offscreen OSMesa context
+#    (osmesa_context.cpp, offscreen.h), PNG files (image_io.h) and movies (movie.h, ffmpeg pipe).
+#    It links beadpack_scene PUBLIC: its headers take and return the scene's Frame and Image.
+add_subdirectory(scene)
+
 find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)
   pkg_check_modules(OSMESA QUIET IMPORTED_TARGET osmesa)
@@ -11,19 +15,16 @@ find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)
 
 add_library(beadpack_render STATIC
-  scene/src/analogy.cpp
-  scene/src/colormap.cpp
-  scene/src/frame_builder.cpp
-  scene/src/plot.cpp
-  scene/src/views.cpp
   src/font.cpp
   src/image_io.cpp
   src/movie.cpp
   src/gl_renderer.cpp
   src/osmesa_context.cpp
 )
-target_include_directories(beadpack_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/scene/include)
-target_link_libraries(beadpack_render PUBLIC beadpack_engine beadpack_io beadpack_analysis PRIVATE beadpack_reference PNG::PNG Freetype::Freetype beadpack_warnings)
+target_include_directories(beadpack_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# io: the output guard of the PNG and MP4 writers (io/output_guard.h), used only inside.
+target_link_libraries(beadpack_render PUBLIC beadpack_scene
+                      PRIVATE beadpack_io PNG::PNG Freetype::Freetype beadpack_warnings)
 if(TARGET PkgConfig::OSMESA)
   target_link_libraries(beadpack_render PRIVATE PkgConfig::OSMESA)
 else()
@@ -32,11 +33,7 @@ else()
   target_include_directories(beadpack_render PRIVATE ${OSMESA_INCLUDE_DIR})
   target_link_libraries(beadpack_render PRIVATE ${OSMESA_LIBRARY})
 endif()
-if(TARGET beadpack_toymodel)
-  target_link_libraries(beadpack_render PUBLIC beadpack_toymodel)
-  target_compile_definitions(beadpack_render PUBLIC BEADPACK_RENDER_HAVE_TOYMODEL=1)
-endif()
 
 # Frame-time benchmark (docs/benchmarks.md, "Rendering").
 add_executable(beadpack-render-bench bench/render_bench.cpp)
-target_link_libraries(beadpack-render-bench PRIVATE beadpack_render beadpack_warnings)
+target_link_libraries(beadpack-render-bench PRIVATE beadpack_scene beadpack_render beadpack_warnings)

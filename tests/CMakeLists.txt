@@ -10,22 +10,31 @@ else()
 endif()
 math(EXPR BEADPACK_UNIT_TIMEOUT "300 * ${BEADPACK_TIMEOUT_SCALE}")
 file(GLOB BEADPACK_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+# The frame builders' tests link the GL-free scene library only (with the header-only paper
+# numbers of snapshot_fixture.h): no GL, OSMesa, PNG or FreeType, no context needed — the point
+# of the render layer's split (docs/ARCHITECTURE.md, "render/"); render.scene_gl_free checks it.
+set(BEADPACK_SCENE_TESTS test_render_frame test_render_analogy)
 foreach(src ${BEADPACK_TESTS})
   get_filename_component(name ${src} NAME_WE)
   # Tests of a layer that is not part of this build are left out (see BEADPACK_LAYERS).
   if((name MATCHES "^test_toymodel" AND NOT TARGET beadpack_toymodel) OR
      (name MATCHES "^test_(run_file|io)" AND NOT TARGET beadpack_io) OR
-     (name MATCHES "^test_render" AND NOT TARGET beadpack_render) OR
+     (name IN_LIST BEADPACK_SCENE_TESTS AND NOT TARGET beadpack_scene) OR
+     (name MATCHES "^test_render" AND NOT name IN_LIST BEADPACK_SCENE_TESTS AND NOT TARGET beadpack_render) OR
      (name STREQUAL "test_run_analysis" AND NOT TARGET beadpack_app_common))
     continue()
   endif()
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE beadpack_engine GTest::gtest GTest::gtest_main beadpack_warnings)
-  foreach(lib beadpack_reference beadpack_analysis beadpack_toymodel beadpack_io beadpack_render)
-    if(TARGET ${lib})
-      target_link_libraries(${name} PRIVATE ${lib})
-    endif()
-  endforeach()
+  if(name IN_LIST BEADPACK_SCENE_TESTS)
+    target_link_libraries(${name} PRIVATE beadpack_scene beadpack_reference)
+  else()
+    foreach(lib beadpack_reference beadpack_analysis beadpack_toymodel beadpack_io beadpack_render)
+      if(TARGET ${lib})
+        target_link_libraries(${name} PRIVATE ${lib})
+      endif()
+    endforeach()
+  endif()
   # The run analysis is tested with its app edge (RunData adapter, toJson, cli::InputError).
   if(name STREQUAL "test_run_analysis" AND TARGET beadpack_app_common)
     target_link_libraries(${name} PRIVATE beadpack_app_common)
@@ -35,6 +44,14 @@ foreach(src ${BEADPACK_TESTS})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${BEADPACK_UNIT_TIMEOUT} LABELS unit)
 endforeach()
+if(TARGET beadpack_scene)
+  set(BEADPACK_SCENE_TEST_FILES "")
+  foreach(name ${BEADPACK_SCENE_TESTS})
+    list(APPEND BEADPACK_SCENE_TEST_FILES $<TARGET_FILE:${name}>)
+  endforeach()
+  add_test(NAME render.scene_gl_free COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render/scene_gl_free.sh ${BEADPACK_SCENE_TEST_FILES})
+  set_tests_properties(render.scene_gl_free PROPERTIES TIMEOUT 60 LABELS unit)
+endif()
 # Command-line tests (bad input, JSON keys) live in tests/cli/*.sh, one ctest each; only
 # when the app layer (the beadpack executable) is part of this build.
 if(TARGET beadpack)

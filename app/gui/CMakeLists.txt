@@ -21,7 +21,7 @@ if(NOT IMGUI_INCLUDE_DIR OR NOT IMGUI_LIBRARY OR NOT EXISTS ${IMGUI_INCLUDE_DIR}
   message(STATUS "beadpack-gui: Dear ImGui (with GLFW/OpenGL3 backends) not found, GUI not built")
   return()
 endif()
-if(NOT TARGET beadpack_render OR NOT TARGET beadpack_toymodel OR NOT TARGET beadpack_io)
+if(NOT TARGET beadpack_scene OR NOT TARGET beadpack_render OR NOT TARGET beadpack_toymodel OR NOT TARGET beadpack_io)
   message(STATUS "beadpack-gui: needs the io, render and toymodel layers, GUI not built")
   return()
 endif()
@@ -40,7 +40,7 @@ add_executable(beadpack-gui
   lesson_friction.cpp)
 target_include_directories(beadpack-gui PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..
                            ${IMGUI_INCLUDE_DIR} ${IMGUI_INCLUDE_DIR}/backends)
-target_link_libraries(beadpack-gui PRIVATE beadpack_app_common beadpack_engine beadpack_reference beadpack_version beadpack_analysis beadpack_io beadpack_toymodel beadpack_render beadpack_warnings
+target_link_libraries(beadpack-gui PRIVATE beadpack_app_common beadpack_engine beadpack_reference beadpack_version beadpack_analysis beadpack_io beadpack_toymodel beadpack_scene beadpack_render beadpack_warnings
                       ${IMGUI_LIBRARY} $<$<BOOL:${STB_LIBRARY}>:${STB_LIBRARY}> PkgConfig::GLFW3 OpenGL::GL ${CMAKE_DL_LIBS} Threads::Threads
                       nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 target_compile_definitions(beadpack-gui PRIVATE BEADPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GLFW_INCLUDE_NONE)

@@ -101,7 +101,7 @@ inline std::string fitLine(const std::vector<std::string>& candidates, float siz
 }
 
 /// The legend at the top right of a plot, above the data: the y range is fitted to the
-/// curves (and their error bars) with room on top for the legend's rows (render/plot.cpp draws
+/// curves (and their error bars) with room on top for the legend's rows (render/scene/src/plot.cpp draws
 /// them 1.35 em apart), so the legend never covers a curve.
 inline void legendAboveData(render::PlotDef& p, float fs) {
   double lo = 1e300, hi = -1e300;

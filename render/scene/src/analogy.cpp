@@ -79,7 +79,6 @@ double paperDynamicFriction(double inertia) {
 }
 double paperStaticFriction(unsigned n) { return reference::eq20StaticFriction(double(std::max(1u, n))); }  // Eq. 20
 
-#ifdef BEADPACK_RENDER_HAVE_TOYMODEL
 double crestPosition(const toy::Profile& p) {
   const int samples = 4096;
   const double L = p.wavelength();
@@ -125,6 +124,5 @@ void AnalogySlider::record() {
   const double k = std::floor((s.position.x - crestX_) / L);
   for (; crestsPassed_ < k; crestsPassed_ += 1) history_.falls.push_back(travel_);
 }
-#endif
 
 }  // namespace bp::render

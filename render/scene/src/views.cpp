@@ -313,7 +313,6 @@ void addSeriesPanel(Frame& f, const Rect& rect, std::span<const Sample> series, 
   }
 }
 
-#ifdef BEADPACK_RENDER_HAVE_TOYMODEL
 namespace {
 void arrow(Frame& f, P2 a, P2 b, const Rgba& c, float w, const std::string& label, float fs) {
   float dx = b.x - a.x, dy = b.y - a.y, len = std::sqrt(dx * dx + dy * dy);
@@ -505,7 +504,6 @@ void addAnalogyPanels(Frame& f, const Rect& rect, const FrameData& d, const View
                   std::string("piston travel x/λ = (γ ") + (m.strain0 < 0 ? "+ " : "− ") + fmt("%.3f", std::abs(m.strain0)) + ") / " + fmt("%.3g", m.strainPeriod), lam(g0),
                   lam(g1), {rf, rh}, fs);
 }
-#endif
 
 // --- Whole frames ---
 
@@ -539,20 +537,12 @@ Frame buildFrame(View view, const FrameData& d, const ViewDef& def, int width, i
       addSeriesPanel(f, inset, d.series, d.strainEnd, fs);
       break;
     case View::Slider:
-#ifdef BEADPACK_RENDER_HAVE_TOYMODEL
       if (!d.slider) throw ViewError("the slider view draws the toy model (no slider frame given)");
       addSliderPanel(f, all, *d.slider, fs);
       break;
-#else
-      throw ViewError("the slider view needs the toy model library (not built)");
-#endif
     case View::Analogy:
-#ifdef BEADPACK_RENDER_HAVE_TOYMODEL
       addAnalogyPanels(f, all, d, def, fontFor(height, 10.5f));
       break;
-#else
-      throw ViewError("the analogy view needs the toy model library (not built)");
-#endif
     case View::Dashboard: {
       float sfs = fontFor(height, 10.5f);
       float titleH = 2.4f * sfs;

@@ -18,10 +18,8 @@
 #include <string>
 #include <vector>
 
-#ifdef BEADPACK_RENDER_HAVE_TOYMODEL
 #include "beadpack/toymodel/profile.h"
 #include "beadpack/toymodel/slider.h"
-#endif
 
 namespace bp::render {
 
@@ -82,7 +80,6 @@ struct StrainToTravel {
 StrainToTravel chooseStrainToTravel(std::span<const double> dropStrains, double firstStrain, double period,
                                     double fallbackPeriod, double wavelength, double startX, double crestX);
 
-#ifdef BEADPACK_RENDER_HAVE_TOYMODEL
 // --- The slider whose piston follows the packing ---
 
 /// Where the slider is for the plots: one row per recorded sub-step.
@@ -122,7 +119,6 @@ class AnalogySlider {
   double startX_ = 0, crestX_ = 0, travel_ = 0;
   double crestsPassed_ = 0;  // floor((x − crest)/λ) at the last record
 };
-#endif
 
 /// The paper's fits, for a lesson that varies N and I before any run has measured them:
 /// μ* = μ0 + c I^α (Eq. 12 with Table V's κ1 row) and μ_stat = μ∞ + d/√N (Eq. 20), both

@@ -19,10 +19,7 @@
 #include "beadpack/render/analogy.h"
 #include "beadpack/render/colormap.h"
 #include "beadpack/render/frame.h"
-
-#ifdef BEADPACK_RENDER_HAVE_TOYMODEL
 #include "beadpack/toymodel/slider_frame.h"
-#endif
 
 namespace bp::render {
 
@@ -116,9 +113,7 @@ struct BandColumn {
 };
 BandColumn bandColumn(const SnapshotView& sv);
 
-#ifdef BEADPACK_RENDER_HAVE_TOYMODEL
 struct AnalogyData;
-#endif
 
 /// Everything a view may read for one frame. Pointers/spans may be empty when a view does
 /// not need them (buildFrame throws ViewError if a needed part is missing).
@@ -130,13 +125,10 @@ struct FrameData {
   double strain = 0;                       ///< current strain γ (title line)
   double strainEnd = 0;                    ///< strain axis end for series/bands (0: fit the data)
   std::span<const analysis::VelocityField> windows;  ///< profile view: window-averaged fields (Fig. 5)
-#ifdef BEADPACK_RENDER_HAVE_TOYMODEL
   const toy::SliderFrame* slider = nullptr;  ///< the toy model (slider, analogy views)
   const AnalogyData* analogy = nullptr;          ///< the slider side of the analogy view
-#endif
 };
 
-#ifdef BEADPACK_RENDER_HAVE_TOYMODEL
 /// The slider side of the analogy view (FrameData::slider holds its current frame).
 struct AnalogyData {
   const SliderHistory* history = nullptr;  ///< F/W, height against travel; the falls
@@ -145,7 +137,6 @@ struct AnalogyData {
   std::string slider;                      ///< what the slider is, e.g. "equivalent slider" or a fallback note
   StressDropDef drops;                     ///< how the packing's stress drops are detected
 };
-#endif
 
 /// A view that cannot be drawn from the data given (e.g. no snapshot). One line.
 struct ViewError : std::runtime_error {
@@ -194,14 +185,12 @@ void addProfilePanel(Frame& f, const Rect& rect, const analysis::VelocityField& 
 void addBandsPanel(Frame& f, const Rect& rect, std::span<const BandColumn> bands, double strainEnd,
                    const ViewDef& def, float fontSize);
 void addSeriesPanel(Frame& f, const Rect& rect, std::span<const Sample> series, double strainEnd, float fontSize);
-#ifdef BEADPACK_RENDER_HAVE_TOYMODEL
 void addSliderPanel(Frame& f, const Rect& rect, const toy::SliderFrame& s, float fontSize);
 /// The whole analogy layout inside rect (the analogy view, and the GUI lesson's area): title
 /// line, packing (force chains; |σ12|/σ22 and Φ against γ with the stress drops marked) on the
 /// left, the slider (scene; F/W and height against travel with its falls and the packing's
 /// drops mapped to travel) on the right. Needs data.snapshot, data.slider and data.analogy.
 void addAnalogyPanels(Frame& f, const Rect& rect, const FrameData& data, const ViewDef& def, float fontSize);
-#endif
 
 /// |σ12|/σ22 of a sample (the paper's μ, whatever the sign convention of σ12).
 double shearStressRatio(const Sample& s);
