@@ -116,6 +116,20 @@ namespace {
 Vec3f toF(const Vec3& v) { return {float(v[0]), float(v[1]), float(v[2])}; }
 const Rgba kOutline{0.25f, 0.25f, 0.28f, 1};
 const Rgba kSceneBackground{0.97f, 0.97f, 0.975f, 1};
+
+// An empty 3D panel of the snapshot's cell in viewport, seen by the view definition's camera.
+Scene3D cellScene(const SnapshotView& sv, const ViewDef& def, const Rect& viewport) {
+  Scene3D sc;
+  sc.viewport = viewport;
+  sc.background = kSceneBackground;
+  sc.camera = cameraFor(def.camera, sv.snapshot.cell, viewport.w / std::max(1.0f, viewport.h), def.orbit, def.zoom);
+  return sc;
+}
+
+// Bead i has at most def.rattlerContacts force-carrying contacts (none known: no rattler).
+bool isRattler(const SnapshotView& sv, const ViewDef& def, size_t i) {
+  return !sv.contactCount.empty() && sv.contactCount[i] <= def.rattlerContacts;
+}
 }  // namespace
 
 void addCellOutline(Scene3D& scene, const PeriodicCell& cell, float radius, const Rgba& color) {
@@ -180,16 +194,13 @@ BeadColoring beadColoring(const SnapshotView& sv, ColorBy by) {
 }
 
 Scene3D buildPackingScene(const SnapshotView& sv, const ViewDef& def, const Rect& viewport) {
-  Scene3D sc;
-  sc.viewport = viewport;
-  sc.background = kSceneBackground;
+  Scene3D sc = cellScene(sv, def, viewport);
   const Snapshot& s = sv.snapshot;
-  sc.camera = cameraFor(def.camera, s.cell, viewport.w / std::max(1.0f, viewport.h), def.orbit, def.zoom);
   BeadColoring bc = beadColoring(sv, def.colorBy);
   size_t n = s.positions.size();
   sc.spheres.reserve(n);
   for (size_t i = 0; i < n; ++i) {
-    bool rattler = !sv.contactCount.empty() && sv.contactCount[i] <= def.rattlerContacts;
+    const bool rattler = isRattler(sv, def, i);
     if (rattler && def.hideRattlers) continue;
     Rgba c = def.colorBy == ColorBy::Uniform ? Rgba{0.55f, 0.62f, 0.75f, 1}
                                              : mapColor(ColorMap::Viridis, (bc.value[i] - bc.lo) / (bc.hi - bc.lo));
@@ -201,15 +212,12 @@ Scene3D buildPackingScene(const SnapshotView& sv, const ViewDef& def, const Rect
 }
 
 Scene3D buildForceScene(const SnapshotView& sv, const ViewDef& def, const Rect& viewport) {
-  Scene3D sc;
-  sc.viewport = viewport;
-  sc.background = kSceneBackground;
+  Scene3D sc = cellScene(sv, def, viewport);
   const Snapshot& s = sv.snapshot;
-  sc.camera = cameraFor(def.camera, s.cell, viewport.w / std::max(1.0f, viewport.h), def.orbit, def.zoom);
   size_t n = s.positions.size();
   sc.spheres.reserve(n);
   for (size_t i = 0; i < n; ++i) {
-    bool rattler = !sv.contactCount.empty() && sv.contactCount[i] <= def.rattlerContacts;
+    const bool rattler = isRattler(sv, def, i);
     if (rattler && def.hideRattlers) continue;
     sc.spheres.push_back({toF(s.positions[i]), def.ghostRadius, rattler ? Rgba{0.9f, 0.9f, 0.9f, 1} : Rgba{0.72f, 0.72f, 0.74f, 1}});
   }

@@ -169,72 +169,61 @@ PlotArea layoutPlot(const PlotDef& def) {
   return pa;
 }
 
-PlotArea addPlot(Frame& f, const PlotDef& def) {
-  PlotArea pa = layoutPlot(def);
-  resolveRange(def.x, def.curves, true, pa.x0, pa.x1);
-  resolveRange(def.y, def.curves, false, pa.y0, pa.y1);
+namespace {
+// One curve, clipped to the plot area A of pa: the line (broken at non-finite points), the
+// error bars, the markers.
+void drawCurve(Frame& f, const PlotDef& def, const PlotArea& pa, const Curve& c) {
   const Rect& A = pa.area;
-  float fs = def.fontSize;
-
-  f.fillRect(A, {1, 1, 1, 1});
-  // Ticks in axis coordinates (log10 on a log axis); `lin` maps them without the log.
-  PlotArea lin = pa;
-  auto xt = axisTicks(def.x, pa.x0, pa.x1, std::max(2, int(A.w / (6 * fs))));
-  auto yt = axisTicks(def.y, pa.y0, pa.y1, std::max(2, int(A.h / (3 * fs))));
-  pa.xLog = def.x.log;
-  pa.yLog = def.y.log;
-  if (def.grid) {
-    for (auto& [v, l] : xt) f.line(lin.map(v, pa.y0), lin.map(v, pa.y1), kGrid, 1);
-    for (auto& [v, l] : yt) f.line(lin.map(pa.x0, v), lin.map(pa.x1, v), kGrid, 1);
+  if (c.line) {
+    Polyline pl;
+    pl.color = c.color;
+    pl.width = c.width;
+    pl.dash = c.dash;
+    pl.clip = A;
+    for (size_t i = 0; i < c.x.size() && i < c.y.size(); ++i) {
+      if (!std::isfinite(axisValue(def.x, c.x[i])) || !std::isfinite(axisValue(def.y, c.y[i]))) {
+        if (pl.points.size() > 1) f.lines.push_back(pl);
+        pl.points.clear();
+        continue;
+      }
+      pl.points.push_back(pa.map(c.x[i], c.y[i]));
+    }
+    if (pl.points.size() > 1) f.lines.push_back(pl);
   }
-
-  // Curves, clipped to the plot area.
-  for (const Curve& c : def.curves) {
-    if (c.line) {
-      Polyline pl;
-      pl.color = c.color;
-      pl.width = c.width;
-      pl.dash = c.dash;
-      pl.clip = A;
-      for (size_t i = 0; i < c.x.size() && i < c.y.size(); ++i) {
-        if (!std::isfinite(axisValue(def.x, c.x[i])) || !std::isfinite(axisValue(def.y, c.y[i]))) {
-          if (pl.points.size() > 1) f.lines.push_back(pl);
-          pl.points.clear();
-          continue;
-        }
-        pl.points.push_back(pa.map(c.x[i], c.y[i]));
-      }
-      if (pl.points.size() > 1) f.lines.push_back(pl);
-    }
-    if (!c.yErr.empty()) {
-      const float cap = std::max(3.0f, c.width * 2.0f);
-      for (size_t i = 0; i < c.x.size() && i < c.y.size() && i < c.yErr.size(); ++i) {
-        const double e = c.yErr[i];
-        if (!(e > 0) || !std::isfinite(e) || !std::isfinite(axisValue(def.x, c.x[i]))) continue;
-        double lo = c.y[i] - e, hi = c.y[i] + e;
-        if (def.y.log && !(lo > 0)) lo = std::pow(10.0, pa.y0 - 1);
-        P2 a = pa.map(c.x[i], lo), b = pa.map(c.x[i], hi);
-        if (a.x < A.x || a.x > A.x + A.w) continue;
-        a.y = std::clamp(a.y, A.y, A.y + A.h);
-        b.y = std::clamp(b.y, A.y, A.y + A.h);
-        const float w = std::max(1.0f, c.width * 0.6f);
-        f.line(a, b, c.color, w, A);
-        f.line({a.x - cap, a.y}, {a.x + cap, a.y}, c.color, w, A);
-        f.line({b.x - cap, b.y}, {b.x + cap, b.y}, c.color, w, A);
-      }
-    }
-    if (c.markers) {
-      float m = std::max(2.5f, c.width * 1.6f);
-      for (size_t i = 0; i < c.x.size() && i < c.y.size(); ++i) {
-        if (!std::isfinite(axisValue(def.x, c.x[i])) || !std::isfinite(axisValue(def.y, c.y[i]))) continue;
-        P2 p = pa.map(c.x[i], c.y[i]);
-        if (p.x < A.x || p.x > A.x + A.w || p.y < A.y || p.y > A.y + A.h) continue;
-        f.fillRect({p.x - m, p.y - m, 2 * m, 2 * m}, c.color, true);
-      }
+  if (!c.yErr.empty()) {
+    const float cap = std::max(3.0f, c.width * 2.0f);
+    for (size_t i = 0; i < c.x.size() && i < c.y.size() && i < c.yErr.size(); ++i) {
+      const double e = c.yErr[i];
+      if (!(e > 0) || !std::isfinite(e) || !std::isfinite(axisValue(def.x, c.x[i]))) continue;
+      double lo = c.y[i] - e, hi = c.y[i] + e;
+      if (def.y.log && !(lo > 0)) lo = std::pow(10.0, pa.y0 - 1);
+      P2 a = pa.map(c.x[i], lo), b = pa.map(c.x[i], hi);
+      if (a.x < A.x || a.x > A.x + A.w) continue;
+      a.y = std::clamp(a.y, A.y, A.y + A.h);
+      b.y = std::clamp(b.y, A.y, A.y + A.h);
+      const float w = std::max(1.0f, c.width * 0.6f);
+      f.line(a, b, c.color, w, A);
+      f.line({a.x - cap, a.y}, {a.x + cap, a.y}, c.color, w, A);
+      f.line({b.x - cap, b.y}, {b.x + cap, b.y}, c.color, w, A);
     }
   }
+  if (c.markers) {
+    float m = std::max(2.5f, c.width * 1.6f);
+    for (size_t i = 0; i < c.x.size() && i < c.y.size(); ++i) {
+      if (!std::isfinite(axisValue(def.x, c.x[i])) || !std::isfinite(axisValue(def.y, c.y[i]))) continue;
+      P2 p = pa.map(c.x[i], c.y[i]);
+      if (p.x < A.x || p.x > A.x + A.w || p.y < A.y || p.y > A.y + A.h) continue;
+      f.fillRect({p.x - m, p.y - m, 2 * m, 2 * m}, c.color, true);
+    }
+  }
+}
 
-  // Frame, ticks and labels.
+// The frame of the plot area, the ticks and their labels, the axis labels and the title. lin
+// maps tick positions in axis coordinates (log10 already taken on a log axis).
+void drawAxes(Frame& f, const PlotDef& def, const PlotArea& pa, const PlotArea& lin,
+              const std::vector<std::pair<double, std::string>>& xt, const std::vector<std::pair<double, std::string>>& yt) {
+  const Rect& A = pa.area;
+  const float fs = def.fontSize;
   P2 tl{A.x, A.y}, tr{A.x + A.w, A.y}, bl{A.x, A.y + A.h}, br{A.x + A.w, A.y + A.h};
   Polyline box;
   box.points = {tl, tr, br, bl, tl};
@@ -265,8 +254,12 @@ PlotArea addPlot(Frame& f, const PlotDef& def) {
     if (tw > room && room > 0) tfs = std::max(0.6f * fs, tfs * room / tw);
     f.text({cx, def.rect.y + 1.4f * fs}, def.title, tfs, kInk, 0.5f, 1);
   }
+}
 
-  // Legend.
+// The legend of the labelled curves in a corner of the plot area A (overlays, so it covers
+// the curves).
+void drawLegend(Frame& f, const PlotDef& def, const Rect& A) {
+  const float fs = def.fontSize;
   std::vector<const Curve*> entries;
   for (const Curve& c : def.curves)
     if (!c.label.empty()) entries.push_back(&c);
@@ -296,11 +289,11 @@ PlotArea addPlot(Frame& f, const PlotDef& def) {
       if (c.line) {
         // Drawn as overlay bars: lines are drawn before overlays, so a Polyline here would
         // sit under the legend's (overlay) background.
-        const float h = std::max(1.5f, c.width), x0 = x + pad;
+        const float bar = std::max(1.5f, c.width), x0 = x + pad;
         if (c.dash > 0) {
-          for (int k = 0; k < 3; ++k) f.fillRect({x0 + k * sample / 2.5f, cy - h / 2, sample / 5, h}, c.color, true);
+          for (int k = 0; k < 3; ++k) f.fillRect({x0 + k * sample / 2.5f, cy - bar / 2, sample / 5, bar}, c.color, true);
         } else {
-          f.fillRect({x0, cy - h / 2, sample, h}, c.color, true);
+          f.fillRect({x0, cy - bar / 2, sample, bar}, c.color, true);
         }
       }
       if (c.markers) {
@@ -310,6 +303,31 @@ PlotArea addPlot(Frame& f, const PlotDef& def) {
       f.text({x + 2 * pad + sample, cy}, c.label, lfs, kInk, 0, 0.5f);
     }
   }
+}
+}  // namespace
+
+PlotArea addPlot(Frame& f, const PlotDef& def) {
+  PlotArea pa = layoutPlot(def);
+  resolveRange(def.x, def.curves, true, pa.x0, pa.x1);
+  resolveRange(def.y, def.curves, false, pa.y0, pa.y1);
+  const Rect& A = pa.area;
+  float fs = def.fontSize;
+
+  f.fillRect(A, {1, 1, 1, 1});
+  // Ticks in axis coordinates (log10 on a log axis); `lin` maps them without the log.
+  PlotArea lin = pa;
+  auto xt = axisTicks(def.x, pa.x0, pa.x1, std::max(2, int(A.w / (6 * fs))));
+  auto yt = axisTicks(def.y, pa.y0, pa.y1, std::max(2, int(A.h / (3 * fs))));
+  pa.xLog = def.x.log;
+  pa.yLog = def.y.log;
+  if (def.grid) {
+    for (auto& [v, l] : xt) f.line(lin.map(v, pa.y0), lin.map(v, pa.y1), kGrid, 1);
+    for (auto& [v, l] : yt) f.line(lin.map(pa.x0, v), lin.map(pa.x1, v), kGrid, 1);
+  }
+
+  for (const Curve& c : def.curves) drawCurve(f, def, pa, c);
+  drawAxes(f, def, pa, lin, xt, yt);
+  drawLegend(f, def, A);
   return pa;
 }
 

@@ -324,12 +324,16 @@ void arrow(Frame& f, P2 a, P2 b, const Rgba& c, float w, const std::string& labe
                  {base.x + uy * head * 0.45f, base.y - ux * head * 0.45f}, c, true);
   if (!label.empty()) f.text({b.x + ux * 0.8f * fs, b.y + uy * 0.8f * fs}, label, 1.2f * fs, c, 0.5f, 0.5f);
 }
-}  // namespace
 
-void addSliderPanel(Frame& f, const Rect& rect, const toy::SliderFrame& s, float fs) {
-  // World box: the window horizontally, profile ± room for the arrows vertically.
-  float infoH = 4.0f * fs;
-  Rect area{rect.x + fs, rect.y + infoH, rect.w - 2 * fs, rect.h - infoH - fs};
+// The slider panel's world → pixel map: the window horizontally, the profile ± room for the
+// force arrows vertically, fitted into area with one scale.
+struct SliderWorld {
+  double xl = 0, yl = 0, scale = 1;  ///< world corner (bottom left) and pixels per world unit
+  float ox = 0, oy = 0;              ///< its pixel position
+  P2 map(double x, double y) const { return P2{float(ox + (x - xl) * scale), float(oy - (y - yl) * scale)}; }
+};
+
+SliderWorld sliderWorld(const Rect& area, const toy::SliderFrame& s) {
   double xl = s.windowLeft, xr = s.windowRight;
   if (!(xr > xl)) xl = s.slider.x - 1, xr = s.slider.x + 1;
   double yl = 1e300, yh = -1e300;
@@ -344,32 +348,39 @@ void addSliderPanel(Frame& f, const Rect& rect, const toy::SliderFrame& s, float
   double H = std::max(yh - yl, 1e-6);
   yl -= 0.35 * H;
   yh += 0.25 * H;
-  double scale = std::min(area.w / (xr - xl), area.h / (yh - yl));
-  float ox = float(area.x + 0.5 * (area.w - (xr - xl) * scale)), oy = float(area.y + 0.5 * (area.h + (yh - yl) * scale));
-  auto map = [&](double x, double y) { return P2{float(ox + (x - xl) * scale), float(oy - (y - yl) * scale)}; };
-  float ground = map(xl, yl).y;
+  SliderWorld w;
+  w.xl = xl, w.yl = yl;
+  w.scale = std::min(area.w / (xr - xl), area.h / (yh - yl));
+  w.ox = float(area.x + 0.5 * (area.w - (xr - xl) * w.scale));
+  w.oy = float(area.y + 0.5 * (area.h + (yh - yl) * w.scale));
+  return w;
+}
 
-  // Ground under the profile, then the profile line.
+// Ground under the profile, the profile line and the slider's dashed trace.
+void drawSliderGround(Frame& f, const toy::SliderFrame& s, const SliderWorld& world) {
+  const float ground = world.map(world.xl, world.yl).y;
   const Rgba soil{0.87f, 0.80f, 0.66f, 1};
   for (size_t i = 0; i + 1 < s.profile.size(); ++i) {
-    P2 a = map(s.profile[i].x, s.profile[i].y), b = map(s.profile[i + 1].x, s.profile[i + 1].y);
+    P2 a = world.map(s.profile[i].x, s.profile[i].y), b = world.map(s.profile[i + 1].x, s.profile[i + 1].y);
     f.fillTriangle(a, b, {b.x, ground}, soil);
     f.fillTriangle(a, {b.x, ground}, {a.x, ground}, soil);
   }
   Polyline prof;
-  for (auto& p : s.profile) prof.points.push_back(map(p.x, p.y));
+  for (auto& p : s.profile) prof.points.push_back(world.map(p.x, p.y));
   prof.color = {0.35f, 0.25f, 0.12f, 1};
   prof.width = 2.5f;
   f.lines.push_back(prof);
   Polyline trace;
-  for (auto& p : s.trace) trace.points.push_back(map(p.x, p.y));
+  for (auto& p : s.trace) trace.points.push_back(world.map(p.x, p.y));
   trace.color = kOrange;
   trace.width = 1.5f;
   trace.dash = 5;
   if (trace.points.size() > 1) f.lines.push_back(trace);
+}
 
-  // Slider: a disc resting on the surface point.
-  P2 c = map(s.slider.x, s.slider.y);
+// The slider (a disc resting on its surface point), the piston and the force arrows.
+void drawSliderBody(Frame& f, const Rect& area, const toy::SliderFrame& s, const SliderWorld& world, float fs) {
+  P2 c = world.map(s.slider.x, s.slider.y);
   float rad = std::max(5.0f, 0.9f * fs);
   P2 centre{c.x, c.y - rad};
   const int seg = 32;
@@ -380,7 +391,7 @@ void addSliderPanel(Frame& f, const Rect& rect, const toy::SliderFrame& s, float
                    {0.25f, 0.30f, 0.45f, 1}, true);
   }
   if (s.hasPiston) {
-    P2 p = map(s.pistonX, s.slider.y);
+    P2 p = world.map(s.pistonX, s.slider.y);
     float w = 0.8f * fs;
     Rgba pc = s.pistonTouching ? Rgba{0.3f, 0.3f, 0.3f, 1} : Rgba{0.6f, 0.6f, 0.6f, 1};
     f.fillRect({p.x - w, centre.y - 1.6f * rad, w, 3.2f * rad}, pc, true);
@@ -388,16 +399,18 @@ void addSliderPanel(Frame& f, const Rect& rect, const toy::SliderFrame& s, float
   }
   auto drawForce = [&](const toy::ForceArrow& a, const Rgba& col) {
     if (!a.visible) return;
-    P2 o = map(a.origin.x, a.origin.y);
+    P2 o = world.map(a.origin.x, a.origin.y);
     o.y -= rad;  // forces act at the disc centre
-    P2 tip{o.x + float(a.vector.x * scale), o.y - float(a.vector.y * scale)};
+    P2 tip{o.x + float(a.vector.x * world.scale), o.y - float(a.vector.y * world.scale)};
     arrow(f, o, tip, col, 2.5f, a.label, fs);
   };
   drawForce(s.weight, kBlue);
   drawForce(s.drive, kGreen);
   drawForce(s.reaction, kRed);
+}
 
-  // Info lines.
+// The info lines above the scene (travel, contact, take-offs; forces and the expected μ).
+void drawSliderInfo(Frame& f, const Rect& rect, const toy::SliderFrame& s, float fs) {
   // The clock is the travel in wavelengths (reduced units): seconds of a toy with M = W = 1
   // ("t = 25925.82 s" at slow piston speeds) say nothing in class.
   std::string l1 = fmt("travel = %.3f λ", s.wavelength > 0 ? s.travel / s.wavelength : s.travel) + "    contact: " +
@@ -434,6 +447,17 @@ void addSliderPanel(Frame& f, const Rect& rect, const toy::SliderFrame& s, float
     f.text({rect.x + fs, y}, line, size, col, 0, 1);
     y += 1.4f * size;
   }
+}
+
+}  // namespace
+
+void addSliderPanel(Frame& f, const Rect& rect, const toy::SliderFrame& s, float fs) {
+  const float infoH = 4.0f * fs;
+  const Rect area{rect.x + fs, rect.y + infoH, rect.w - 2 * fs, rect.h - infoH - fs};
+  const SliderWorld w = sliderWorld(area, s);
+  drawSliderGround(f, s, w);
+  drawSliderBody(f, area, s, w, fs);
+  drawSliderInfo(f, rect, s, fs);
 }
 
 void addAnalogyPanels(Frame& f, const Rect& rect, const FrameData& d, const ViewDef& def, float fs) {
