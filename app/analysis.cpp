@@ -8,12 +8,12 @@ namespace bp::app {
 analysis::RunInput analysisInput(const io::RunData& run, const std::string& file) {
   analysis::RunInput in;
   in.label = file;
-  in.procedure = run.params.procedure;
-  in.n = run.params.n;
-  in.material = systemDefFrom(run.params).material;
-  in.pressure = run.params.pressure;
-  in.inertia = run.params.inertia;
-  in.strainStep = run.params.strainStep;
+  in.procedure = run.params.control.procedure;
+  in.n = run.params.cell.n;
+  in.material = materialDef(run.params.material);
+  in.pressure = run.params.control.pressure;
+  in.inertia = run.params.control.inertia;
+  in.strainStep = run.params.control.strainStep;
   in.series = run.series;
   in.snapshots = run.snapshots;
   in.increments = run.increments;

@@ -127,6 +127,110 @@ CLI::Validator nonEmpty() {
   return CLI::Validator([](std::string& s) { return s.empty() ? std::string("an empty value") : std::string(); }, "");
 }
 
+namespace {
+// Shows the bound value as the default unless the flag defaults to another file's value.
+CLI::Option* shown(CLI::Option* o, bool show = true) { return show ? o->capture_default_str() : o; }
+std::string tail(const std::string& whose) { return whose.empty() ? "" : " " + whose; }
+}  // namespace
+
+MaterialOptions addMaterial(CLI::App* sub, RunDescription::Material& m, unsigned flags, const std::string& whose) {
+  MaterialOptions r;
+  if (flags & kKappa)
+    r.kappa = shown(sub->add_option("--kappa", m.kappa, "stiffness number κ = (Ẽ/P)^(2/3)" + tail(whose) +
+                                                             " (39000: glass at 10 kPa; 8400: 100 kPa)")
+                        ->check(physical(Quantity::Kappa)));
+  if (flags & kZeta)
+    r.zeta = shown(sub->add_option("--zeta", m.zeta, "viscous damping ζ, fraction of critical" + tail(whose) +
+                                                         " (0.98: e_N ≈ 3e-3)")
+                       ->check(physical(Quantity::Zeta)));
+  if (flags & kDamping)
+    r.damping = shown(sub->add_option("--damping", m.damping,
+                                      "stiffness in Eq. 3" + tail(whose) + ": secant (the paper's quoted e_N) or tangent (as printed)")
+                          ->check(CLI::IsMember({"secant", "tangent"})));
+  if (flags & kClampTensile)
+    r.clampTensile = sub->add_flag("--clamp-tensile", m.clampTensile, "clamp tensile end-of-contact forces to zero");
+  return r;
+}
+
+CellOptions addCell(CLI::App* sub, RunDescription::Cell& c, unsigned flags, bool inherited) {
+  CellOptions r;
+  const std::string own = inherited ? " (default: the packing's)" : "";
+  if (flags & kN) r.n = shown(sub->add_option("--n", c.n, "number of beads (>= 2)")->check(CLI::Range(2u, 10000000u)));
+  if (flags & kSeed)
+    r.seed = shown(sub->add_option("--seed", c.seed, "random seed of the initial gas")->check(count(0, 9007199254740992ull)));
+  if (flags & kPhi0)
+    r.phi0 = shown(sub->add_option("--phi0", c.phi0, "packing fraction of the initial gas (0 < phi0 <= 0.4)")
+                       ->check(inRange(1e-3, 0.4)));
+  if (flags & kDelta)
+    r.delta = shown(sub->add_option("--delta", c.timeStepFactor, "time-step factor δ of Eq. 4" + own)->check(inRange(1e-4, 0.2)),
+                    !inherited);
+  if (flags & kCellMass)
+    r.cellMass = shown(sub->add_option("--cell-mass", c.cellMassFactor, "cell mass M in units of N m" + own)
+                           ->check(physical(Quantity::CellMass)), !inherited);
+  if (flags & kSkin)
+    r.skin = shown(sub->add_option("--skin", c.skin, "Verlet skin [a]" + own)->check(inRange(0.01, 1.0)), !inherited);
+  return r;
+}
+
+ControlOptions addControl(CLI::App* sub, RunDescription::Control& c, unsigned flags, const std::string& procedure) {
+  ControlOptions r;
+  // Required flags (I, the strain, Δγ) have no default to show: 0 means "not given".
+  if (flags & kInertia)
+    r.inertia = sub->add_option("--inertia", c.inertia, "inertial number I = shear rate in reduced units (> 0)")
+                    ->check(physical(Quantity::Inertia));
+  if (flags & kStrain)
+    r.strain = sub->add_option("--strain", c.targetStrain, "total shear strain to reach (> 0)")->check(physical(Quantity::Strain));
+  if (flags & kSigma22)
+    r.sigma22 = shown(sub->add_option("--sigma22", c.pressure, "imposed sigma22 [P]")->check(physical(Quantity::Stress)));
+  if (flags & kTauStep)
+    r.tauStep = shown(sub->add_option("--dtau", c.tauStep, "shear stress increment δτ [P], in (0, 1)")
+                          ->check(physical(Quantity::StressStep)));
+  if (flags & kStrainStep)  // its range is procedure Q's (app/quasistatic.h), checked with a named message
+    r.strainStep = sub->add_option("--dgamma", c.strainStep, "strain step (0 < dgamma <= 0.01)")->check(finite());
+  if (flags & kTolerances) {
+    r.forceTol = shown(sub->add_option("--force-tol", c.forceTolerance, "equilibrium: every bead's net force below this [P a^2]")
+                           ->check(positive()));
+    r.stressTol = shown(sub->add_option("--stress-tol", c.stressTolerance, "equilibrium: |sigma22 - P| below this times P")
+                            ->check(positive()));
+  }
+  if (flags & kMoveThreshold)
+    r.moveThreshold = shown(sub->add_option("--move-threshold", c.moveThreshold,
+                                            "non-affine displacement that counts a bead as moved [a]")
+                                ->check(inRange(1e-8, 10)));
+  if (flags & kStepBudget) {
+    if (c.stepBudget == 0) c.stepBudget = defaultStepBudget(procedure);
+    if (procedure == "O")
+      r.stepBudget = sub->add_option("--max-steps", c.stepBudget, "step budget; not equilibrated by then → exit code 3")
+                         ->check(CLI::Range(uint64_t(1), uint64_t(1) << 60));
+    else if (procedure == "S")
+      r.stepBudget = sub->add_option("--max-steps-per-increment", c.stepBudget,
+                                     "step budget per increment (the paper's 5e7); a failing increment may flow and re-jam within it")
+                         ->check(count(1, 1ull << 50));
+    else if (procedure == "Q")
+      r.stepBudget = sub->add_option("--max-iterations", c.stepBudget, "FIRE iterations per step before it counts as not converged")
+                         ->check(CLI::Range(uint64_t(1), uint64_t(1) << 40));
+    else
+      throw std::logic_error("addControl: no step budget flag for procedure '" + procedure + "'");
+    r.stepBudget->capture_default_str();
+  }
+  return r;
+}
+
+OutputOptions addOutput(CLI::App* sub, RunDescription::Output& o, unsigned flags) {
+  OutputOptions r;
+  if (flags & kSampleEvery)
+    r.sampleEvery = shown(sub->add_option("--sample-every", o.sampleEvery, "steps between time-series rows (0: every strain 0.002)")
+                              ->check(count(0, 1000000000000ull)));
+  if (flags & kSnapshotEvery)
+    r.snapshotEvery = shown(sub->add_option("--snapshot-every-strain", o.snapshotEveryStrain,
+                                            "strain between snapshots (0: start and end only)")
+                                ->check(physical(Quantity::StrainStep)));
+  if (flags & kCheckpointEvery)
+    r.checkpointEvery = shown(sub->add_option("--checkpoint-every", o.checkpointSeconds, "seconds between checkpoints")
+                                  ->check(physical(Quantity::Seconds)));
+  return r;
+}
+
 void requireStepEstimate(double steps, const std::string& what, double limit) {
   if (!std::isfinite(steps) || steps > limit) {
     char buf[64];

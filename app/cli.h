@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "beadpack/run_description.h"
+
 namespace bp::cli {
 
 /// Bad input from the user (flag value, file, config). main() prints one line
@@ -72,6 +74,47 @@ CLI::Validator nonEmpty();
 CLI::Option* addThreads(CLI::App* sub, int& threads, const std::string& help = "OpenMP threads");
 /// --json, print the command's results as JSON on stdout (`help` says which).
 CLI::Option* addJson(CLI::App* sub, bool& json, const std::string& help = "print results as JSON on stdout");
+
+// ---- The run description's option groups (beadpack/run_description.h, docs/cli.md) ----
+// Every flag of the run description is declared here once: its name, its range (the Quantity
+// table above), its help text and, shown in --help, the value the bound field holds when the
+// group is added — the struct's default, or a command-level default the command set on
+// purpose just before (prepare's κ1; docs/cli.md, "Defaults"). A command picks the flags it
+// takes with a mask; the Option* it gets back tell whether a flag was given.
+
+/// The material (§II A): --kappa, --zeta, --damping, --clamp-tensile.
+enum MaterialFlag : unsigned { kKappa = 1, kZeta = 2, kDamping = 4, kClampTensile = 8, kMaterial = kKappa | kZeta | kDamping };
+struct MaterialOptions { CLI::Option *kappa = nullptr, *zeta = nullptr, *damping = nullptr, *clampTensile = nullptr; };
+/// `whose` ends each help text ("of the LAMMPS run"; "" for the run's own material).
+MaterialOptions addMaterial(CLI::App* sub, RunDescription::Material& m, unsigned flags = kMaterial,
+                            const std::string& whose = "");
+
+/// The sample and its cell: --n, --seed, --phi0 (procedure O's gas), --delta, --cell-mass,
+/// --skin (the numerics).
+enum CellFlag : unsigned { kN = 1, kSeed = 2, kPhi0 = 4, kDelta = 8, kCellMass = 16, kSkin = 32,
+                           kGas = kN | kSeed | kPhi0, kNumerics = kDelta | kCellMass | kSkin };
+struct CellOptions { CLI::Option *n = nullptr, *seed = nullptr, *phi0 = nullptr, *delta = nullptr,
+                     *cellMass = nullptr, *skin = nullptr; };
+/// `inherited`: the numerics default to the packing's (help says so, no default shown; the
+/// command copies a value only when its flag was given).
+CellOptions addCell(CLI::App* sub, RunDescription::Cell& c, unsigned flags, bool inherited = false);
+
+/// The control of a procedure: --inertia, --strain, --sigma22, --dtau, --dgamma, --force-tol,
+/// --stress-tol, --move-threshold, and the step budget under its procedure's name
+/// (--max-steps for O, --max-steps-per-increment for S, --max-iterations for Q; its default
+/// bp::defaultStepBudget when the field is 0).
+enum ControlFlag : unsigned { kInertia = 1, kStrain = 2, kSigma22 = 4, kTauStep = 8, kStrainStep = 16,
+                              kTolerances = 32, kMoveThreshold = 64, kStepBudget = 128 };
+struct ControlOptions { CLI::Option *inertia = nullptr, *strain = nullptr, *sigma22 = nullptr, *tauStep = nullptr,
+                        *strainStep = nullptr, *forceTol = nullptr, *stressTol = nullptr, *moveThreshold = nullptr,
+                        *stepBudget = nullptr; };
+/// `procedure` names the budget's flag ("O", "S" or "Q").
+ControlOptions addControl(CLI::App* sub, RunDescription::Control& c, unsigned flags, const std::string& procedure = "");
+
+/// The output cadence: --sample-every, --snapshot-every-strain, --checkpoint-every.
+enum OutputFlag : unsigned { kSampleEvery = 1, kSnapshotEvery = 2, kCheckpointEvery = 4 };
+struct OutputOptions { CLI::Option *sampleEvery = nullptr, *snapshotEvery = nullptr, *checkpointEvery = nullptr; };
+OutputOptions addOutput(CLI::App* sub, RunDescription::Output& o, unsigned flags);
 
 /// Refuses a run whose estimated step count is not finite or above `limit` (default 1e11:
 /// about a year at 3000 steps/s), before it starts: InputError naming the estimate.

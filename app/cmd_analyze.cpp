@@ -34,7 +34,7 @@ int runAnalyze(const AnalyzeOptions& o) {
     cli::printJson(toJson(a, o.input));
     return 0;
   }
-  std::printf("%s: procedure %s, N = %u\n", o.input.c_str(), run.params.procedure.c_str(), run.params.n);
+  std::printf("%s: procedure %s, N = %u\n", o.input.c_str(), run.params.control.procedure.c_str(), run.params.cell.n);
   const std::array<double, 13>* pn = nullptr;
   if (a.steady) {
     const analysis::SteadyState& s = *a.steady;

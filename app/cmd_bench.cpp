@@ -17,16 +17,23 @@
 namespace bp::app {
 
 namespace {
+RunDescription benchDescription() {
+  RunDescription d;
+  d.cell.n = 4000;
+  d.control.inertia = 0.01;
+  return d;
+}
+
 struct BenchOptions {
-  uint32_t n = 4000;
+  /// --n, --kappa, --inertia, --threads and --skin (the packing's unless given, `skin`). The
+  /// benchmark's command-level defaults: its standard packing of N = 4000 sheared at I = 0.01
+  /// (docs/benchmarks.md); κ is the run description's.
+  RunDescription run = benchDescription();
+  CLI::Option* skin = nullptr;
   uint64_t steps = 3000;
   int repeat = 1;
-  int threads = 1;
-  double kappa = 8400;
   double dt = 0;
-  double inertia = 0.01;
   std::string experiment = "shear";  // shear: procedure D (σ22 held, γ̇ = I); nve: fixed cell, no shear
-  double skin = 0;
   std::string packing;
   std::string simd = "auto";
   bool json = false;
@@ -56,11 +63,11 @@ std::string cachePath(uint32_t n, double kappa) {
 // for a throughput measurement; the state is dense, z ≈ 6).
 io::RunData makeBenchPacking(uint32_t n, double kappa, const std::string& path, bool quiet) {
   io::RunData run;
-  run.params.procedure = "O";
-  run.params.n = n;
-  run.params.kappa = kappa;
+  run.params.control.procedure = "O";
+  run.params.cell.n = n;
+  run.params.material.kappa = kappa;
   run.params.version = kVersion;
-  SystemDef def = systemDefFrom(run.params);
+  SystemDef def = systemDef(run.params);
   def.threads = 2;
   AssembleDef a;
   a.n = n;
@@ -92,26 +99,26 @@ int runBench(const BenchOptions& o) {
     pack = readRunOrFail(o.packing);
     if (!pack.checkpoint) throw cli::InputError("'" + o.packing + "' holds no state (checkpoint)");
   } else {
-    source = cachePath(o.n, o.kappa);
+    source = cachePath(o.run.cell.n, o.run.material.kappa);
     if (std::filesystem::exists(source)) {
       try {
         pack = io::readUsableRunFile(source);
       } catch (const io::FileError&) {
-        pack = makeBenchPacking(o.n, o.kappa, source, o.json);
+        pack = makeBenchPacking(o.run.cell.n, o.run.material.kappa, source, o.json);
       }
     } else {
-      pack = makeBenchPacking(o.n, o.kappa, source, o.json);
+      pack = makeBenchPacking(o.run.cell.n, o.run.material.kappa, source, o.json);
     }
   }
-  SystemDef def = systemDefFrom(pack.params);
-  def.threads = o.threads;
+  SystemDef def = systemDef(pack.params);
+  def.threads = o.run.threads;
   def.fixedTimeStep = o.dt;
   def.simd = simdPath;
-  if (o.skin > 0) def.skin = o.skin;
+  if (o.skin->count()) def.skin = o.run.cell.skin;
   System sys(def, *pack.checkpoint);
   // nve: the cell fixed and no shear (what LAMMPS's plain fix nve/sphere integrates); the
   // beads still follow the Gear scheme of the paper.
-  sys.setControl(o.experiment == "nve" ? ControlDef{} : shearRateControl(o.inertia, 1.0));
+  sys.setControl(o.experiment == "nve" ? ControlDef{} : shearRateControl(o.run.control.inertia, 1.0));
   sys.step(200);  // warm-up: first list build and sort, caches
   // Best of --repeat timings (this is shared hardware: the fastest is the least disturbed);
   // every repeat continues the same run from where the previous one stopped.
@@ -137,7 +144,7 @@ int runBench(const BenchOptions& o) {
   nlohmann::json j{{"particle_steps_per_s", sps * sys.size()},
                    {"steps_per_s", sps},
                    {"n", sys.size()},
-                   {"threads", o.threads},
+                   {"threads", o.run.threads},
                    {"dt", sys.timeStep()},
                    {"steps", o.steps},
                    {"wall_seconds", wall},
@@ -162,7 +169,7 @@ int runBench(const BenchOptions& o) {
     return 0;
   }
   std::printf("beadpack bench: %s kernel, N = %u, %d thread(s), dt = %.3g, %llu steps (z = %.2f, Phi = %.4f)\n", sys.simdPath().c_str(), sys.size(),
-              o.threads, sys.timeStep(), (unsigned long long)o.steps, z, sys.packingFraction());
+              o.run.threads, sys.timeStep(), (unsigned long long)o.steps, z, sys.packingFraction());
   std::printf("  %.3g particle-steps/s  (%.0f steps/s)\n", sps * sys.size(), sps);
   std::printf("  forces %.3f s, integration %.3f s, neighbour list %.3f s (%llu rebuilds)\n", ph.forces, ph.integrate,
               ph.neighbor, (unsigned long long)rebuilds);
@@ -175,16 +182,16 @@ int runBench(const BenchOptions& o) {
 void addBench(CLI::App& app, cli::CommandBody& body) {
   auto o = std::make_shared<BenchOptions>();
   auto* sub = app.add_subcommand("bench", "Engine throughput on a standard dense packing (particle-steps/s)");
-  sub->add_option("--n", o->n, "beads in the standard packing")->check(CLI::Range(2u, 10000000u))->capture_default_str();
+  cli::addCell(sub, o->run.cell, cli::kN).n->description("beads in the standard packing");
   sub->add_option("--steps", o->steps, "time steps to time")->check(CLI::Range(uint64_t(1), uint64_t(1) << 40))->capture_default_str();
   sub->add_option("--repeat", o->repeat, "time this many times, report the fastest")->check(CLI::Range(1, 1000))->capture_default_str();
-  cli::addThreads(sub, o->threads);
-  sub->add_option("--kappa", o->kappa, "stiffness number of the standard packing")->check(cli::physical(cli::Quantity::Kappa))->capture_default_str();
+  cli::addThreads(sub, o->run.threads);
+  cli::addMaterial(sub, o->run.material, cli::kKappa).kappa->description("stiffness number of the standard packing");
   sub->add_option("--dt", o->dt, "time step (default: δ rule of Eq. 4)")->check(cli::physical(cli::Quantity::TimeStep));
-  sub->add_option("--skin", o->skin, "Verlet skin [a] (default: the packing's)")->check(cli::inRange(0.01, 1.0));
+  o->skin = cli::addCell(sub, o->run.cell, cli::kSkin, /*inherited=*/true).skin;
   sub->add_option("--experiment", o->experiment, "shear (procedure D, sigma22 held) or nve (fixed cell, no shear)")
       ->check(CLI::IsMember({"shear", "nve"}))->capture_default_str();
-  sub->add_option("--inertia", o->inertia, "shear rate during the timing")->check(cli::physical(cli::Quantity::Inertia))->capture_default_str();
+  cli::addControl(sub, o->run.control, cli::kInertia).inertia->description("shear rate during the timing")->capture_default_str();
   sub->add_option("--simd", o->simd, "contact-kernel instruction set: auto, scalar (the reference), avx512, avx2, sse4")
       ->check(CLI::IsMember(simd::knownNames()))->capture_default_str();
   sub->add_option("--packing", o->packing, "use this packing (run file) instead of the cached standard one");

@@ -10,18 +10,15 @@ namespace bp::app {
 
 namespace {
 struct CollideOptions {
-  double zeta = 0.98;
-  double kappa = 8400;
+  RunDescription::Material material;  ///< --kappa, --zeta, --damping, --clamp-tensile (cli::addMaterial)
   double velocity = 0.01;
-  double delta = 0.005;
-  std::string damping = "secant";
-  bool clamp = false;
+  double delta = 0.005;  ///< the collision's own time-step factor (finer than a packing's δ)
   bool json = false;
 };
 
 int runCollide(const CollideOptions& o) {
   CollisionDef def;
-  def.material = materialDefFrom(o.kappa, o.zeta, o.damping, o.clamp);
+  def.material = materialDef(o.material);
   def.impactVelocity = o.velocity;
   def.timeStepFactor = o.delta;
   CollisionResult r = simulateCollision(def);
@@ -34,14 +31,14 @@ int runCollide(const CollideOptions& o) {
                     {"energy_loss", r.energyLoss},
                     {"time_step", r.timeStep},
                     {"steps", r.steps},
-                    {"zeta", o.zeta},
-                    {"kappa", o.kappa},
+                    {"zeta", o.material.zeta},
+                    {"kappa", o.material.kappa},
                     {"velocity", o.velocity},
-                    {"damping", o.damping}});
+                    {"damping", o.material.damping}});
     return 0;
   }
   std::printf("Head-on collision of two beads (kappa = %g, zeta = %g, %s damping, impact speed %g)\n",
-              o.kappa, o.zeta, o.damping.c_str(), o.velocity);
+              o.material.kappa, o.material.zeta, o.material.damping.c_str(), o.velocity);
   std::printf("  restitution coefficient e_N  %.6g\n", r.restitution);
   if (r.separated)
     std::printf("  contact duration             %.6g  (units of sqrt(m/(aP)))\n", r.contactTime);
@@ -59,17 +56,11 @@ int runCollide(const CollideOptions& o) {
 void addCollide(CLI::App& app, cli::CommandBody& body) {
   auto opts = std::make_shared<CollideOptions>();
   auto* sub = app.add_subcommand("collide", "Head-on collision of two beads: restitution coefficient e_N");
-  sub->add_option("--zeta", opts->zeta, "viscous damping ζ (fraction of critical), >= 0")
-      ->check(cli::physical(cli::Quantity::Zeta))->capture_default_str();
-  sub->add_option("--kappa", opts->kappa, "stiffness number κ = (Ẽ/P)^(2/3), > 0")
-      ->check(cli::physical(cli::Quantity::Kappa))->capture_default_str();
+  cli::addMaterial(sub, opts->material, cli::kMaterial | cli::kClampTensile);
   sub->add_option("--velocity", opts->velocity, "impact (relative normal) velocity, in sqrt(P a/m)... reduced units, > 0")
       ->check(cli::physical(cli::Quantity::ImpactVelocity))->capture_default_str();
   sub->add_option("--delta", opts->delta, "time-step factor δ of Eq. 4 (0 < δ <= 0.2)")
       ->check(cli::inRange(1e-5, 0.2))->capture_default_str();
-  sub->add_option("--damping", opts->damping, "stiffness in Eq. 3: secant (paper's quoted e_N) or tangent (as printed)")
-      ->check(CLI::IsMember({"secant", "tangent"}))->capture_default_str();
-  sub->add_flag("--clamp-tensile", opts->clamp, "clamp tensile end-of-contact forces to zero");
   cli::addJson(sub, opts->json);
   sub->callback([opts, &body] { body = [opts] { return runCollide(*opts); }; });
 }

@@ -22,15 +22,15 @@ struct CompareOptions {
 // crystallised, Appendix C, only with withCrystal); otherwise the last snapshot.
 std::vector<double> forcesOf(const io::RunData& run, double fromStrain, bool withCrystal, size_t& used,
                              size_t& crystalSkipped) {
-  ContactLaw law(systemDefFrom(run.params).material);
+  ContactLaw law(materialDef(run.params.material));
   std::vector<double> f;
   used = crystalSkipped = 0;
   // S: snapshot k is the equilibrated configuration of increment k (beadpack static).
-  const auto* log = run.params.procedure == "S" && run.staticProgress ? &run.staticProgress->state.log : nullptr;
+  const auto* log = run.params.control.procedure == "S" && run.staticProgress ? &run.staticProgress->state.log : nullptr;
   for (size_t k = 0; k < run.snapshots.size(); ++k) {
     const Snapshot& s = run.snapshots[k];
-    const bool take = run.params.procedure == "D" || run.params.procedure == "Q" || run.params.procedure == "imported" ? s.strain >= fromStrain
-                      : run.params.procedure == "S" ? true
+    const bool take = run.params.control.procedure == "D" || run.params.control.procedure == "Q" || run.params.control.procedure == "imported" ? s.strain >= fromStrain
+                      : run.params.control.procedure == "S" ? true
                                                     : k + 1 == run.snapshots.size();
     if (!take) continue;
     if (log && k < log->size() && (*log)[k].crystallised && !withCrystal) {
@@ -61,15 +61,15 @@ int runCompare(const CompareOptions& o) {
     return m2 / f.size();
   };
   nlohmann::json j{{"statistic", ks.statistic}, {"p_value", ks.pValue},
-                   {"a", {{"file", o.a}, {"procedure", ra.params.procedure}, {"contacts", fa.size()}, {"snapshots", ua}, {"crystal_skipped", ca}, {"f2", moments(fa)}}},
-                   {"b", {{"file", o.b}, {"procedure", rb.params.procedure}, {"contacts", fb.size()}, {"snapshots", ub}, {"crystal_skipped", cb}, {"f2", moments(fb)}}}};
+                   {"a", {{"file", o.a}, {"procedure", ra.params.control.procedure}, {"contacts", fa.size()}, {"snapshots", ua}, {"crystal_skipped", ca}, {"f2", moments(fa)}}},
+                   {"b", {{"file", o.b}, {"procedure", rb.params.control.procedure}, {"contacts", fb.size()}, {"snapshots", ub}, {"crystal_skipped", cb}, {"f2", moments(fb)}}}};
   if (o.json) {
     cli::printJson(j);
     return 0;
   }
   std::printf("Kolmogorov-Smirnov test of f = F_N/<F_N>:\n");
-  std::printf("  %s (%s): %zu contacts from %zu configurations, <f^2> = %.4f\n", o.a.c_str(), ra.params.procedure.c_str(), fa.size(), ua, moments(fa));
-  std::printf("  %s (%s): %zu contacts from %zu configurations, <f^2> = %.4f\n", o.b.c_str(), rb.params.procedure.c_str(), fb.size(), ub, moments(fb));
+  std::printf("  %s (%s): %zu contacts from %zu configurations, <f^2> = %.4f\n", o.a.c_str(), ra.params.control.procedure.c_str(), fa.size(), ua, moments(fa));
+  std::printf("  %s (%s): %zu contacts from %zu configurations, <f^2> = %.4f\n", o.b.c_str(), rb.params.control.procedure.c_str(), fb.size(), ub, moments(fb));
   if (ca + cb > 0) std::printf("  left out: %zu and %zu crystallised S increments (--with-crystal uses them)\n", ca, cb);
   std::printf("  D = %.4f, p = %.3g  (%s)\n", ks.statistic, ks.pValue,
               ks.pValue < 0.01 ? "the distributions differ" : "no significant difference");

@@ -22,15 +22,23 @@
 namespace bp::app {
 
 namespace {
+// The demo's command-level defaults (the classroom preset, assets/presets/classroom.toml):
+// N = 400 sheared at I = 0.02 to strain 2; the rest is the run description's.
+RunDescription demoDescription() {
+  RunDescription d;
+  d.cell.n = 400;
+  d.control.procedure = "D";
+  d.control.inertia = 0.02;
+  d.control.targetStrain = 2.0;
+  d.control.stepBudget = defaultStepBudget("O");  // procedure O's budget for the packing
+  return d;
+}
+
 struct DemoOptions {
-  uint32_t n = 400;
-  double kappa = 8400;
-  double inertia = 0.02;
-  double strain = 2.0;
+  RunDescription run = demoDescription();
   int frames = 120;
   std::string out = "out";
   std::string size = "1280x720";
-  int threads = 1;
   bool json = false;
   bool bands = false;
 };
@@ -57,13 +65,10 @@ int runDemo(const DemoOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
 
-  SystemDef def;
-  def.material.stiffnessNumber = o.kappa;
-  def.threads = o.threads;
-  AssembleDef a;
-  a.n = o.n;
-  a.seed = 1;
-  std::fprintf(stderr, "[1/3] procedure O: compressing a gas of %u beads to a random close packing%s...\n", o.n,
+  const RunDescription& p = o.run;
+  const SystemDef def = systemDef(p);
+  const AssembleDef a = assembleDef(p);
+  std::fprintf(stderr, "[1/3] procedure O: compressing a gas of %u beads to a random close packing%s...\n", o.run.cell.n,
                o.bands ? " (cell 1:3:1, tall along x2)" : "");
   Configuration gas = randomGas(a.n, a.phi0, a.seed, o.bands ? kBandsAspect : Vec3{1, 1, 1});
   System sys(def, gas.cell, gas.positions);
@@ -73,14 +78,12 @@ int runDemo(const DemoOptions& o) {
                ar.equilibrated ? "equilibrated" : "NOT equilibrated", (unsigned long long)ar.steps, iso.phi,
                iso.zBackbone, elapsed());
 
-  render::RunInfo info{o.n, o.inertia, o.kappa, def.material.viscousDamping, "D"};
+  render::RunInfo info{o.run.cell.n, o.run.control.inertia, o.run.material.kappa, def.material.viscousDamping, "D"};
   render::ViewDef vd;
   const std::string movie = (fs::path(o.out) / (o.bands ? "shear-bands.mp4" : "demo.mp4")).string();
-  LiveRecorder rec(render::View::Dashboard, vd, width, height, movie, info, o.strain);
-  ShearDef d;
-  d.inertia = o.inertia;
-  d.targetStrain = o.strain;
-  d.snapshotEveryStrain = o.strain / o.frames;
+  LiveRecorder rec(render::View::Dashboard, vd, width, height, movie, info, o.run.control.targetStrain);
+  ShearDef d = shearDef(p);
+  d.snapshotEveryStrain = p.control.targetStrain / o.frames;
   if (o.bands || kAffineStartDefault) {  // start on the affine flow (shear --start affine), not impulsively
     sys.setControl(shearRateControl(d.inertia, d.sigma22));
     sys = affineStart(def, sys, d.inertia);
@@ -92,15 +95,15 @@ int runDemo(const DemoOptions& o) {
     rec.addSample(t);
   };
   cb.snapshot = [&](const System& s) { rec.addFrame(s); };
-  cli::Progress bar("[2/3] procedure D + movie", o.strain);
+  cli::Progress bar("[2/3] procedure D + movie", o.run.control.targetStrain);
   cb.progress = [&](const System& s) {
     bar.update(s.shearStrain());
     if (o.bands) rec.accumulateField(s);  // band columns averaged over the trailing 0.02 of strain
     return !stopRequested();
   };
   if (o.bands) cb.progressEvery = 100;
-  std::fprintf(stderr, "[2/3] procedure D: shearing at I = %g to strain %g, rendering %d frames...\n", o.inertia,
-               o.strain, o.frames);
+  std::fprintf(stderr, "[2/3] procedure D: shearing at I = %g to strain %g, rendering %d frames...\n", o.run.control.inertia,
+               o.run.control.targetStrain, o.frames);
   ShearResult sr = runProcedureD(sys, d, cb);
   bar.finish();
   rec.finish();
@@ -128,13 +131,13 @@ int runDemo(const DemoOptions& o) {
   if (o.json) {
     cli::printJson({{"mu", bmu.mean}, {"mu_err", bmu.error}, {"phi", bphi.mean}, {"phi_err", bphi.error},
                     {"z", bz.mean}, {"z_err", bz.error}, {"phi_iso", iso.phi}, {"steady_from_strain", S[start].strain},
-                    {"localization", bloc.mean}, {"localization_err", bloc.error}, {"n", o.n}, {"kappa", o.kappa},
-                    {"inertia", o.inertia}, {"strain", o.strain}, {"bands", o.bands},
+                    {"localization", bloc.mean}, {"localization_err", bloc.error}, {"n", o.run.cell.n}, {"kappa", o.run.material.kappa},
+                    {"inertia", o.run.control.inertia}, {"strain", o.run.control.targetStrain}, {"bands", o.bands},
                     {"L", {sys.cell().L[0], sys.cell().L[1], sys.cell().L[2]}},
                     {"movie", movie}, {"summary", summary}, {"frames", rec.frames()}, {"wall_seconds", wall}});
   } else {
-    std::printf("beadpack demo: N = %u frictionless beads, kappa = %g, I = %g, strain %g (%.0f s)\n", o.n, o.kappa,
-                o.inertia, o.strain, wall);
+    std::printf("beadpack demo: N = %u frictionless beads, kappa = %g, I = %g, strain %g (%.0f s)\n", o.run.cell.n, o.run.material.kappa,
+                o.run.control.inertia, o.run.control.targetStrain, wall);
     std::printf("  isotropic packing     Phi_iso = %.4f\n", iso.phi);
     std::printf("  steady shear from strain %.2f:\n", S[start].strain);
     std::printf("    friction  mu* = |sigma12|/sigma22 = %.3f ± %.3f   (frictionless beads, yet friction)\n",
@@ -153,24 +156,25 @@ int runDemo(const DemoOptions& o) {
 void addDemo(CLI::App& app, cli::CommandBody& body) {
   auto o = std::make_shared<DemoOptions>();
   auto* sub = app.add_subcommand("demo", "Assemble, shear and film a small bead pack (what `make demo` runs)");
-  auto* n = sub->add_option("--n", o->n, "beads (--bands: 1000)")->check(CLI::Range(50u, 5000u))->capture_default_str();
-  auto* kappa = sub->add_option("--kappa", o->kappa, "stiffness number (--bands: 1000)")->check(cli::physical(cli::Quantity::Kappa))->capture_default_str();
-  auto* inertia = sub->add_option("--inertia", o->inertia, "inertial number I (--bands: 0.001)")
-                      ->check(cli::inRange(1e-4, 1.0))->capture_default_str();
-  auto* strain = sub->add_option("--strain", o->strain, "shear strain (--bands: 0.6)")->check(cli::inRange(0.01, 100))->capture_default_str();
+  // The shared flags with the demo's own, narrower ranges (a classroom run) and its --bands values.
+  auto* n = cli::addCell(sub, o->run.cell, cli::kN).n->check(CLI::Range(50u, 5000u))->description("beads (--bands: 1000)");
+  auto* kappa = cli::addMaterial(sub, o->run.material, cli::kKappa).kappa->description("stiffness number (--bands: 1000)");
+  const cli::ControlOptions c = cli::addControl(sub, o->run.control, cli::kInertia | cli::kStrain);
+  auto* inertia = c.inertia->check(cli::inRange(1e-4, 1.0))->description("inertial number I (--bands: 0.001)")->capture_default_str();
+  auto* strain = c.strain->check(cli::inRange(0.01, 100))->description("shear strain (--bands: 0.6)")->capture_default_str();
   auto* frames = sub->add_option("--frames", o->frames, "movie frames")->check(CLI::Range(1, 10000))->capture_default_str();
   sub->add_option("--size", o->size, "frame size WxH (even)")->capture_default_str();
-  cli::addThreads(sub, o->threads);
+  cli::addThreads(sub, o->run.threads);
   sub->add_option("-o,--out", o->out, "output folder")->capture_default_str();
   sub->add_flag("--bands", o->bands,
                 "the shear-band regime: low I, soft beads, a 1:3:1 cell; writes shear-bands.mp4 and shear-bands.png");
   cli::addJson(sub, o->json);
   sub->callback([o, n, kappa, inertia, strain, frames, &body] {
     if (o->bands) {  // the regime's values, unless given
-      if (!n->count()) o->n = kBandsN;
-      if (!kappa->count()) o->kappa = kBandsKappa;
-      if (!inertia->count()) o->inertia = kBandsInertia;
-      if (!strain->count()) o->strain = kBandsStrain;
+      if (!n->count()) o->run.cell.n = kBandsN;
+      if (!kappa->count()) o->run.material.kappa = kBandsKappa;
+      if (!inertia->count()) o->run.control.inertia = kBandsInertia;
+      if (!strain->count()) o->run.control.targetStrain = kBandsStrain;
       if (!frames->count()) o->frames = kBandsFrames;
     }
     body = [o] { return runDemo(*o); };

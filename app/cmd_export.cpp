@@ -50,7 +50,7 @@ fs::path outputFolder(const std::string& output, const std::string& input, io::O
 std::vector<Snapshot> runSnapshots(const io::RunData& run, const std::string& input) {
   if (!run.snapshots.empty()) return run.snapshots;
   if (run.checkpoint) {
-    System sys(systemDefFrom(run.params), *run.checkpoint);
+    System sys(systemDef(run.params), *run.checkpoint);
     return {takeSnapshot(sys)};
   }
   throw cli::InputError("'" + input + "' holds no snapshot to export");
@@ -75,7 +75,7 @@ int runExportRun(const ExportRunOptions& o) {
   const std::vector<size_t> frames = cli::parseFrames(o.frames, snaps.size());
   for (const Snapshot& s : snaps)
     if (s.positions.empty()) throw cli::InputError("'" + o.input + "' holds an empty configuration");
-  const ContactLaw law(systemDefFrom(run.params).material);
+  const ContactLaw law(materialDef(run.params.material));
   const io::VtkEncoding enc = o.encoding == "ascii" ? io::VtkEncoding::Ascii : io::VtkEncoding::Raw;
 
   // Everything is written to a hidden sibling folder first, then renamed into place.

@@ -54,17 +54,17 @@ int runInfo(const InfoOptions& o) {
     results = nlohmann::json::parse(s.resultsJson, nullptr, false);
     if (results.is_discarded()) results = nullptr;
   }
-  const io::RunParameters& p = s.params;
+  const RunDescription& p = s.params;
   nlohmann::json j = {{"file", o.file},
                       {"schema_version", s.schemaVersion},
                       {"beadpack_version", s.beadpackVersion},
-                      {"procedure", p.procedure},
-                      {"n", p.n},
-                      {"kappa", p.kappa},
-                      {"zeta", p.zeta},
-                      {"damping", p.damping},
-                      {"inertia", p.inertia},
-                      {"pressure", p.pressure},
+                      {"procedure", p.control.procedure},
+                      {"n", p.cell.n},
+                      {"kappa", p.material.kappa},
+                      {"zeta", p.material.zeta},
+                      {"damping", p.material.damping},
+                      {"inertia", p.control.inertia},
+                      {"pressure", p.control.pressure},
                       {"series_rows", s.seriesRows},
                       {"snapshots", s.snapshots},
                       {"increments", s.increments},

@@ -14,14 +14,9 @@ namespace bp::app {
 
 namespace {
 struct PrepareOptions {
-  uint32_t n = 1372;
-  double kappa = 39000, zeta = 0.98, phi0 = 0.3, delta = 0.05, cellMass = 1.0, skin = 0.2;
-  uint64_t seed = 1, maxSteps = 20000000;
-  std::string damping = "secant";
-  int threads = 1;
+  RunDescription run = packingDescription();
   std::string output;
   bool json = false;
-  double checkpointSeconds = 120;
   std::string aspect = "1,1,1";
 };
 
@@ -48,28 +43,12 @@ int runPrepare(const PrepareOptions& o) {
   const io::OutputLock lock = guardOutput(o.output);
   installStopHandler();
   io::RunData run;
-  io::RunParameters& p = run.params;
-  p.procedure = "O";
-  p.n = o.n;
-  p.kappa = o.kappa;
-  p.zeta = o.zeta;
-  p.damping = o.damping;
-  p.timeStepFactor = o.delta;
-  p.cellMassFactor = o.cellMass;
-  p.skin = o.skin;
-  p.seed = o.seed;
-  p.phi0 = o.phi0;
-  p.pressure = 1.0;
-  p.maxStepsPerIncrement = o.maxSteps;
-  p.threads = o.threads;
-  p.version = kVersion;
-
-  AssembleDef a;
-  a.n = o.n;
-  a.phi0 = o.phi0;
-  a.seed = o.seed;
-  a.maxSteps = o.maxSteps;
-  SystemDef def = systemDefFrom(p);
+  run.params = o.run;
+  run.params.control.procedure = "O";
+  run.params.version = kVersion;
+  const RunDescription& p = run.params;
+  const AssembleDef a = assembleDef(p);
+  SystemDef def = systemDef(p);
   std::unique_ptr<System> sys;
   try {
     // The gas in a cell of the chosen aspect; procedure O then compresses each edge under
@@ -81,12 +60,12 @@ int runPrepare(const PrepareOptions& o) {
     throw cli::InputError(e.what());
   }
   if (!o.json)
-    std::fprintf(stderr, "procedure O: N = %u, kappa = %g, zeta = %g, gas phi0 = %g, dt = %.3g\n", o.n, o.kappa,
-                 o.zeta, o.phi0, sys->timeStep());
+    std::fprintf(stderr, "procedure O: N = %u, kappa = %g, zeta = %g, gas phi0 = %g, dt = %.3g\n", p.cell.n,
+                 p.material.kappa, p.material.zeta, p.cell.phi0, sys->timeStep());
 
   const auto t0 = std::chrono::steady_clock::now();
   cli::Progress bar("assembling", 1.0);
-  Checkpointer ckpt(o.output, o.checkpointSeconds);
+  Checkpointer ckpt(o.output, p.output.checkpointSeconds);
   DriverCallbacks cb;
   // Progress: how far the largest net force has come down (log scale) towards 1e-4.
   double f0 = -1;
@@ -119,10 +98,10 @@ int runPrepare(const PrepareOptions& o) {
   j["equilibrated"] = r.equilibrated;
   j["interrupted"] = r.interrupted;
   j["wall_seconds"] = wall;
-  j["n"] = o.n;
-  j["kappa"] = o.kappa;
-  j["zeta"] = o.zeta;
-  j["seed"] = o.seed;
+  j["n"] = p.cell.n;
+  j["kappa"] = p.material.kappa;
+  j["zeta"] = p.material.zeta;
+  j["seed"] = p.cell.seed;
   j["max_net_force"] = r.status.maxForce;
   j["stress_error"] = r.status.stressError;
   j["kinetic_per_bead"] = r.status.kineticPerBead;
@@ -157,23 +136,11 @@ int runPrepare(const PrepareOptions& o) {
 void addPrepare(CLI::App& app, cli::CommandBody& body) {
   auto o = std::make_shared<PrepareOptions>();
   auto* sub = app.add_subcommand("prepare", "Procedure O: assemble an isotropic random close packing under P");
-  sub->add_option("--n", o->n, "number of beads (>= 2)")->check(CLI::Range(2u, 10000000u))->capture_default_str();
-  sub->add_option("--kappa", o->kappa, "stiffness number κ (39000: glass at 10 kPa; 8400: 100 kPa)")
-      ->check(cli::physical(cli::Quantity::Kappa))->capture_default_str();
-  sub->add_option("--zeta", o->zeta, "viscous damping ζ (0.98: e_N ≈ 3e-3)")->check(cli::physical(cli::Quantity::Zeta))->capture_default_str();
-  sub->add_option("--seed", o->seed, "random seed of the initial gas")->check(cli::count(0, 9007199254740992ull))->capture_default_str();
-  sub->add_option("--phi0", o->phi0, "packing fraction of the initial gas (0 < phi0 <= 0.4)")
-      ->check(cli::inRange(1e-3, 0.4))->capture_default_str();
-  sub->add_option("--damping", o->damping, "stiffness in Eq. 3: secant or tangent")
-      ->check(CLI::IsMember({"secant", "tangent"}))->capture_default_str();
-  sub->add_option("--delta", o->delta, "time-step factor δ of Eq. 4")->check(cli::inRange(1e-4, 0.2))->capture_default_str();
-  sub->add_option("--cell-mass", o->cellMass, "cell mass M in units of N m")->check(cli::physical(cli::Quantity::CellMass))->capture_default_str();
-  sub->add_option("--skin", o->skin, "Verlet skin [a]")->check(cli::inRange(0.01, 1.0))->capture_default_str();
-  sub->add_option("--max-steps", o->maxSteps, "step budget; not equilibrated by then → exit code 3")
-      ->check(CLI::Range(uint64_t(1), uint64_t(1) << 60))->capture_default_str();
-  cli::addThreads(sub, o->threads);
-  sub->add_option("--checkpoint-every", o->checkpointSeconds, "seconds between checkpoints")
-      ->check(cli::physical(cli::Quantity::Seconds))->capture_default_str();
+  cli::addMaterial(sub, o->run.material);
+  cli::addCell(sub, o->run.cell, cli::kGas | cli::kNumerics);
+  cli::addControl(sub, o->run.control, cli::kStepBudget, "O");
+  cli::addThreads(sub, o->run.threads);
+  cli::addOutput(sub, o->run.output, cli::kCheckpointEvery);
   sub->add_option("--aspect", o->aspect, "relative cell edge lengths A1,A2,A3 (e.g. 1,3,1: tall along x2, the gradient direction)")
       ->capture_default_str();
   sub->add_option("-o,--output", o->output, "output packing file (HDF5)")->required();

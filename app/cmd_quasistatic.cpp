@@ -14,22 +14,26 @@
 namespace bp::app {
 
 namespace {
+RunDescription quasistaticDescription();
+
 struct QuasistaticOptions {
   std::string input;
   std::string resume;
-  double strain = 0;
-  double dgamma = 0;
-  double sigma22 = 1.0;
-  double forceTol = 1e-4, stressTol = 1e-4;
-  uint64_t maxIterations = 200000;
-  double snapshotEvery = 0.05;
-  double moveThreshold = 0.01;
-  int threads = 1;
-  double checkpointSeconds = 120;
+  /// The control and output flags; the material and the cell come from the packing.
+  RunDescription run = quasistaticDescription();
   bool force = false;
   std::string output;
   bool json = false;
 };
+
+// The flags' defaults: the run description's, except snapshots every 0.05 of strain (a
+// command-level default: a Q run has no time series of snapshots otherwise).
+RunDescription quasistaticDescription() {
+  RunDescription d;
+  d.control.procedure = "Q";
+  d.output.snapshotEveryStrain = 0.05;
+  return d;
+}
 
 // The per-step columns stored beside the series (RunData::columns).
 void record(io::RunData& run, const QuasistaticStep& s) {
@@ -55,22 +59,22 @@ Snapshot snapshotOf(const System& sys, const QuasistaticStep& s) {
 // A new run's RunData from the packing, after every check on the input; `lock` holds the output.
 io::RunData newRun(const QuasistaticOptions& o, io::OutputLock& lock) {
   requirePackingAndOutput(o.input, o.output);
-  if (!(o.strain > 0)) throw cli::InputError("--strain is required and must be > 0");
-  if (!(o.dgamma > 0)) throw cli::InputError("--dgamma is required and must be > 0");
-  if (o.snapshotEvery > 0 && o.snapshotEvery < o.dgamma)
+  if (!(o.run.control.targetStrain > 0)) throw cli::InputError("--strain is required and must be > 0");
+  if (!(o.run.control.strainStep > 0)) throw cli::InputError("--dgamma is required and must be > 0");
+  if (o.run.output.snapshotEveryStrain > 0 && o.run.output.snapshotEveryStrain < o.run.control.strainStep)
     throw cli::InputError("--snapshot-every-strain must be 0 or at least --dgamma");
-  cli::requireStepEstimate(o.strain / o.dgamma, "quasistatic strain steps");
+  cli::requireStepEstimate(o.run.control.targetStrain / o.run.control.strainStep, "quasistatic strain steps");
   lock = guardOutput(o.output, {o.input});  // not a device/folder/the input; a second writer is refused
-  io::RunData run = runFromPacking(o.input, "Q", o.threads, o.force, true);
-  run.params.targetStrain = o.strain;
-  run.params.pressure = o.sigma22;
-  run.params.strainStep = o.dgamma;
-  run.params.forceTolerance = o.forceTol;
-  run.params.stressTolerance = o.stressTol;
-  run.params.maxStepsPerIncrement = o.maxIterations;
-  run.params.snapshotEveryStrain = o.snapshotEvery;
-  run.params.moveThreshold = o.moveThreshold;
-  run.params.inertia = 0;
+  io::RunData run = runFromPacking(o.input, "Q", o.run.threads, o.force, true);
+  run.params.control.targetStrain = o.run.control.targetStrain;
+  run.params.control.pressure = o.run.control.pressure;
+  run.params.control.strainStep = o.run.control.strainStep;
+  run.params.control.forceTolerance = o.run.control.forceTolerance;
+  run.params.control.stressTolerance = o.run.control.stressTolerance;
+  run.params.control.stepBudget = o.run.control.stepBudget;
+  run.params.output.snapshotEveryStrain = o.run.output.snapshotEveryStrain;
+  run.params.control.moveThreshold = o.run.control.moveThreshold;
+  run.params.control.inertia = 0;
   run.checkpoint->strain = 0;
   run.checkpoint->steps = 0;
   return run;
@@ -91,8 +95,8 @@ nlohmann::json summary(const io::RunData& run, const std::string& path, double w
   }
   j["steps"] = run.series.empty() ? 0 : run.series.back().step;
   j["strain"] = run.series.empty() ? 0.0 : run.series.back().strain;
-  j["target_strain"] = run.params.targetStrain;
-  j["dgamma"] = run.params.strainStep;
+  j["target_strain"] = run.params.control.targetStrain;
+  j["dgamma"] = run.params.control.strainStep;
   j["iterations_mean"] = it.empty() ? 0.0 : sum / double(it.size());
   j["iterations_max"] = mx;
   j["not_converged"] = bad;
@@ -116,11 +120,11 @@ nlohmann::json summary(const io::RunData& run, const std::string& path, double w
 
 int runQuasistatic(const QuasistaticOptions& o, const CLI::App& sub) {
   installStopHandler();
-  if (o.dgamma != 0) requireQuasistaticStrainStep(o.dgamma, "--dgamma");
+  if (o.run.control.strainStep != 0) requireQuasistaticStrainStep(o.run.control.strainStep, "--dgamma");
   io::RunData run;
   io::OutputLock lock;
   std::string outPath;
-  double target = o.strain;
+  double target = o.run.control.targetStrain;
   if (!o.resume.empty()) {
     for (const char* opt : {"packing", "-o", "--dgamma", "--force", "--sigma22", "--force-tol", "--stress-tol",
                             "--max-iterations", "--snapshot-every-strain", "--move-threshold"})
@@ -129,14 +133,14 @@ int runQuasistatic(const QuasistaticOptions& o, const CLI::App& sub) {
                                           "--checkpoint-every and --json may be given, not ") + opt);
     lock = guardOutput(o.resume);  // a second writer or resumer of the same run is refused
     run = readRunOrFail(o.resume);
-    if (run.params.procedure != "Q" || !run.checkpoint || !run.columns.count("iterations"))
+    if (run.params.control.procedure != "Q" || !run.checkpoint || !run.columns.count("iterations"))
       throw cli::InputError("'" + o.resume + "' is not a procedure-Q run with a checkpoint");
     outPath = o.resume;
-    if (target == 0) target = run.params.targetStrain;
-    cli::requireStepEstimate(std::max(0.0, target - run.checkpoint->strain) / run.params.strainStep,
+    if (target == 0) target = run.params.control.targetStrain;
+    cli::requireStepEstimate(std::max(0.0, target - run.checkpoint->strain) / run.params.control.strainStep,
                              "quasistatic strain steps");
-    run.params.targetStrain = target;
-    run.params.threads = o.threads;
+    run.params.control.targetStrain = target;
+    run.params.threads = o.run.threads;
     // Rows written after the checkpoint (none: checkpoints fall between steps) would be redone.
     while (!run.series.empty() && run.series.back().step > run.checkpoint->steps) {
       run.series.pop_back();
@@ -146,19 +150,13 @@ int runQuasistatic(const QuasistaticOptions& o, const CLI::App& sub) {
     run = newRun(o, lock);
     outPath = o.output;
   }
-  SystemDef def = systemDefFrom(run.params);
+  SystemDef def = systemDef(run.params);
   System sys(def, *run.checkpoint);
-  QuasistaticDef d;
-  d.sigma22 = run.params.pressure;
-  d.strainStep = run.params.strainStep;
+  QuasistaticDef d = quasistaticDef(run.params);
   d.targetStrain = target;
-  d.maxIterations = run.params.maxStepsPerIncrement;
-  d.criteria.force = run.params.forceTolerance;
-  d.criteria.stress = run.params.stressTolerance;
-  d.moveThreshold = run.params.moveThreshold;
   QuasistaticDriver drv(sys, d, run.checkpoint->strain, run.checkpoint->steps);
   const auto t0 = std::chrono::steady_clock::now();
-  const double snapEvery = run.params.snapshotEveryStrain;
+  const double snapEvery = run.params.output.snapshotEveryStrain;
   double nextSnap = snapEvery > 0 ? (std::floor(drv.strain() / snapEvery + 1e-9) + 1) * snapEvery : 1e300;
   if (o.resume.empty()) {
     QuasistaticStep s0 = drv.relax();
@@ -171,9 +169,9 @@ int runQuasistatic(const QuasistaticOptions& o, const CLI::App& sub) {
   const double start = drv.strain();
   if (!o.json || cli::stderrIsTty())
     std::fprintf(stderr, "procedure Q: N = %u, kappa = %g, dgamma = %g, strain %.4f -> %.4f (%llu steps)\n",
-                 sys.size(), run.params.kappa, d.strainStep, start, target,
+                 sys.size(), run.params.material.kappa, d.strainStep, start, target,
                  (unsigned long long)std::llround(std::max(0.0, target - start) / d.strainStep));
-  Checkpointer ckpt(outPath, o.checkpointSeconds);
+  Checkpointer ckpt(outPath, o.run.output.checkpointSeconds);
   cli::Progress bar("quasistatic shear", std::max(1e-12, target - start));
   drv.advance(UINT64_MAX, [&](const QuasistaticStep& s) {
     record(run, s);
@@ -241,22 +239,11 @@ void addQuasistatic(CLI::App& app, cli::CommandBody& body) {
       "quasistatic", "Procedure Q: athermal quasistatic shear (strain steps, enthalpy minimised at sigma22 = P)");
   sub->add_option("packing", o->input, "packing file from 'beadpack prepare'");
   sub->add_option("--resume", o->resume, "continue this run file in place (up to --strain, default its target)");
-  sub->add_option("--strain", o->strain, "total shear strain to reach (> 0)")->check(cli::physical(cli::Quantity::Strain));
-  sub->add_option("--dgamma", o->dgamma, "strain step (0 < dgamma <= 0.01)")->check(cli::finite());
-  sub->add_option("--sigma22", o->sigma22, "imposed sigma22 [P]")->check(cli::physical(cli::Quantity::Stress))->capture_default_str();
-  sub->add_option("--force-tol", o->forceTol, "equilibrium: every bead's net force below this [P a^2]")
-      ->check(cli::positive())->capture_default_str();
-  sub->add_option("--stress-tol", o->stressTol, "equilibrium: |sigma22 - P| below this times P")
-      ->check(cli::positive())->capture_default_str();
-  sub->add_option("--max-iterations", o->maxIterations, "FIRE iterations per step before it counts as not converged")
-      ->check(CLI::Range(uint64_t(1), uint64_t(1) << 40))->capture_default_str();
-  sub->add_option("--snapshot-every-strain", o->snapshotEvery, "strain between snapshots (0: start and end only)")
-      ->check(cli::physical(cli::Quantity::StrainStep))->capture_default_str();
-  sub->add_option("--move-threshold", o->moveThreshold, "non-affine displacement that counts a bead as moved [a]")
-      ->check(cli::inRange(1e-8, 10))->capture_default_str();
-  cli::addThreads(sub, o->threads);
-  sub->add_option("--checkpoint-every", o->checkpointSeconds, "seconds between checkpoints")
-      ->check(cli::physical(cli::Quantity::Seconds))->capture_default_str();
+  cli::addControl(sub, o->run.control, cli::kStrain | cli::kStrainStep | cli::kSigma22 | cli::kTolerances |
+                                         cli::kStepBudget | cli::kMoveThreshold, "Q");
+  cli::addOutput(sub, o->run.output, cli::kSnapshotEvery);
+  cli::addThreads(sub, o->run.threads);
+  cli::addOutput(sub, o->run.output, cli::kCheckpointEvery);
   sub->add_flag("--force", o->force, "shear a packing that is not an equilibrated procedure-O packing");
   sub->add_option("-o,--output", o->output, "output run file (HDF5)");
   cli::addJson(sub, o->json);

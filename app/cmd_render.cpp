@@ -48,9 +48,8 @@ struct RenderOptions {
   bool bench = false;
   // --live: simulate procedure D from a packing and render as it runs.
   bool live = false;
-  double inertia = 0, strain = 0;
+  RunDescription liveRun;  ///< --inertia, --strain, --threads (the run description's groups, app/cli.h)
   int liveFrames = 100;
-  int threads = 1;
   // --slider: simulate the toy model (piston drive) and render it.
   bool slider = false;
   std::string profile = "sine";
@@ -191,8 +190,8 @@ std::unique_ptr<FrameSink> movieSink(const RenderOptions& o, int width, int heig
 
 // beadpack render --live PACK --inertia I --strain G: procedure D with a frame every G/frames.
 int runLive(const RenderOptions& o, View view, const ViewDef& def, int width, int height, OutputKind kind) {
-  if (!(o.inertia > 0)) throw cli::InputError("--live needs --inertia I > 0");
-  if (!(o.strain > 0)) throw cli::InputError("--live needs --strain G > 0");
+  if (!(o.liveRun.control.inertia > 0)) throw cli::InputError("--live needs --inertia I > 0");
+  if (!(o.liveRun.control.targetStrain > 0)) throw cli::InputError("--live needs --strain G > 0");
   if (kind == OutputKind::Png) throw cli::InputError("--live writes a movie or a folder of frames, not one .png");
   if (!viewNeedsSnapshot(view) && view != View::Series)
     throw cli::InputError("--live renders packing, forces, profile, bands, series or dashboard views");
@@ -200,11 +199,11 @@ int runLive(const RenderOptions& o, View view, const ViewDef& def, int width, in
   if (!isEquilibratedPacking(pack))
     throw cli::InputError("'" + o.input + "' is not an equilibrated packing from procedure O");
   installStopHandler();
-  SystemDef sd = systemDefFrom(pack.params);
-  sd.threads = o.threads;
+  SystemDef sd = systemDef(pack.params);
+  sd.threads = o.liveRun.threads;
   System sys(sd, *pack.checkpoint);
-  RunInfo info{pack.params.n, o.inertia, pack.params.kappa, pack.params.zeta, "D"};
-  LiveRecorder rec(view, def, width, height, o.output, info, o.strain, o.fps);
+  RunInfo info{pack.params.cell.n, o.liveRun.control.inertia, pack.params.material.kappa, pack.params.material.zeta, "D"};
+  LiveRecorder rec(view, def, width, height, o.output, info, o.liveRun.control.targetStrain, o.fps);
   if (view == View::Analogy) {
     // μ* is not known before the run ends: the equivalent slider needs --mu-dynamic here.
     if ((o.muStatic > 0 || !o.staticFile.empty()) && !o.profileGiven && !(o.muDynamic > 0))
@@ -217,14 +216,12 @@ int runLive(const RenderOptions& o, View view, const ViewDef& def, int width, in
     map.wavelength = c.profile->wavelength();
     rec.setAnalogy(makeAnalogyRig(c, map));
   }
-  ShearDef d;
-  d.inertia = o.inertia;
-  d.targetStrain = o.strain;
-  d.snapshotEveryStrain = o.strain / o.liveFrames;
+  ShearDef d = shearDef(o.liveRun);
+  d.snapshotEveryStrain = o.liveRun.control.targetStrain / o.liveFrames;
   DriverCallbacks cb;
   cb.sample = [&](const Sample& s) { rec.addSample(s); };
   cb.snapshot = [&](const System& s) { rec.addFrame(s); };
-  cli::Progress bar("simulating + rendering", o.strain);
+  cli::Progress bar("simulating + rendering", o.liveRun.control.targetStrain);
   cb.progress = [&](const System& s) {
     bar.update(s.shearStrain());
     return !stopRequested();
@@ -345,7 +342,7 @@ std::vector<render::StressDropRows> quasistaticDrops(const io::RunData& run) {
 // drops are analyze's (quasistaticDrops), returned in `given` for the view to draw.
 std::unique_ptr<AnalogyRig> runAnalogyRig(const RenderOptions& o, const io::RunData& run,
                                           std::optional<std::vector<render::StressDropRows>>& given) {
-  const bool q = run.params.procedure == "Q";
+  const bool q = run.params.control.procedure == "Q";
   AnalogyChoice c = chooseAnalogySlider(o, [&] {
     AnalysisOptions ao;
     ao.microstructure = false;
@@ -400,7 +397,7 @@ struct RunScene {
 RunScene prepareScene(const RenderOptions& o, const RenderSetup& r, const io::RunData& run,
                       const std::vector<size_t>& frames) {
   const View view = r.view;
-  RunScene sc(run, ContactLaw(systemDefFrom(run.params).material));
+  RunScene sc(run, ContactLaw(materialDef(run.params.material)));
   sc.needContacts = view == View::Packing || view == View::Forces || view == View::Dashboard || view == View::Analogy;
   sc.needBands = view == View::Bands || view == View::Dashboard;
   // One slice count for the whole movie (from the first snapshot's L2), so that the band
@@ -473,11 +470,11 @@ int renderRunFile(const RenderOptions& o, RenderSetup& r) {
   RunScene sc = prepareScene(o, r, run, frames);
 
   FrameData data;
-  data.info.n = run.params.n;
-  data.info.inertia = run.params.inertia;
-  data.info.kappa = run.params.kappa;
-  data.info.zeta = run.params.zeta;
-  data.info.procedure = run.params.procedure;
+  data.info.n = run.params.cell.n;
+  data.info.inertia = run.params.control.inertia;
+  data.info.kappa = run.params.material.kappa;
+  data.info.zeta = run.params.material.zeta;
+  data.info.procedure = run.params.control.procedure;
   data.strainEnd = nSnap ? run.snapshots.back().strain : 0.0;
   if (!run.series.empty()) data.strainEnd = std::max(data.strainEnd, run.series.back().strain);
 
@@ -578,10 +575,11 @@ void addRender(CLI::App& app, cli::CommandBody& body) {
   sub->add_flag("--hide-rattlers", o->hideRattlers, "hide rattlers (default: drawn dimmed)");
   sub->add_flag("--bench", o->bench, "print ms per frame (build and render) on stderr");
   sub->add_flag("--live", o->live, "simulate procedure D from the packing and render as it runs (no big run file)");
-  sub->add_option("--inertia", o->inertia, "--live: inertial number I")->check(cli::physical(cli::Quantity::Inertia));
-  sub->add_option("--strain", o->strain, "--live: shear strain to reach")->check(cli::physical(cli::Quantity::Strain));
+  const cli::ControlOptions live = cli::addControl(sub, o->liveRun.control, cli::kInertia | cli::kStrain);
+  live.inertia->description("--live: inertial number I");
+  live.strain->description("--live: shear strain to reach");
   sub->add_option("--live-frames", o->liveFrames, "--live / --slider: frames to render")->check(CLI::Range(1, 100000))->capture_default_str();
-  cli::addThreads(sub, o->threads, "--live: OpenMP threads");
+  cli::addThreads(sub, o->liveRun.threads, "--live: OpenMP threads");
   sub->add_flag("--slider", o->slider, "render the bumpy slider pushed by a piston (toy model) instead of a run");
   auto* profile = sub->add_option("--profile", o->profile,
                                   "--slider / --view analogy: sine, sawtooth, fourier:a1,b1,..., equivalent:muS,muD, table:FILE.csv")

@@ -16,14 +16,10 @@ namespace {
 struct ShearOptions {
   std::string input;
   std::string resume;
-  double inertia = 0;
-  double strain = 0;
-  double sigma22 = 1.0;
-  uint64_t sampleEvery = 0;
-  double snapshotEvery = 0;
-  int threads = 1;
-  double delta = 0, cellMass = 0;
-  double checkpointSeconds = 120;
+  /// The control and output flags; the material and the cell come from the packing, except
+  /// --delta and --cell-mass when given (`numerics`).
+  RunDescription run;
+  cli::CellOptions numerics;
   std::string start = kAffineStartDefault ? "affine" : "rest";
   bool startGiven = false;
   std::string output;
@@ -37,42 +33,39 @@ int runShear(const ShearOptions& o) {
   installStopHandler();
   io::RunData run;
   std::string outPath;
-  double target = o.strain;
+  const RunDescription& req = o.run;
+  double target = req.control.targetStrain;
   io::OutputLock lock;
   if (!o.resume.empty()) {
-    if (!o.input.empty() || !o.output.empty() || o.inertia > 0 || o.sampleEvery > 0 || o.snapshotEvery > 0 ||
-        o.delta > 0 || o.cellMass > 0 || o.startGiven)
+    if (!o.input.empty() || !o.output.empty() || req.control.inertia > 0 || req.output.sampleEvery > 0 ||
+        req.output.snapshotEveryStrain > 0 || o.numerics.delta->count() || o.numerics.cellMass->count() || o.startGiven)
       throw cli::InputError("--resume continues a run in place: only --strain, --threads and --json may be given");
     lock = guardOutput(o.resume);  // a second writer or resumer of the same run is refused
     run = readRunOrFail(o.resume);
-    if (run.params.procedure != "D" || !run.checkpoint)
+    if (run.params.control.procedure != "D" || !run.checkpoint)
       throw cli::InputError("'" + o.resume + "' is not a procedure-D run with a checkpoint");
     outPath = o.resume;
-    if (target == 0) target = run.params.targetStrain;
-    run.params.targetStrain = target;
+    if (target == 0) target = run.params.control.targetStrain;
+    run.params.control.targetStrain = target;
   } else {
     requirePackingAndOutput(o.input, o.output);
-    if (!(o.inertia > 0)) throw cli::InputError("--inertia is required and must be > 0");
-    if (!(o.strain > 0)) throw cli::InputError("--strain is required and must be > 0");
+    if (!(req.control.inertia > 0)) throw cli::InputError("--inertia is required and must be > 0");
+    if (!(req.control.targetStrain > 0)) throw cli::InputError("--strain is required and must be > 0");
     lock = guardOutput(o.output, {o.input});
-    run = runFromPacking(o.input, "D", o.threads);
-    run.params.inertia = o.inertia;
-    run.params.targetStrain = o.strain;
-    run.params.pressure = o.sigma22;
-    run.params.sampleEvery = o.sampleEvery;
-    run.params.snapshotEveryStrain = o.snapshotEvery;
-    if (o.delta > 0) run.params.timeStepFactor = o.delta;
-    if (o.cellMass > 0) run.params.cellMassFactor = o.cellMass;
+    run = runFromPacking(o.input, "D", req.threads);
+    run.params.control.inertia = req.control.inertia;
+    run.params.control.targetStrain = req.control.targetStrain;
+    run.params.control.pressure = req.control.pressure;
+    run.params.output.sampleEvery = req.output.sampleEvery;
+    run.params.output.snapshotEveryStrain = req.output.snapshotEveryStrain;
+    if (o.numerics.delta->count()) run.params.cell.timeStepFactor = req.cell.timeStepFactor;
+    if (o.numerics.cellMass->count()) run.params.cell.cellMassFactor = req.cell.cellMassFactor;
     outPath = o.output;
   }
-  SystemDef def = systemDefFrom(run.params);
+  SystemDef def = systemDef(run.params);
   std::unique_ptr<System> sysp = std::make_unique<System>(def, *run.checkpoint);
-  ShearDef d;
-  d.inertia = run.params.inertia;
-  d.sigma22 = run.params.pressure;
+  ShearDef d = shearDef(run.params);
   d.targetStrain = target;
-  d.sampleEvery = run.params.sampleEvery;
-  d.snapshotEveryStrain = run.params.snapshotEveryStrain;
   if (o.resume.empty()) {
     sysp->setControl(shearRateControl(d.inertia, d.sigma22));
     if (o.start == "affine") sysp = std::make_unique<System>(affineStart(def, *sysp, d.inertia));
@@ -94,10 +87,10 @@ int runShear(const ShearOptions& o) {
     std::fprintf(stderr,
                  "procedure D: N = %u, I = %g, kappa = %g, strain %.3f -> %.3f: about %llu steps "
                  "(sqrt(kappa)/I scaling), estimated %s\n",
-                 sys.size(), d.inertia, run.params.kappa, start, target, (unsigned long long)est,
+                 sys.size(), d.inertia, run.params.material.kappa, start, target, (unsigned long long)est,
                  cli::formatDuration(estWall).c_str());
 
-  Checkpointer ckpt(outPath, o.checkpointSeconds);
+  Checkpointer ckpt(outPath, req.output.checkpointSeconds);
   cli::Progress bar("shearing", target - start);
   DriverCallbacks cb;
   cb.progressEvery = 500;
@@ -151,18 +144,11 @@ void addShear(CLI::App& app, cli::CommandBody& body) {
   auto* sub = app.add_subcommand("shear", "Procedure D: shear a packing at constant inertial number I under sigma22 = P");
   sub->add_option("packing", o->input, "packing file from 'beadpack prepare'");
   sub->add_option("--resume", o->resume, "continue this run file in place (up to --strain, default its target)");
-  sub->add_option("--inertia", o->inertia, "inertial number I = shear rate in reduced units (> 0)")->check(cli::physical(cli::Quantity::Inertia));
-  sub->add_option("--strain", o->strain, "total shear strain to reach (> 0)")->check(cli::physical(cli::Quantity::Strain));
-  sub->add_option("--sigma22", o->sigma22, "imposed sigma22 [P]")->check(cli::physical(cli::Quantity::Stress))->capture_default_str();
-  sub->add_option("--sample-every", o->sampleEvery, "steps between time-series rows (0: every strain 0.002)")->check(cli::count(0, 1000000000000ull))
-      ->capture_default_str();
-  sub->add_option("--snapshot-every-strain", o->snapshotEvery, "strain between snapshots (0: start and end only)")
-      ->check(cli::physical(cli::Quantity::StrainStep))->capture_default_str();
-  cli::addThreads(sub, o->threads);
-  sub->add_option("--delta", o->delta, "time-step factor δ (default: the packing's)")->check(cli::inRange(1e-4, 0.2));
-  sub->add_option("--cell-mass", o->cellMass, "cell mass M in units of N m (default: the packing's)")->check(cli::physical(cli::Quantity::CellMass));
-  sub->add_option("--checkpoint-every", o->checkpointSeconds, "seconds between checkpoints")
-      ->check(cli::physical(cli::Quantity::Seconds))->capture_default_str();
+  cli::addControl(sub, o->run.control, cli::kInertia | cli::kStrain | cli::kSigma22);
+  cli::addOutput(sub, o->run.output, cli::kSampleEvery | cli::kSnapshotEvery);
+  cli::addThreads(sub, o->run.threads);
+  o->numerics = cli::addCell(sub, o->run.cell, cli::kDelta | cli::kCellMass, /*inherited=*/true);
+  cli::addOutput(sub, o->run.output, cli::kCheckpointEvery);
   auto* start = sub->add_option("--start", o->start,
                                 "initial bead velocities: affine (v1 = shear rate (x2 - L2/2), the images' flow) or rest")
                     ->check(CLI::IsMember({"affine", "rest"}))->capture_default_str();

@@ -38,7 +38,7 @@ struct SliderOptions {
 // μ* of a procedure-D run: the steady part's mean of -σ12/σ22 (as `beadpack analyze`).
 double dynamicFrictionOf(const std::string& path, double& err) {
   io::RunData run = readRunOrFail(path);
-  if (run.params.procedure != "D" && run.params.procedure != "imported")
+  if (run.params.control.procedure != "D" && run.params.control.procedure != "imported")
     throw cli::InputError("'" + path + "' is not a shear run (procedure D)");
   std::vector<double> mu, s12, phi, z;
   for (const Sample& x : run.series) {

@@ -15,14 +15,13 @@ namespace bp::app {
 namespace {
 struct StaticOptions {
   std::string input, output, resume;
-  double dtau = 0.005;
-  uint64_t budget = 50000000;
+  /// --dtau, the step budget per increment, --threads and --checkpoint-every; the rest of the
+  /// description comes from the packing.
+  RunDescription run;
   double maxStrain = 0;
-  double flowStrain = 0.5;
-  double crystalThreshold = 0.3;
+  double flowStrain = StaticDef{}.flowStrain;
+  double crystalThreshold = StaticDef{}.crystalThreshold;
   bool stopAtCrystal = false;
-  int threads = 1;
-  double checkpointSeconds = 120;
   bool json = false;
 };
 
@@ -81,12 +80,12 @@ nlohmann::json staticResults(const io::RunData& run, const StaticDriver& drv, bo
 io::RunData startRun(const StaticOptions& o, StaticDef& d, io::OutputLock& lock) {
   requirePackingAndOutput(o.input, o.output);
   lock = guardOutput(o.output, {o.input});  // not a device/folder/the input; a second writer is refused
-  io::RunData run = runFromPacking(o.input, "S", o.threads);
-  run.params.tauStep = o.dtau;
-  run.params.maxStepsPerIncrement = o.budget;
-  d.pressure = run.params.pressure;
-  d.tauStep = o.dtau;
-  d.maxStepsPerIncrement = o.budget;
+  io::RunData run = runFromPacking(o.input, "S", o.run.threads);
+  run.params.control.tauStep = o.run.control.tauStep;
+  run.params.control.stepBudget = o.run.control.stepBudget;
+  d.pressure = run.params.control.pressure;
+  d.tauStep = o.run.control.tauStep;
+  d.maxStepsPerIncrement = o.run.control.stepBudget;
   d.maxStrainPerIncrement = o.maxStrain;
   d.flowStrain = o.flowStrain;
   d.crystalThreshold = o.crystalThreshold;
@@ -105,10 +104,10 @@ io::RunData resumeRun(const StaticOptions& o, StaticDef& d, const CLI::App& sub,
   if (!o.input.empty()) throw cli::InputError("--resume continues a run in place: give no packing file");
   lock = guardOutput(o.resume);  // a second writer or resumer of the same run is refused
   io::RunData run = readRunOrFail(o.resume);
-  if (run.params.procedure != "S" || !run.checkpoint || !run.staticProgress)
+  if (run.params.control.procedure != "S" || !run.checkpoint || !run.staticProgress)
     throw cli::InputError("'" + o.resume + "' is not a resumable procedure-S run (beadpack static)");
   if (run.staticProgress->state.finished) throw cli::InputError("'" + o.resume + "' is finished: nothing to resume");
-  if (sub.count("--threads")) run.params.threads = o.threads;
+  if (sub.count("--threads")) run.params.threads = o.run.threads;
   d = run.staticProgress->def;
   // The one rule a resume may add: it cannot change μ_stat, only skip the crystal's τ_max.
   if (o.stopAtCrystal) d.stopAtCrystal = run.staticProgress->def.stopAtCrystal = true;
@@ -127,19 +126,19 @@ int runStatic(const StaticOptions& o, const CLI::App& sub) {
   io::RunData run = o.resume.empty() ? startRun(o, d, lock) : resumeRun(o, d, sub, lock);
   const std::string outPath = o.resume.empty() ? o.output : o.resume;
   installStopHandler();
-  SystemDef def = systemDefFrom(run.params);
+  SystemDef def = systemDef(run.params);
   System sys(def, *run.checkpoint);
   StaticDriver drv(sys, d, run.staticProgress->state);
   if (!o.json || cli::stderrIsTty())
     std::fprintf(stderr,
                  "procedure S: N = %u, kappa = %g, dtau = %g, budget %.3g steps per increment%s%s%s\n", sys.size(),
-                 run.params.kappa, d.tauStep, double(d.maxStepsPerIncrement),
+                 run.params.material.kappa, d.tauStep, double(d.maxStepsPerIncrement),
                  d.maxStrainPerIncrement > 0 ? ", opt-in strain cap" : "",
                  d.stopAtCrystal ? ", opt-in stop at the first crystallised increment" : "",
                  o.resume.empty() ? "" : (", resuming at tau = " + std::to_string(drv.tau())).c_str());
   const auto t0 = std::chrono::steady_clock::now();
   const uint64_t steps0 = sys.stepCount();
-  Checkpointer ckpt(outPath, o.checkpointSeconds);
+  Checkpointer ckpt(outPath, o.run.output.checkpointSeconds);
   auto store = [&] {
     run.checkpoint = sys.state();
     run.staticProgress->state = drv.state();
@@ -216,11 +215,7 @@ void addStatic(CLI::App& app, cli::CommandBody& body) {
   auto* sub = app.add_subcommand("static", "Procedure S: stepwise shear stress, static friction mu_stat");
   sub->add_option("packing", o->input, "packing file from 'beadpack prepare'");
   sub->add_option("--resume", o->resume, "continue this procedure-S run file in place (from its last checkpoint)");
-  sub->add_option("--dtau", o->dtau, "shear stress increment δτ [P], in (0, 1)")
-      ->check(cli::physical(cli::Quantity::StressStep))->capture_default_str();
-  sub->add_option("--max-steps-per-increment", o->budget,
-                  "step budget per increment (the paper's 5e7); a failing increment may flow and re-jam within it")
-      ->check(cli::count(1, 1ull << 50))->capture_default_str();
+  cli::addControl(sub, o->run.control, cli::kTauStep | cli::kStepBudget, "S");
   sub->add_option("--max-strain-per-increment", o->maxStrain,
                   "opt-in, not in the paper: an increment straining more than this fails at once (default: no cap)")
       ->check(cli::physical(cli::Quantity::Strain));
@@ -233,11 +228,10 @@ void addStatic(CLI::App& app, cli::CommandBody& body) {
   sub->add_flag("--stop-at-crystal", o->stopAtCrystal,
                 "opt-in, not in the paper: end the run at the first increment that equilibrates crystallised "
                 "(mu_stat is fixed by then; the crystal's own tau_max is not measured). Also allowed with --resume");
-  sub->add_option("--threads", o->threads, "OpenMP threads")->check(CLI::Range(1, 256))->capture_default_str();
-  sub->add_option("--checkpoint-every", o->checkpointSeconds, "seconds between checkpoints inside an increment")
-      ->check(cli::physical(cli::Quantity::Seconds))->capture_default_str();
+  cli::addThreads(sub, o->run.threads);
+  cli::addOutput(sub, o->run.output, cli::kCheckpointEvery);
   sub->add_option("-o,--output", o->output, "output file (HDF5)");
-  sub->add_flag("--json", o->json, "print results as JSON on stdout");
+  cli::addJson(sub, o->json);
   sub->callback([o, sub, &body] { body = [o, sub] { return runStatic(*o, *sub); }; });
 }
 

@@ -42,14 +42,12 @@ using namespace sweep;
 // ---------------------------------------------------------------------------------------
 struct SweepOptions {
   std::string preset, inertia, seeds, sizes, strain, output;
-  unsigned n = 1372;
-  double kappa = reference::kKappa1, zeta = 0.98;
-  int threads = 1;
+  /// N, κ, ζ, threads and the checkpoint cadence: a packing's description (prepare's defaults).
+  RunDescription run = packingDescription();
   bool statics = false, dryRun = false, noReport = false, json = false;
   // --quasistatic: procedure Q (beadpack quasistatic) on each packing, the I = 0 point.
   bool quasistatic = false;
   double qDgamma = 1e-3, qStrain = 0.5;
-  double checkpointSeconds = 120;
   double discard = 1.0;  // strain always left out of the averages
   double rate = 6e6;  // assumed particle-steps/s per thread for the first estimate
 };
@@ -157,24 +155,22 @@ struct PointState {
   uint64_t stepsLeft = 0;
 };
 
-double gasTimeStep(const io::RunParameters& prm, unsigned n, unsigned long long seed) {
-  AssembleDef a;
-  a.n = n;
-  a.phi0 = prm.phi0;
-  a.seed = seed;
-  System s = makeGasSystem(systemDefFrom(prm), a);
+double gasTimeStep(const RunDescription& prm, unsigned n, unsigned long long seed) {
+  RunDescription d = prm;
+  d.cell.n = n;
+  d.cell.seed = seed;
+  System s = makeGasSystem(systemDef(d), assembleDef(d));
   return s.timeStep();
 }
 
-io::RunParameters packingParams(unsigned n, unsigned long long seed, double kappa, double zeta, int threads) {
-  io::RunParameters p;
-  p.procedure = "O";
-  p.n = n;
-  p.kappa = kappa;
-  p.zeta = zeta;
-  p.seed = seed;
-  p.pressure = 1.0;
-  p.maxStepsPerIncrement = 20000000;
+/// A sweep packing's description: `prepare`'s (packingDescription) with the sweep's N, seed,
+/// κ, ζ and threads.
+RunDescription packingParams(unsigned n, unsigned long long seed, double kappa, double zeta, int threads) {
+  RunDescription p = packingDescription();
+  p.cell.n = n;
+  p.material.kappa = kappa;
+  p.material.zeta = zeta;
+  p.cell.seed = seed;
   p.threads = threads;
   p.version = kVersion;
   return p;
@@ -186,12 +182,8 @@ bool preparePacking(const fs::path& path, unsigned n, unsigned long long seed, d
                     double checkpointSeconds, nlohmann::json& summary) {
   io::RunData run;
   run.params = packingParams(n, seed, kappa, zeta, threads);
-  AssembleDef a;
-  a.n = n;
-  a.phi0 = run.params.phi0;
-  a.seed = seed;
-  a.maxSteps = run.params.maxStepsPerIncrement;
-  System sys = makeGasSystem(systemDefFrom(run.params), a);
+  const AssembleDef a = assembleDef(run.params);
+  System sys = makeGasSystem(systemDef(run.params), a);
   Checkpointer ckpt(path.string(), checkpointSeconds);
   DriverCallbacks cb;
   cb.progress = [&](const System&) { return !stopRequested(); };
@@ -226,28 +218,23 @@ bool shearPoint(const Folder& F, const Point& p, int threads, double checkpointS
   if (resume) {
     run = readRunOrFail(out.string());
     if (!run.checkpoint) throw cli::InputError(out.string() + " has no checkpoint to resume from");
-    run.params.targetStrain = std::max(run.params.targetStrain, p.strain);
+    run.params.control.targetStrain = std::max(run.params.control.targetStrain, p.strain);
   } else {
     io::RunData pack = readRunOrFail(F.packing(p.n, p.seed).string());
     run.params = pack.params;
-    run.params.procedure = "D";
-    run.params.inertia = p.inertia;
-    run.params.targetStrain = p.strain;
-    run.params.pressure = 1.0;
-    run.params.sampleEvery = 0;
-    run.params.snapshotEveryStrain = p.strain / 5;
+    run.params.control.procedure = "D";
+    run.params.control.inertia = p.inertia;
+    run.params.control.targetStrain = p.strain;
+    run.params.control.pressure = 1.0;  // σ22 = P, the reduced unit
+    run.params.output.sampleEvery = 0;
+    run.params.output.snapshotEveryStrain = p.strain / 5;
     run.params.threads = threads;
     run.params.source = F.packing(p.n, p.seed).string();
     run.params.version = kVersion;
     run.checkpoint = pack.checkpoint;
   }
-  System sys(systemDefFrom(run.params), *run.checkpoint);
-  ShearDef d;
-  d.inertia = run.params.inertia;
-  d.sigma22 = run.params.pressure;
-  d.targetStrain = run.params.targetStrain;
-  d.sampleEvery = run.params.sampleEvery;
-  d.snapshotEveryStrain = run.params.snapshotEveryStrain;
+  System sys(systemDef(run.params), *run.checkpoint);
+  const ShearDef d = shearDef(run.params);
   if (!resume) {
     sys.setControl(shearRateControl(d.inertia, d.sigma22));
     run.snapshots.push_back(takeSnapshot(sys));
@@ -306,20 +293,20 @@ double parseStrain(const std::string& strain) {
   return v;
 }
 
-/// Resolves and checks every list (the preset may also set o.n, o.kappa, o.zeta).
+/// Resolves and checks every list (the preset may also set o.run.cell.n, o.run.material.kappa, o.run.material.zeta).
 SweepLists resolveLists(SweepOptions& o, const std::set<std::string>& given) {
   SweepLists l;
   std::string strain = "auto";
   if (!o.preset.empty()) {
     Preset pr = loadPreset(o.preset);
-    if (pr.packing.n && !given.count("--n")) o.n = *pr.packing.n;
-    if (pr.packing.kappa && !given.count("--kappa")) o.kappa = *pr.packing.kappa;
-    if (pr.packing.zeta && !given.count("--zeta")) o.zeta = *pr.packing.zeta;
+    if (pr.sets("n") && !given.count("--n")) o.run.cell.n = pr.run.cell.n;
+    if (pr.sets("kappa") && !given.count("--kappa")) o.run.material.kappa = pr.run.material.kappa;
+    if (pr.sets("zeta") && !given.count("--zeta")) o.run.material.zeta = pr.run.material.zeta;
     l.inertia = pr.sweep.inertia;
     if (!pr.sweep.seeds.empty()) l.seeds = pr.sweep.seeds;
     l.sizes = pr.sweep.sizes;
     if (pr.sweep.strain) strain = *pr.sweep.strain;
-    if (pr.packing.seed && pr.sweep.seeds.empty()) l.seeds = {*pr.packing.seed};
+    if (pr.sets("seed") && pr.sweep.seeds.empty()) l.seeds = {pr.run.cell.seed};
   }
   if (given.count("--inertia")) l.inertia = parseList<double>(o.inertia, "--inertia");
   for (double I : l.inertia) {
@@ -339,7 +326,7 @@ SweepLists resolveLists(SweepOptions& o, const std::set<std::string>& given) {
     if (!(I > 0) || I > 10) throw cli::InputError("--inertia: " + fmtI(I) + " must be in (0, 10]");
   for (unsigned n : l.sizes)
     if (n < 2) throw cli::InputError("--sizes: N must be >= 2");
-  if (l.sizes.empty()) l.sizes = {o.n};
+  if (l.sizes.empty()) l.sizes = {o.run.cell.n};
   l.fixedStrain = parseStrain(strain);
   if (o.output.empty()) throw cli::InputError("give the sweep folder with -o DIR");
   return l;
@@ -381,7 +368,7 @@ struct SweepRun {
   int nDone = 0, nPartial = 0, nNew = 0, nPack = 0, failed = 0;
   std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
   double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); }
-  double rate() const { return o.rate * o.threads; }
+  double rate() const { return o.rate * o.run.threads; }
   SweepRun(const SweepOptions& opts, const Folder& folder) : o(opts), F(folder) {}
 };
 
@@ -389,14 +376,14 @@ struct SweepRun {
 /// fills R.states and R.packReady.
 void checkExisting(SweepRun& R, const std::vector<Point>& pts, const nlohmann::json& manifest) {
   const SweepOptions& o = R.o;
-  io::RunParameters prm0 = packingParams(2, 1, o.kappa, o.zeta, o.threads);
+  RunDescription prm0 = packingParams(2, 1, o.run.material.kappa, o.run.material.zeta, o.run.threads);
   for (const Point& p : pts) {
     const fs::path pp = R.F.packing(p.n, p.seed);
     if (!R.packReady.count({p.n, p.seed})) {
       bool ready = false;
       if (fs::exists(pp)) {
         io::RunData d = readRunOrFail(pp.string());
-        checkBelongs(d, pp, p.n, p.seed, o.kappa, o.zeta, 0);
+        checkBelongs(d, pp, p.n, p.seed, o.run.material.kappa, o.run.material.zeta, 0);
         ready = isEquilibratedPacking(d);
       }
       R.packReady[{p.n, p.seed}] = ready;
@@ -406,13 +393,13 @@ void checkExisting(SweepRun& R, const std::vector<Point>& pts, const nlohmann::j
     const fs::path rp = R.F.run(p);
     if (fs::exists(rp)) {
       io::RunData d = readRunOrFail(rp.string());
-      checkBelongs(d, rp, p.n, p.seed, o.kappa, o.zeta, p.inertia);
+      checkBelongs(d, rp, p.n, p.seed, o.run.material.kappa, o.run.material.zeta, p.inertia);
       if (!d.checkpoint) throw cli::InputError(rp.string() + " has no checkpoint: remove it to rerun this point");
       st.exists = true;
       st.strainNow = d.checkpoint->strain;
       st.dt = d.checkpoint->dt;
       // A point asked for with a shorter strain than already reached is done (never truncated).
-      st.p.strain = std::max(p.strain, d.params.targetStrain);
+      st.p.strain = std::max(p.strain, d.params.control.targetStrain);
       for (auto& q : manifest["points"])
         if (q["n"].get<unsigned>() == p.n && q["seed"].get<unsigned long long>() == p.seed &&
             near(q["inertia"].get<double>(), p.inertia))
@@ -443,10 +430,10 @@ void checkExistingQ(SweepRun& R, const std::vector<QPoint>& qs, const nlohmann::
     const fs::path qp = R.F.quasistatic(q);
     if (fs::exists(qp)) {
       io::RunData d = readRunOrFail(qp.string());
-      checkBelongsQ(d, qp, q, o.kappa, o.zeta);
+      checkBelongsQ(d, qp, q, o.run.material.kappa, o.run.material.zeta);
       st.exists = true;
       st.strainNow = d.checkpoint->strain;
-      st.q.strain = std::max(st.q.strain, d.params.targetStrain);
+      st.q.strain = std::max(st.q.strain, d.params.control.targetStrain);
       st.done = st.strainNow >= st.q.strain - 1e-9;
     }
     const double steps = std::ceil((st.q.strain - st.strainNow) / q.dgamma - 1e-6);
@@ -462,7 +449,7 @@ void planAndEstimate(SweepRun& R) {
   for (auto& [key, ready] : R.packReady)
     if (!ready) {
       ++R.nPack;
-      R.work += packingWork(o.kappa, key.first);
+      R.work += packingWork(o.run.material.kappa, key.first);
     }
   for (auto& s : R.states) {
     R.work += double(s.stepsLeft) * s.p.n;
@@ -492,7 +479,7 @@ void planAndEstimate(SweepRun& R) {
                  q.done ? "  done" : q.exists ? "  (resume)" : "", est);
   }
   std::fprintf(stderr, "estimated %s at %.2g particle-steps/s (%d thread%s)%s\n", cli::formatDuration(R.work / rate).c_str(),
-               rate, o.threads, o.threads > 1 ? "s" : "", o.statics ? ", procedure S (--static) not included" : "");
+               rate, o.run.threads, o.run.threads > 1 ? "s" : "", o.statics ? ", procedure S (--static) not included" : "");
 }
 
 /// Procedure O on every packing not yet equilibrated.
@@ -502,9 +489,9 @@ void preparePackings(SweepRun& R) {
     if (ready || stopRequested()) continue;
     std::fprintf(stderr, "preparing %s (procedure O) ...\n", packName(key.first, key.second).c_str());
     nlohmann::json sum;
-    const bool ok = preparePacking(R.F.packing(key.first, key.second), key.first, key.second, o.kappa, o.zeta, o.threads,
-                                   o.checkpointSeconds, sum);
-    R.doneWork += packingWork(o.kappa, key.first);
+    const bool ok = preparePacking(R.F.packing(key.first, key.second), key.first, key.second, o.run.material.kappa, o.run.material.zeta, o.run.threads,
+                                   o.run.output.checkpointSeconds, sum);
+    R.doneWork += packingWork(o.run.material.kappa, key.first);
     std::fprintf(stderr, "  %s: Phi %.5f, z %.3f, %llu steps, %s\n", ok ? "equilibrated" : "NOT equilibrated",
                  sum.value("phi", 0.0), sum.value("z", 0.0), (unsigned long long)sum.value("steps", uint64_t(0)),
                  cli::formatDuration(sum.value("wall_seconds", 0.0)).c_str());
@@ -527,7 +514,7 @@ void runOnePoint(SweepRun& R, const PointState& s, int k, int todo, cli::Progres
   nlohmann::json res;
   const double span = s.p.strain - s.strainNow, base = R.doneWork;
   const double pw = double(s.stepsLeft) * s.p.n;
-  const bool ok = shearPoint(R.F, s.p, o.threads, o.checkpointSeconds,
+  const bool ok = shearPoint(R.F, s.p, o.run.threads, o.run.output.checkpointSeconds,
                              [&](double dg, double mu) {
                                char extra[96];
                                std::snprintf(extra, sizeof extra, " %s strain %.3f mu %.3f", s.p.name().c_str(),
@@ -625,7 +612,7 @@ void runStatics(SweepRun& R) {
     const std::vector<std::string> args =
         resume ? std::vector<std::string>{"static", "--resume", sp.string(), "--json"}
                : std::vector<std::string>{"static", R.F.packing(key.first, key.second).string(), "--threads",
-                                          std::to_string(o.threads), "--json", "-o", sp.string()};
+                                          std::to_string(o.run.threads), "--json", "-o", sp.string()};
     const int rc = runSelf(args, sp.string() + ".json");
     if (rc == 130) R.childInterrupted = true;
     else if (rc != 0) std::fprintf(stderr, "  procedure S failed (rc %d)\n", rc), ++R.failed;
@@ -647,8 +634,8 @@ void runQuasistaticRuns(SweepRun& R) {
       continue;
     }
     const fs::path qp = R.F.quasistatic(s.q);
-    const std::string strain = fmtI(s.q.strain), threads = std::to_string(o.threads),
-                      every = fmtI(o.checkpointSeconds);
+    const std::string strain = fmtI(s.q.strain), threads = std::to_string(o.run.threads),
+                      every = fmtI(o.run.output.checkpointSeconds);
     std::vector<std::string> args{"quasistatic"};
     if (s.exists)
       args.insert(args.end(), {"--resume", qp.string()});
@@ -718,7 +705,7 @@ int runSweep(const SweepOptions& o0, const std::set<std::string>& given, const s
       for (auto s : lists.seeds) qs.push_back({n, s, o.qDgamma, o.qStrain});
 
   // Check everything already there before touching anything.
-  nlohmann::json manifest = mergeManifest(F, o.kappa, o.zeta, pts);
+  nlohmann::json manifest = mergeManifest(F, o.run.material.kappa, o.run.material.zeta, pts);
   mergeQManifest(manifest, qs);
   SweepRun R(o, F);
   checkExisting(R, pts, manifest);
@@ -775,15 +762,13 @@ void addSweep(CLI::App& app, cli::CommandBody& body) {
   auto* sub = app.add_subcommand("sweep", "Sweep procedure D over inertial numbers (or sizes), resumable; fits and report");
   sub->add_option("--preset", o->preset, "take the lists from a preset's [sweep] and [packing] tables (flags override)");
   sub->add_option("--inertia", o->inertia, "comma-separated inertial numbers, e.g. 0.3,0.1,0.032,0.01,0.0032");
-  sub->add_option("--n", o->n, "number of beads")->check(CLI::Range(2u, 10000000u))->capture_default_str();
+  cli::addCell(sub, o->run.cell, cli::kN);
   sub->add_option("--sizes", o->sizes, "comma-separated N values (instead of --n), e.g. 500,1372,4000");
-  sub->add_option("--kappa", o->kappa, "stiffness number κ")->check(cli::physical(cli::Quantity::Kappa))->capture_default_str();
-  sub->add_option("--zeta", o->zeta, "viscous damping ζ")->check(cli::physical(cli::Quantity::Zeta))->capture_default_str();
+  cli::addMaterial(sub, o->run.material, cli::kKappa | cli::kZeta);
   sub->add_option("--seeds", o->seeds, "comma-separated packing seeds (default 1)");
   sub->add_option("--strain", o->strain, "strain per point: 'auto' (10 (I/0.0032)^0.2 within [5, 30]) or a number");
-  cli::addThreads(sub, o->threads);
-  sub->add_option("--checkpoint-every", o->checkpointSeconds, "seconds between checkpoints")
-      ->check(cli::physical(cli::Quantity::Seconds))->capture_default_str();
+  cli::addThreads(sub, o->run.threads);
+  cli::addOutput(sub, o->run.output, cli::kCheckpointEvery);
   sub->add_option("--rate", o->rate, "assumed particle-steps/s per thread for the first time estimate")
       ->check(cli::inRange(1e3, 1e12))->capture_default_str();
   sub->add_option("--discard", o->discard, "strain left out of every average, at least (the start-up transient)")

@@ -9,6 +9,7 @@
 #include <iterator>
 #include <sstream>
 #include <set>
+#include <type_traits>
 #include <toml++/toml.h>
 
 #include "cli.h"
@@ -145,6 +146,52 @@ std::string settingsToml(const std::string& title, const std::string& lesson, do
   return out;
 }
 
+namespace {
+// The run tables of a preset: a TOML table and key → the run description's field (its schema
+// key, beadpack/run_description.h), with the range a preset may give it.
+struct RunKey {
+  const char* table;
+  const char* key;
+  const char* field;
+  double lo, hi;
+};
+constexpr RunKey kRunKeys[] = {
+    {"packing", "n", "n", 2, 1e7},
+    {"packing", "kappa", "kappa", 1e-3, 1e12},
+    {"packing", "zeta", "zeta", 0, 100},
+    {"packing", "seed", "seed", 0, 9e15},
+    {"packing", "phi0", "phi0", 1e-3, 0.4},
+    {"packing", "damping", "damping", 0, 0},
+    {"shear", "inertia", "inertia", 1e-9, 10},
+    {"shear", "strain", "target_strain", 1e-6, 1e6},
+    {"shear", "sample_every", "sample_every", 0, 1e12},
+    {"shear", "snapshot_every_strain", "snapshot_every_strain", 0, 1e6},
+    {"static", "dtau", "tau_step", 1e-9, 10},
+    {"static", "max_steps_per_increment", "max_steps_per_increment", 1, 1e15},
+};
+
+// One run table into pr.run: only its keys, each with its type and range.
+void readRunTable(const Reader& r, const toml::table& t, const std::string& table, Preset& pr) {
+  std::set<std::string> allowed;
+  for (const RunKey& k : kRunKeys)
+    if (table == k.table) allowed.insert(k.key);
+  r.onlyKeys(t, table, allowed);
+  for (const RunKey& k : kRunKeys) {
+    if (table != k.table || !t.get(k.key)) continue;
+    forEachStoredField(pr.run, [&](const char* field, auto& value, bool) {
+      using T = std::decay_t<decltype(value)>;
+      if (std::string(field) != k.field) return;
+      if constexpr (std::is_same_v<T, std::string>) value = *r.str(t, k.key, table);
+      else if constexpr (std::is_same_v<T, bool>) r.fail("[" + table + "] " + k.key + ": not a preset key");
+      else value = *r.num<T>(t, k.key, table, k.lo, k.hi);
+    });
+    pr.runKeys.insert(k.field);
+  }
+  const std::string& d = pr.run.material.damping;
+  if (pr.sets("damping") && d != "secant" && d != "tangent") r.fail("[packing] damping must be \"secant\" or \"tangent\"");
+}
+}  // namespace
+
 Preset parsePreset(const std::string& text, const std::string& source, const std::string& name) {
   Reader r{source};
   toml::table root;
@@ -161,29 +208,8 @@ Preset parsePreset(const std::string& text, const std::string& source, const std
   r.onlyKeys(root, "", {"title", "description", "packing", "shear", "static", "sweep", "slider", "view", "gui"});
   pr.title = r.str(root, "title", "").value_or(pr.name);
   pr.description = r.str(root, "description", "").value_or("");
-  if (auto t = r.sub(root, "packing")) {
-    r.onlyKeys(*t, "packing", {"n", "kappa", "zeta", "seed", "phi0", "damping"});
-    pr.packing.n = r.num<unsigned>(*t, "n", "packing", 2, 1e7);
-    pr.packing.kappa = r.num<double>(*t, "kappa", "packing", 1e-3, 1e12);
-    pr.packing.zeta = r.num<double>(*t, "zeta", "packing", 0, 100);
-    pr.packing.seed = r.num<unsigned long long>(*t, "seed", "packing", 0, 9e15);
-    pr.packing.phi0 = r.num<double>(*t, "phi0", "packing", 1e-3, 0.4);
-    pr.packing.damping = r.str(*t, "damping", "packing");
-    if (pr.packing.damping && *pr.packing.damping != "secant" && *pr.packing.damping != "tangent")
-      r.fail("[packing] damping must be \"secant\" or \"tangent\"");
-  }
-  if (auto t = r.sub(root, "shear")) {
-    r.onlyKeys(*t, "shear", {"inertia", "strain", "sample_every", "snapshot_every_strain"});
-    pr.shear.inertia = r.num<double>(*t, "inertia", "shear", 1e-9, 10);
-    pr.shear.strain = r.num<double>(*t, "strain", "shear", 1e-6, 1e6);
-    pr.shear.sampleEvery = r.num<unsigned long long>(*t, "sample_every", "shear", 0, 1e12);
-    pr.shear.snapshotEveryStrain = r.num<double>(*t, "snapshot_every_strain", "shear", 0, 1e6);
-  }
-  if (auto t = r.sub(root, "static")) {
-    r.onlyKeys(*t, "static", {"dtau", "max_steps_per_increment"});
-    pr.statics.dtau = r.num<double>(*t, "dtau", "static", 1e-9, 10);
-    pr.statics.maxStepsPerIncrement = r.num<unsigned long long>(*t, "max_steps_per_increment", "static", 1, 1e15);
-  }
+  for (const char* table : {"packing", "shear", "static"})
+    if (auto t = r.sub(root, table)) readRunTable(r, *t, table, pr);
   if (auto t = r.sub(root, "sweep")) {
     r.onlyKeys(*t, "sweep", {"inertia", "seeds", "sizes", "strain"});
     pr.sweep.inertia = r.list<double>(*t, "inertia", "sweep", 1e-9, 10);

@@ -1,5 +1,8 @@
 // Presets: TOML files in assets/presets/ (or any path) that fill the same parameters as
-// the command-line flags. Schema (every table and key optional):
+// the command-line flags. The tables [packing], [shear] and [static] are a file of the run
+// description (beadpack/run_description.h): each key fills one of its fields (kRunKeys in
+// presets.cpp: [shear] strain is target_strain, [static] dtau is tau_step), read into
+// Preset::run with the keys it set in Preset::runKeys. Schema (every table and key optional):
 //
 //   title = "Classroom: shear a small bead pack"       # one line
 //   description = "what it reproduces, how long it takes here"
@@ -18,27 +21,22 @@
 #pragma once
 
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
+
+#include "beadpack/run_description.h"
 
 namespace bp::app {
 
 struct Preset {
   std::string name, path, title, description;
-  struct Packing {
-    std::optional<unsigned> n;
-    std::optional<double> kappa, zeta, phi0;
-    std::optional<unsigned long long> seed;
-    std::optional<std::string> damping;
-  } packing;
-  struct Shear {
-    std::optional<double> inertia, strain, snapshotEveryStrain;
-    std::optional<unsigned long long> sampleEvery;
-  } shear;
-  struct Static {
-    std::optional<double> dtau;
-    std::optional<unsigned long long> maxStepsPerIncrement;
-  } statics;
+  /// [packing], [shear], [static]: the run description they describe (the struct's defaults
+  /// where they say nothing) and the schema keys (forEachStoredField) of the fields they set.
+  RunDescription run;
+  std::set<std::string> runKeys;
+  /// True when the preset gives the field of schema key `key` ("kappa", "target_strain", ...).
+  bool sets(const std::string& key) const { return runKeys.count(key) > 0; }
   struct Sweep {
     std::vector<double> inertia;
     std::vector<unsigned long long> seeds;

@@ -5,6 +5,8 @@
 #include <csignal>
 #include <filesystem>
 
+#include "beadpack/reference/paper.h"
+
 namespace bp::app {
 
 namespace {
@@ -12,22 +14,13 @@ volatile std::sig_atomic_t gStop = 0;
 void onSignal(int) { gStop = 1; }
 }  // namespace
 
-MaterialDef materialDefFrom(double kappa, double zeta, const std::string& damping, bool clampTensile) {
-  MaterialDef m;
-  m.stiffnessNumber = kappa;
-  m.viscousDamping = zeta;
-  m.dampingForm = damping == "tangent" ? DampingForm::Tangent : DampingForm::Secant;
-  m.clampTensile = clampTensile;
-  return m;
-}
-
-SystemDef systemDefFrom(const io::RunParameters& p) {
-  SystemDef d;
-  d.material = materialDefFrom(p.kappa, p.zeta, p.damping, p.clampTensile);
-  d.timeStepFactor = p.timeStepFactor;
-  d.cellMassFactor = p.cellMassFactor;
-  d.skin = p.skin;
-  d.threads = p.threads;
+RunDescription packingDescription() {
+  RunDescription d;
+  d.control.procedure = "O";
+  // The command-level default of a packing's κ: the paper's κ1 (its main series, Tables III-IX;
+  // docs/cli.md, "Defaults"). A packing fixes κ for every run sheared from it.
+  d.material.kappa = reference::kKappa1;
+  d.control.stepBudget = defaultStepBudget("O");
   return d;
 }
 
@@ -94,7 +87,7 @@ bool Checkpointer::checkpointAndContinue(io::RunData& run, const std::function<S
 }
 
 bool isEquilibratedPacking(const io::RunData& d) {
-  if (d.params.procedure != "O" || !d.checkpoint || d.resultsJson.empty()) return false;
+  if (d.params.control.procedure != "O" || !d.checkpoint || d.resultsJson.empty()) return false;
   auto j = nlohmann::json::parse(d.resultsJson, nullptr, false);
   return !j.is_discarded() && j.value("equilibrated", false);
 }
@@ -113,7 +106,7 @@ io::RunData runFromPacking(const std::string& input, const std::string& procedur
   if (!pack.checkpoint) throw cli::InputError("'" + input + "' holds no checkpoint (state) to shear");
   io::RunData run;
   run.params = pack.params;
-  run.params.procedure = procedure;
+  run.params.control.procedure = procedure;
   run.params.threads = threads;
   run.params.source = input;
   run.params.version = kVersion;
@@ -123,7 +116,7 @@ io::RunData runFromPacking(const std::string& input, const std::string& procedur
 
 double staticFrictionOf(const std::string& path) {
   io::RunData run = readRunOrFail(path);
-  if (run.params.procedure != "S") throw cli::InputError("'" + path + "' is not a procedure-S run (beadpack static)");
+  if (run.params.control.procedure != "S") throw cli::InputError("'" + path + "' is not a procedure-S run (beadpack static)");
   auto j = nlohmann::json::parse(run.resultsJson.empty() ? "{}" : run.resultsJson, nullptr, false);
   if (j.is_discarded() || !j.value("complete", false) || !j.contains("mu_stat"))
     throw cli::InputError("'" + path + "' did not reach tau_max (procedure S incomplete)");

@@ -17,12 +17,10 @@ namespace bp::app {
 
 using bp::kVersion;  // beadpack/version.h: the one version string, from CMake
 
-/// The contact law's definition (Eqs. 1-3) from κ, ζ, the damping form ("secant" or
-/// "tangent") and whether tensile forces are clamped.
-MaterialDef materialDefFrom(double kappa, double zeta, const std::string& damping, bool clampTensile);
-
-/// The engine definition a run's parameters describe.
-SystemDef systemDefFrom(const io::RunParameters& p);
+/// The description of a new packing (procedure O) with the packing commands' defaults
+/// (`prepare`, `sweep`): the run description's, except κ = κ1 (reference::kKappa1, the
+/// paper's main series) and procedure O's step budget (docs/cli.md, "Defaults").
+RunDescription packingDescription();
 
 /// Installs SIGINT/SIGTERM handlers that only set a flag; stopRequested() reads it.
 void installStopHandler();

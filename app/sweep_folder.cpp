@@ -35,12 +35,12 @@ nlohmann::json readJsonFile(const fs::path& p) {
 void checkBelongs(const io::RunData& d, const fs::path& path, unsigned n, unsigned long long seed, double kappa,
                   double zeta, double inertia) {
   std::string why;
-  if (d.params.n != n) why = "N = " + std::to_string(d.params.n);
-  else if (!near(d.params.kappa, kappa)) why = "kappa = " + fmtI(d.params.kappa);
-  else if (!near(d.params.zeta, zeta)) why = "zeta = " + fmtI(d.params.zeta);
-  else if (d.params.seed != seed) why = "seed = " + std::to_string(d.params.seed);
-  else if (inertia > 0 && (d.params.procedure != "D" || !near(d.params.inertia, inertia)))
-    why = "procedure " + d.params.procedure + ", I = " + fmtI(d.params.inertia);
+  if (d.params.cell.n != n) why = "N = " + std::to_string(d.params.cell.n);
+  else if (!near(d.params.material.kappa, kappa)) why = "kappa = " + fmtI(d.params.material.kappa);
+  else if (!near(d.params.material.zeta, zeta)) why = "zeta = " + fmtI(d.params.material.zeta);
+  else if (d.params.cell.seed != seed) why = "seed = " + std::to_string(d.params.cell.seed);
+  else if (inertia > 0 && (d.params.control.procedure != "D" || !near(d.params.control.inertia, inertia)))
+    why = "procedure " + d.params.control.procedure + ", I = " + fmtI(d.params.control.inertia);
   if (!why.empty())
     throw cli::InputError(path.string() + " belongs to another sweep (" + why +
                           "): use another output folder; nothing was overwritten");
@@ -119,11 +119,11 @@ std::vector<QPoint> manifestQPoints(const nlohmann::json& m) {
 
 void checkBelongsQ(const io::RunData& d, const fs::path& path, const QPoint& q, double kappa, double zeta) {
   checkBelongs(d, path, q.n, q.seed, kappa, zeta, 0);
-  if (d.params.procedure != "Q")
-    throw cli::InputError(path.string() + " is a procedure-" + d.params.procedure +
+  if (d.params.control.procedure != "Q")
+    throw cli::InputError(path.string() + " is a procedure-" + d.params.control.procedure +
                           " run, not procedure Q: use another output folder; nothing was overwritten");
-  if (!near(d.params.strainStep, q.dgamma))
-    throw cli::InputError(path.string() + " was sheared with --q-dgamma " + fmtI(d.params.strainStep) + " (this sweep: " +
+  if (!near(d.params.control.strainStep, q.dgamma))
+    throw cli::InputError(path.string() + " was sheared with --q-dgamma " + fmtI(d.params.control.strainStep) + " (this sweep: " +
                           fmtI(q.dgamma) + "): give that value or use another output folder; nothing was overwritten");
   if (!d.checkpoint || !d.columns.count("iterations"))
     throw cli::InputError(path.string() + " has no procedure-Q checkpoint: remove it to rerun this Q run");

@@ -13,6 +13,7 @@ add_library(beadpack_engine STATIC
   src/fit.cpp
   src/force_network.cpp
   src/quasistatic.cpp
+  src/run_description.cpp
 )
 target_include_directories(beadpack_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

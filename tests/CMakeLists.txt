@@ -16,7 +16,7 @@ foreach(src ${BEADPACK_TESTS})
   if((name MATCHES "^test_toymodel" AND NOT TARGET beadpack_toymodel) OR
      (name MATCHES "^test_(run_file|io)" AND NOT TARGET beadpack_io) OR
      (name MATCHES "^test_render" AND NOT TARGET beadpack_render) OR
-     (name STREQUAL "test_run_analysis" AND NOT TARGET beadpack_app_common))
+     (name MATCHES "^test_run_(analysis|description)$" AND NOT TARGET beadpack_app_common))
     continue()
   endif()
   add_executable(${name} ${src})
@@ -26,8 +26,9 @@ foreach(src ${BEADPACK_TESTS})
       target_link_libraries(${name} PRIVATE ${lib})
     endif()
   endforeach()
-  # The run analysis is tested with its app edge (RunData adapter, toJson, cli::InputError).
-  if(name STREQUAL "test_run_analysis" AND TARGET beadpack_app_common)
+  # The run analysis is tested with its app edge (RunData adapter, toJson, cli::InputError); the
+  # run description with its CLI groups and presets.
+  if(name MATCHES "^test_run_(analysis|description)$" AND TARGET beadpack_app_common)
     target_link_libraries(${name} PRIVATE beadpack_app_common)
   endif()
   target_compile_definitions(${name} PRIVATE BEADPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -52,11 +52,11 @@ struct LammpsResult {
 LammpsResult runLammps(const Snapshot& snap, const MaterialDef& mat, const std::string& name, bool atRest) {
   const std::string dir = scratchDir(name);
   io::RunData run;
-  run.params.procedure = "imported";
-  run.params.n = uint32_t(snap.positions.size());
-  run.params.kappa = mat.stiffnessNumber;
-  run.params.zeta = mat.viscousDamping;
-  run.params.damping = mat.dampingForm == DampingForm::Tangent ? "tangent" : "secant";
+  run.params.control.procedure = "imported";
+  run.params.cell.n = uint32_t(snap.positions.size());
+  run.params.material.kappa = mat.stiffnessNumber;
+  run.params.material.zeta = mat.viscousDamping;
+  run.params.material.damping = mat.dampingForm == DampingForm::Tangent ? "tangent" : "secant";
   run.snapshots.push_back(snap);
   io::writeRunFile(dir + "/pack.h5", run);
   const std::string exp = std::string("'") + BEADPACK_EXE + "' export-lammps '" + dir + "/pack.h5' -o '" + dir +

@@ -40,18 +40,18 @@ Sample shearedSample(double strain, double mu, double sigma22, double phi, doubl
 // + Gaussian noise (σ = 0.005), Φ and z with the same transient shape, σ22 = P (1 ± 0.02).
 io::RunData shearedRun(size_t rows, double dgamma, double transient, uint64_t seed, const std::string& procedure = "D") {
   io::RunData run;
-  run.params.procedure = procedure;
-  run.params.n = 100;
-  run.params.pressure = 2.0;
-  run.params.inertia = procedure == "D" ? 0.05 : 0.0;
-  run.params.strainStep = procedure == "Q" ? dgamma : 0.0;
+  run.params.control.procedure = procedure;
+  run.params.cell.n = 100;
+  run.params.control.pressure = 2.0;
+  run.params.control.inertia = procedure == "D" ? 0.05 : 0.0;
+  run.params.control.strainStep = procedure == "Q" ? dgamma : 0.0;
   Rng rng(seed);
   for (size_t k = 0; k < rows; ++k) {
     const double g = k * dgamma, e = std::exp(-g / 0.1);
     const double mu = 0.1 + transient * e + 0.005 * rng.normal();
-    const double s22 = run.params.pressure * (1 + 0.02 * rng.normal());
+    const double s22 = run.params.control.pressure * (1 + 0.02 * rng.normal());
     run.series.push_back(shearedSample(g, mu, s22, 0.58 - 0.05 * transient * e + 1e-4 * rng.normal(),
-                                       4.2 - transient * e + 0.01 * rng.normal(), run.params.pressure));
+                                       4.2 - transient * e + 0.01 * rng.normal(), run.params.control.pressure));
   }
   return run;
 }
@@ -172,8 +172,8 @@ TEST(RunAnalysis, ForceDensityIntegratesToOneMinusFractionAboveRange) {
 
 TEST(RunAnalysis, PackingReportsItsLastStateAndItsMicrostructure) {
   io::RunData run;
-  run.params.procedure = "O";
-  run.params.n = 108;
+  run.params.control.procedure = "O";
+  run.params.cell.n = 108;
   Sample first, last;
   first.phi = 0.5, last.phi = 0.63, last.mu = 0.01;
   run.series = {first, last};
@@ -269,8 +269,8 @@ TEST(RunAnalysis, ProcedureQStressDropsAndIterations) {
 
 TEST(RunAnalysis, ProcedureSIncrementsAndMuStat) {
   io::RunData run;
-  run.params.procedure = "S";
-  run.params.n = 100;
+  run.params.control.procedure = "S";
+  run.params.cell.n = 100;
   StaticDef def;
   def.pressure = 1.0;
   StaticDriverState st;
@@ -324,13 +324,13 @@ TEST(RunAnalysis, TooFewSamplesOrNoStateThrow) {
   o.fromStrain = 0.9;  // 100 rows to γ = 0.99: 9 left
   EXPECT_THROW(app::analyzeRun(shearedRun(100, 0.01, 0.0, 9), "late.h5", o), cli::InputError);
   io::RunData empty;
-  empty.params.procedure = "O";
+  empty.params.control.procedure = "O";
   EXPECT_THROW(app::analyzeRun(empty, "empty.h5"), cli::InputError);
   // Snapshots but no sample of the state (no series row, no increment): an error, not a read
   // past the end of the series.
   io::RunData snapshotsOnly;
-  snapshotsOnly.params.procedure = "O";
-  snapshotsOnly.params.n = 108;
+  snapshotsOnly.params.control.procedure = "O";
+  snapshotsOnly.params.cell.n = 108;
   snapshotsOnly.snapshots = {fixture::shakenFcc(3, 0.985, 8, 0.0, 0.0)};
   EXPECT_THROW(app::analyzeRun(snapshotsOnly, "snapshots.h5"), cli::InputError);
 }

@@ -111,25 +111,25 @@ void expectSame(const SystemState& a, const SystemState& b) {
   EXPECT_EQ(a.rebuilds, b.rebuilds);
 }
 
-void expectSame(const io::RunParameters& a, const io::RunParameters& b) {
-  EXPECT_EQ(a.procedure, b.procedure);
-  EXPECT_EQ(a.n, b.n);
-  EXPECT_BITS(a.kappa, b.kappa);
-  EXPECT_BITS(a.zeta, b.zeta);
-  EXPECT_EQ(a.damping, b.damping);
-  EXPECT_EQ(a.clampTensile, b.clampTensile);
-  EXPECT_BITS(a.timeStepFactor, b.timeStepFactor);
-  EXPECT_BITS(a.cellMassFactor, b.cellMassFactor);
-  EXPECT_BITS(a.skin, b.skin);
-  EXPECT_EQ(a.seed, b.seed);
-  EXPECT_BITS(a.phi0, b.phi0);
-  EXPECT_BITS(a.pressure, b.pressure);
-  EXPECT_BITS(a.inertia, b.inertia);
-  EXPECT_BITS(a.targetStrain, b.targetStrain);
-  EXPECT_BITS(a.tauStep, b.tauStep);
-  EXPECT_EQ(a.maxStepsPerIncrement, b.maxStepsPerIncrement);
-  EXPECT_EQ(a.sampleEvery, b.sampleEvery);
-  EXPECT_BITS(a.snapshotEveryStrain, b.snapshotEveryStrain);
+void expectSame(const io::RunDescription& a, const io::RunDescription& b) {
+  EXPECT_EQ(a.control.procedure, b.control.procedure);
+  EXPECT_EQ(a.cell.n, b.cell.n);
+  EXPECT_BITS(a.material.kappa, b.material.kappa);
+  EXPECT_BITS(a.material.zeta, b.material.zeta);
+  EXPECT_EQ(a.material.damping, b.material.damping);
+  EXPECT_EQ(a.material.clampTensile, b.material.clampTensile);
+  EXPECT_BITS(a.cell.timeStepFactor, b.cell.timeStepFactor);
+  EXPECT_BITS(a.cell.cellMassFactor, b.cell.cellMassFactor);
+  EXPECT_BITS(a.cell.skin, b.cell.skin);
+  EXPECT_EQ(a.cell.seed, b.cell.seed);
+  EXPECT_BITS(a.cell.phi0, b.cell.phi0);
+  EXPECT_BITS(a.control.pressure, b.control.pressure);
+  EXPECT_BITS(a.control.inertia, b.control.inertia);
+  EXPECT_BITS(a.control.targetStrain, b.control.targetStrain);
+  EXPECT_BITS(a.control.tauStep, b.control.tauStep);
+  EXPECT_EQ(a.control.stepBudget, b.control.stepBudget);
+  EXPECT_EQ(a.output.sampleEvery, b.output.sampleEvery);
+  EXPECT_BITS(a.output.snapshotEveryStrain, b.output.snapshotEveryStrain);
   EXPECT_EQ(a.threads, b.threads);
   EXPECT_EQ(a.source, b.source);
   EXPECT_EQ(a.version, b.version);
@@ -198,24 +198,24 @@ io::RunData fullRun() {
   Rng rng(77);
   io::RunData run;
   auto& p = run.params;
-  p.procedure = "S";
-  p.n = 5;
-  p.kappa = 39000.5;
-  p.zeta = 0.123456789;
-  p.damping = "tangent";
-  p.clampTensile = true;
-  p.timeStepFactor = 0.0375;
-  p.cellMassFactor = 1e-3;
-  p.skin = 0.31;
-  p.seed = 0xfedcba9876543210ull;
-  p.phi0 = 0.27;
-  p.pressure = 2.5;
-  p.inertia = 1e-3;
-  p.targetStrain = 7.5;
-  p.tauStep = 0.0025;
-  p.maxStepsPerIncrement = 123456789012ull;
-  p.sampleEvery = 17;
-  p.snapshotEveryStrain = 0.05;
+  p.control.procedure = "S";
+  p.cell.n = 5;
+  p.material.kappa = 39000.5;
+  p.material.zeta = 0.123456789;
+  p.material.damping = "tangent";
+  p.material.clampTensile = true;
+  p.cell.timeStepFactor = 0.0375;
+  p.cell.cellMassFactor = 1e-3;
+  p.cell.skin = 0.31;
+  p.cell.seed = 0xfedcba9876543210ull;
+  p.cell.phi0 = 0.27;
+  p.control.pressure = 2.5;
+  p.control.inertia = 1e-3;
+  p.control.targetStrain = 7.5;
+  p.control.tauStep = 0.0025;
+  p.control.stepBudget = 123456789012ull;
+  p.output.sampleEvery = 17;
+  p.output.snapshotEveryStrain = 0.05;
   p.threads = 3;
   p.source = "prepared/φ=0.64 run.h5";  // non-ASCII survives (UTF-8)
   p.version = "9.8.7-test";
@@ -229,7 +229,7 @@ io::RunData fullRun() {
     s.cell.Ldot = {value(rng, 8), value(rng, 9), value(rng, 10)};
     s.cell.offset = value(rng, 11);
     s.cell.offsetRate = value(rng, 12);
-    for (uint32_t i = 0; i < p.n; ++i) {
+    for (uint32_t i = 0; i < p.cell.n; ++i) {
       s.positions.push_back({value(rng, int(i)), value(rng, int(i) + 1), value(rng, int(i) + 2)});
       s.velocities.push_back(
           {value(rng, int(i) + 3), value(rng, int(i) + 4), value(rng, int(i) + 5)});
@@ -241,7 +241,7 @@ io::RunData fullRun() {
     run.incrementTau.push_back(0.0025 * double(k + 1));
   }
   SystemState st;
-  st.n = p.n;
+  st.n = p.cell.n;
   st.id = {3, 1, 4, 0, 2};
   for (int g = 0; g < 12; ++g)
     for (uint32_t i = 0; i < st.n; ++i) st.gear[g].push_back(value(rng, g + int(i)));
@@ -308,7 +308,7 @@ TEST(RunFile, RoundTripKeepsEveryFieldBitForBit) {
 TEST(RunFile, EmptyRunStaysEmpty) {
   const std::string path = scratch() + "/empty.h5";
   io::RunData run;
-  run.params.n = 7;
+  run.params.cell.n = 7;
   io::writeRunFile(path, run);
   const io::RunData back = io::readRunFile(path);
   expectSame(run, back);
@@ -344,8 +344,8 @@ TEST(RunFile, CheckpointContinuesBitIdentically) {
   a.step(500);
 
   io::RunData run;
-  run.params.procedure = "D";
-  run.params.n = a.size();
+  run.params.control.procedure = "D";
+  run.params.cell.n = a.size();
   run.checkpoint = a.state();
   const std::string path = scratch() + "/checkpoint.h5";
   io::writeRunFile(path, run);
@@ -367,7 +367,7 @@ TEST(RunFile, SummaryAndDescription) {
   io::writeRunFile(path, fullRun());
   const io::RunSummary s = io::summarizeRunFile(path);
   EXPECT_EQ(s.schemaVersion, io::kSchemaVersion);
-  EXPECT_EQ(s.params.procedure, "S");
+  EXPECT_EQ(s.params.control.procedure, "S");
   EXPECT_EQ(s.seriesRows, 4u);
   EXPECT_EQ(s.snapshots, 3u);
   EXPECT_EQ(s.increments, 2u);
@@ -390,10 +390,10 @@ TEST(RunFile, WriteIsAtomicAndLeavesNoTempFile) {
   EXPECT_FALSE(fs::exists(path + ".tmp"));
   // Overwriting replaces the file whole.
   io::RunData small;
-  small.params.n = 3;
+  small.params.cell.n = 3;
   io::writeRunFile(path, small);
   EXPECT_FALSE(fs::exists(path + ".tmp"));
-  EXPECT_EQ(io::readRunFile(path).params.n, 3u);
+  EXPECT_EQ(io::readRunFile(path).params.cell.n, 3u);
   // A write that fails leaves the previous file untouched and no temporary behind.
   const std::string before = readBytes(path);
   io::RunData bad = fullRun();
@@ -564,7 +564,7 @@ TEST(RunFile, LargeResultsJsonRoundTrips) {
   // Larger than the 64 KiB a compact attribute can hold.
   const std::string path = scratch() + "/big.h5";
   io::RunData run;
-  run.params.n = 2;
+  run.params.cell.n = 2;
   run.resultsJson = "{\"profile\": [";
   for (int k = 0; k < 40000; ++k) run.resultsJson += (k ? ", " : "") + std::to_string(k * 0.001);
   run.resultsJson += "]}";
@@ -575,10 +575,10 @@ TEST(RunFile, LargeResultsJsonRoundTrips) {
 TEST(RunFile, ExtraColumnsAndQuasistaticParametersRoundTrip) {
   const std::string path = scratch() + "/columns.h5";
   io::RunData run = fullRun();
-  run.params.procedure = "Q";
-  run.params.strainStep = 1.25e-4;
-  run.params.forceTolerance = 3e-5;
-  run.params.stressTolerance = 7e-5;
+  run.params.control.procedure = "Q";
+  run.params.control.strainStep = 1.25e-4;
+  run.params.control.forceTolerance = 3e-5;
+  run.params.control.stressTolerance = 7e-5;
   for (size_t k = 0; k < run.series.size(); ++k) {
     run.columns["iterations"].push_back(100.0 + k);
     run.columns["energy"].push_back(0.1 * k + 1e-17);
@@ -587,9 +587,9 @@ TEST(RunFile, ExtraColumnsAndQuasistaticParametersRoundTrip) {
   const io::RunData back = io::readRunFile(path);
   expectSame(run, back);
   EXPECT_EQ(back.columns, run.columns);
-  EXPECT_EQ(back.params.strainStep, 1.25e-4);
-  EXPECT_EQ(back.params.forceTolerance, 3e-5);
-  EXPECT_EQ(back.params.stressTolerance, 7e-5);
+  EXPECT_EQ(back.params.control.strainStep, 1.25e-4);
+  EXPECT_EQ(back.params.control.forceTolerance, 3e-5);
+  EXPECT_EQ(back.params.control.stressTolerance, 7e-5);
   // A file from before procedure Q (no column list, no Q attributes) reads with the defaults.
   editFile(path, [](hid_t f) {
     hid_t g = H5Gopen2(f, "/observables", H5P_DEFAULT);
@@ -601,8 +601,8 @@ TEST(RunFile, ExtraColumnsAndQuasistaticParametersRoundTrip) {
   });
   const io::RunData old = io::readRunFile(path);
   EXPECT_TRUE(old.columns.empty());
-  EXPECT_EQ(old.params.strainStep, 0.0);
-  EXPECT_EQ(old.params.forceTolerance, 1e-4);
+  EXPECT_EQ(old.params.control.strainStep, 0.0);
+  EXPECT_EQ(old.params.control.forceTolerance, 1e-4);
   EXPECT_EQ(old.series.size(), run.series.size());
 }
 

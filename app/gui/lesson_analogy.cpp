@@ -72,12 +72,12 @@ std::shared_ptr<AnalogyRun> loadAnalogyRun(const std::string& path) {
   } catch (const std::exception& e) {
     throw SettingError(std::string("file: ") + e.what());
   }
-  const std::string& proc = r->run.params.procedure;
+  const std::string& proc = r->run.params.control.procedure;
   if (proc != "D" && proc != "Q" && proc != "imported")
     throw SettingError("file: " + path + " is a procedure-" + proc + " run; the analogy needs a sheared one (D or Q)");
   if (r->run.snapshots.empty() || r->run.series.size() < 3)
     throw SettingError("file: " + path + " needs snapshots and a series (shear with --snapshot-every-strain)");
-  r->law = std::make_unique<ContactLaw>(app::systemDefFrom(r->run.params).material);
+  r->law = std::make_unique<ContactLaw>(materialDef(r->run.params.material));
   try {
     app::AnalysisOptions o;
     o.microstructure = false;
@@ -102,10 +102,10 @@ struct SliderChoice {
 
 SliderChoice chooseSlider(const AnalogySettings& s, const AnalogyRun* file = nullptr) {
   SliderChoice c;
-  const unsigned n = file ? file->run.params.n : s.shear.n;
+  const unsigned n = file ? file->run.params.cell.n : s.shear.n;
   c.muStatic = s.muStatic > 0 ? s.muStatic : render::paperStaticFriction(n);
   // A Q run is the limit I = 0 (Eq. 12 gives μ0* there).
-  const double inertia = file ? (file->run.params.procedure == "Q" ? 0.0 : file->run.params.inertia) : s.shear.inertia;
+  const double inertia = file ? (file->run.params.control.procedure == "Q" ? 0.0 : file->run.params.control.inertia) : s.shear.inertia;
   c.muDynamic = s.muDynamic > 0 ? s.muDynamic : render::paperDynamicFriction(inertia);
   std::string src = std::string("μ_S ") + (s.muStatic > 0 ? "set" : "from Eq. 20") + ", μ_D ";
   if (s.muDynamic > 0) src += "set";
@@ -285,8 +285,8 @@ class AnalogyLesson : public Lesson {
     if (!pending_.file.empty())
       ImGui::TextWrapped("Replaying %s (procedure %s, N = %u): the piston follows its strain; each stress drop of "
                          "the series is a fall of the slider.",
-                         pending_.file.c_str(), file_ ? file_->run.params.procedure.c_str() : "?",
-                         file_ ? file_->run.params.n : 0u);
+                         pending_.file.c_str(), file_ ? file_->run.params.control.procedure.c_str() : "?",
+                         file_ ? file_->run.params.cell.n : 0u);
     if (file_ && !pending_.file.empty() && pending_.muDynamic <= 0)
       ImGui::TextWrapped("μ_D = %.4f: the run's μ of `beadpack analyze`%s.", file_->mu,
                          file_->steady ? "" : " (no steady part detected: over analyze's fallback window)");
@@ -408,14 +408,14 @@ class AnalogyLesson : public Lesson {
     for (const Sample& s : run.series)
       if (s.strain <= cursor_ + 1e-12) d.series.push_back(s);
     fillSlider(d);
-    d.phase = run.params.procedure;
-    d.info = {run.params.n, run.params.procedure == "Q" ? 0.0 : run.params.inertia, run.params.kappa, run.params.zeta,
+    d.phase = run.params.control.procedure;
+    d.info = {run.params.cell.n, run.params.control.procedure == "Q" ? 0.0 : run.params.control.inertia, run.params.material.kappa, run.params.material.zeta,
               d.phase};
     d.strain = cursor_;
     d.strainEnd = run.series.back().strain;
     const bool end = cursor_ >= run.series.back().strain;
     d.status = fmt("analogy replay %s (procedure %s): γ = %.4f of %.4f, snapshot %zu/%zu, %zu stress drops, speed %.2g×%s",
-                   fr.path.c_str(), run.params.procedure.c_str(), cursor_, run.series.back().strain, k + 1,
+                   fr.path.c_str(), run.params.control.procedure.c_str(), cursor_, run.series.back().strain, k + 1,
                    run.snapshots.size(), fr.dropStrains.size(), speedW_, end ? ", end of run" : "");
     data_.publish(std::move(d));
   }

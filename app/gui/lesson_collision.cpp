@@ -10,6 +10,7 @@
 #include "beadpack/collision.h"
 #include "beadpack/contact.h"
 #include "beadpack/render/plot.h"
+#include "beadpack/run_description.h"
 #include "gui_util.h"
 #include "lesson.h"
 
@@ -18,8 +19,8 @@ namespace bp::gui {
 namespace {
 
 struct CollisionSettings {
-  double kappa = 8400;     ///< stiffness number κ [-]
-  double zeta = 0.55;      ///< viscous damping ζ [-]
+  double kappa = RunDescription::Material{}.kappa;  ///< stiffness number κ [-] (the run description's)
+  double zeta = 0.55;      ///< viscous damping ζ [-] (the lesson's: e_N ≈ 0.17, visibly inelastic)
   double velocity = 0.01;  ///< impact speed V [√(P a / m)]
 };
 
@@ -46,8 +47,8 @@ class CollisionLesson : public Lesson {
  public:
   ~CollisionLesson() override { stopWorker(); }
   void ApplyPreset(const app::Preset& p) override {
-    if (p.packing.kappa) pending_.kappa = *p.packing.kappa;
-    if (p.packing.zeta) pending_.zeta = *p.packing.zeta;
+    if (p.sets("kappa")) pending_.kappa = p.run.material.kappa;
+    if (p.sets("zeta")) pending_.zeta = p.run.material.zeta;
   }
   void Set(const std::string& k, const std::string& v) override {
     if (k == "kappa") pending_.kappa = parseNumber(k, v, 100, 1e7);

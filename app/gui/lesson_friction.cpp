@@ -60,8 +60,8 @@ LawPoint analysePoint(const io::RunData& run, const std::string& source) {
   o.microstructure = false;
   const analysis::SteadyState st = app::analyzeRun(run, source, o).steady.value();  // throws for an unsheared run
   LawPoint p;
-  p.quasistatic = run.params.procedure == "Q";
-  p.inertia = p.quasistatic ? 0.0 : run.params.inertia;
+  p.quasistatic = run.params.control.procedure == "Q";
+  p.inertia = p.quasistatic ? 0.0 : run.params.control.inertia;
   p.mu = st.mu.mean, p.muErr = st.mu.error;
   p.phi = st.phi.mean, p.phiErr = st.phi.error;
   p.z = st.z.mean;
@@ -94,8 +94,8 @@ std::vector<LawPoint> loadPoints(const std::string& key, const std::vector<std::
     } catch (const std::exception& e) {
       throw SettingError(key + ": " + e.what());
     }
-    const bool sheared = run.params.procedure == "D" || run.params.procedure == "Q" ||
-                         (run.params.procedure == "imported" && run.params.inertia > 0);
+    const bool sheared = run.params.control.procedure == "D" || run.params.control.procedure == "Q" ||
+                         (run.params.control.procedure == "imported" && run.params.control.inertia > 0);
     if (!sheared) continue;  // packings (O), static (S) runs of a sweep folder
     try {
       out.push_back(analysePoint(run, fs::path(f).stem().string()));
@@ -145,7 +145,7 @@ class FrictionLesson : public Lesson {
   void ApplyPreset(const app::Preset& p) override {
     applyShearPreset(pending_.shear, p);
     if (!p.sweep.inertia.empty()) pending_.ladder = checkLadder("preset [sweep] inertia", p.sweep.inertia);
-    else if (p.shear.inertia) pending_.ladder = {*p.shear.inertia};
+    else if (p.sets("inertia")) pending_.ladder = {p.run.control.inertia};
     if (p.sweep.strain && *p.sweep.strain != "auto") Set("strain", *p.sweep.strain);
   }
 
@@ -259,15 +259,15 @@ class FrictionLesson : public Lesson {
 
 io::RunData FrictionLesson::runData() const {
   io::RunData d;
-  d.params.procedure = "D";
-  d.params.n = uint32_t(run_.s.n);
-  d.params.kappa = run_.s.kappa;
-  d.params.zeta = run_.s.zeta;
-  d.params.seed = run_.s.seed;
-  d.params.inertia = run_.s.inertia;
-  d.params.pressure = 1.0;
-  d.params.targetStrain = run_.s.strain;
-  d.params.sampleEvery = run_.sampleEvery;
+  d.params.control.procedure = "D";
+  d.params.cell.n = uint32_t(run_.s.n);
+  d.params.material.kappa = run_.s.kappa;
+  d.params.material.zeta = run_.s.zeta;
+  d.params.cell.seed = run_.s.seed;
+  d.params.control.inertia = run_.s.inertia;
+  d.params.control.pressure = 1.0;
+  d.params.control.targetStrain = run_.s.strain;
+  d.params.output.sampleEvery = run_.sampleEvery;
   d.series = run_.series;
   return d;
 }

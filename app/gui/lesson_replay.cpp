@@ -49,7 +49,7 @@ std::shared_ptr<ReplayFile> loadReplay(const std::string& path) {
   }
   if (r->run.snapshots.empty())
     throw SettingError("file: " + path + " has no snapshots to replay (shear with --snapshot-every-strain, or a packing)");
-  r->law = std::make_unique<ContactLaw>(app::systemDefFrom(r->run.params).material);
+  r->law = std::make_unique<ContactLaw>(materialDef(r->run.params.material));
   return r;
 }
 
@@ -184,7 +184,7 @@ class ReplayLesson : public Lesson {
     }
     const io::RunData& run = file_->run;
     const Snapshot& snap = run.snapshots[index()];
-    render::RunInfo info{run.params.n, run.params.inertia, run.params.kappa, run.params.zeta, run.params.procedure};
+    render::RunInfo info{run.params.cell.n, run.params.control.inertia, run.params.material.kappa, run.params.material.zeta, run.params.control.procedure};
     f.text({A.x + fs, A.y + 1.7f * fs},
            render::titleLine(info, snap.strain) + fmt("   snapshot %zu/%zu", index() + 1, run.snapshots.size()), 1.2f * fs,
            kInk, 0, 1);

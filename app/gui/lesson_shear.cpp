@@ -27,7 +27,7 @@ namespace {
 void applyBandsPreset(ShearSettings& s) {
   s.n = 400;
   s.kappa = 1000;
-  s.zeta = 0.98;
+  s.zeta = RunDescription::Material{}.zeta;
   s.inertia = 0.001;
   s.procedureS = false;
   s.strain = 1.0;

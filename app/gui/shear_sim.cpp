@@ -11,24 +11,25 @@
 namespace bp::gui {
 
 void applyShearPreset(ShearSettings& s, const app::Preset& p) {
-  if (p.packing.n) {
-    if (*p.packing.n > kMaxBeads || *p.packing.n < kMinBeads)
-      throw SettingError("preset '" + p.name + "': n = " + std::to_string(*p.packing.n) +
+  const RunDescription& r = p.run;
+  if (p.sets("n")) {
+    if (r.cell.n > kMaxBeads || r.cell.n < kMinBeads)
+      throw SettingError("preset '" + p.name + "': n = " + std::to_string(r.cell.n) +
                          " is beyond the GUI's range 50..4000 (use the beadpack CLI for larger packings)");
-    s.n = *p.packing.n;
+    s.n = r.cell.n;
   }
-  if (p.packing.kappa) s.kappa = *p.packing.kappa;
-  if (p.packing.zeta) s.zeta = *p.packing.zeta;
-  if (p.packing.seed) s.seed = *p.packing.seed;
-  if (p.packing.phi0) s.phi0 = *p.packing.phi0;
-  if (p.shear.inertia) s.inertia = *p.shear.inertia;
-  if (p.shear.strain) s.strain = *p.shear.strain;
-  if (p.statics.dtau) s.dtau = *p.statics.dtau;
-  if (p.statics.maxStepsPerIncrement) {
-    if (*p.statics.maxStepsPerIncrement < kMinSBudget || *p.statics.maxStepsPerIncrement > kMaxSBudget)
-      throw SettingError("preset '" + p.name + "': max_steps_per_increment = " +
-                         std::to_string(*p.statics.maxStepsPerIncrement) + " is beyond the GUI's range 1000..50000000");
-    s.sBudget = *p.statics.maxStepsPerIncrement;
+  if (p.sets("kappa")) s.kappa = r.material.kappa;
+  if (p.sets("zeta")) s.zeta = r.material.zeta;
+  if (p.sets("seed")) s.seed = r.cell.seed;
+  if (p.sets("phi0")) s.phi0 = r.cell.phi0;
+  if (p.sets("inertia")) s.inertia = r.control.inertia;
+  if (p.sets("target_strain")) s.strain = r.control.targetStrain;
+  if (p.sets("tau_step")) s.dtau = r.control.tauStep;
+  if (p.sets("max_steps_per_increment")) {
+    if (r.control.stepBudget < kMinSBudget || r.control.stepBudget > kMaxSBudget)
+      throw SettingError("preset '" + p.name + "': max_steps_per_increment = " + std::to_string(r.control.stepBudget) +
+                         " is beyond the GUI's range 1000..50000000");
+    s.sBudget = r.control.stepBudget;
   }
 }
 
@@ -66,26 +67,27 @@ std::vector<std::pair<std::string, std::string>> shearSettingList(const ShearSet
           {"skip_o", settingBool(s.skipO)}};
 }
 
-namespace {
-SystemDef systemDefFor(const ShearSettings& s) {
-  SystemDef def;
-  def.material.stiffnessNumber = s.kappa;
-  def.material.viscousDamping = s.zeta;
-  def.threads = s.threads;
-  return def;
+RunDescription describe(const ShearSettings& s) {
+  RunDescription d;
+  d.cell.n = s.n;
+  d.cell.seed = s.seed;
+  d.cell.phi0 = s.phi0;
+  d.material.kappa = s.kappa;
+  d.material.zeta = s.zeta;
+  d.threads = s.threads;
+  d.control.procedure = s.procedureS ? "S" : "D";
+  d.control.inertia = s.inertia;
+  d.control.tauStep = s.dtau;
+  d.control.stepBudget = s.procedureS ? s.sBudget : 0;
+  return d;
 }
-}  // namespace
 
 void ShearRun::reset(const ShearSettings& settings) {
   *this = ShearRun{};
   s = settings;
   skipO = settings.skipO;
-  const SystemDef def = systemDefFor(s);
-  AssembleDef a;
-  a.n = s.n;
-  a.seed = s.seed;
-  a.phi0 = s.phi0;
-  sys = std::make_unique<System>(makeGasSystem(def, a));
+  const RunDescription d = describe(s);
+  sys = std::make_unique<System>(makeGasSystem(systemDef(d), assembleDef(d)));
   sys->setControl(isotropicControl(1.0));
   rateClock = oStart = std::chrono::steady_clock::now();
 }

@@ -12,6 +12,7 @@
 #include "beadpack/measure.h"
 #include "beadpack/procedures.h"
 #include "beadpack/render/views.h"
+#include "beadpack/run_description.h"
 #include "beadpack/system.h"
 #include "presets.h"
 
@@ -23,12 +24,14 @@ inline constexpr unsigned long long kMinSBudget = 1000, kMaxSBudget = 50000000; 
 
 /// What the user chooses (Box2D-style Def: one line and unit per field).
 struct ShearSettings {
+  // κ, ζ, the seed and Φ0 default to the run description's (beadpack/run_description.h);
+  // N and I are the lesson's (the classroom preset's: 400 beads at I = 0.02).
   unsigned n = 400;                 ///< beads [-]; 50..4000
-  double kappa = 8400;              ///< stiffness number κ [-]; 8400 (100 kPa glass) .. 39000
-  double zeta = 0.98;               ///< viscous damping ζ [-]; 0.05..0.98
+  double kappa = RunDescription::Material{}.kappa;  ///< stiffness number κ [-]; 8400 (100 kPa glass) .. 39000
+  double zeta = RunDescription::Material{}.zeta;    ///< viscous damping ζ [-]; 0.05..0.98
   double inertia = 0.02;            ///< inertial number I of procedure D [-]; 1e-3..0.3
-  unsigned long long seed = 1;      ///< RNG seed of the initial gas [-]
-  double phi0 = 0.3;                ///< packing fraction of the initial gas [-]
+  unsigned long long seed = RunDescription::Cell{}.seed;  ///< RNG seed of the initial gas [-]
+  double phi0 = RunDescription::Cell{}.phi0;        ///< packing fraction of the initial gas [-]
   bool procedureS = false;          ///< false: D after O; true: S after O
   double strain = 2.0;              ///< D/S: pause at this accumulated strain [-]
   double dtau = 0.02;               ///< S: τ increment [P]; paper 0.005
@@ -37,6 +40,10 @@ struct ShearSettings {
   int threads = 1;                  ///< OpenMP threads of the engine [-] (1: best on a loaded machine)
   bool skipO = false;               ///< start shearing the gas without waiting for equilibrium (demos)
 };
+
+/// The run description the settings stand for (the packing's N, κ, ζ, seed, Φ0; the threads;
+/// procedure D's I or procedure S's δτ and budget): its engine definitions are the lesson's.
+RunDescription describe(const ShearSettings& s);
 
 /// The packing and shear parts of a preset (throws SettingError, naming the preset).
 void applyShearPreset(ShearSettings& s, const app::Preset& p);

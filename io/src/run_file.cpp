@@ -150,7 +150,7 @@ void writeParticles(hid_t file, const RunData& run) {
   Handle all = h5::createGroup(particles, "all");
   const auto& snaps = run.snapshots;
   const size_t F = snaps.size();
-  const size_t N = run.params.n;
+  const size_t N = run.params.cell.n;
   Clock clock;
   for (const Snapshot& s : snaps) {
     clock.step.push_back(int64_t(s.step));
@@ -207,34 +207,32 @@ void writeObservables(hid_t file, const RunData& run) {
   writeElement(inc, "tau", increments, run.incrementTau.data(), {run.incrementTau.size()});
 }
 
-void writeParameters(hid_t file, const RunParameters& p) {
+// /parameters: the run description's stored fields, one attribute each, under the keys and in
+// the order of bp::forEachStoredField (so the writer and the reader cannot disagree).
+struct ParameterWriter {
+  hid_t g;
+  void operator()(const char* key, const std::string& v, bool) const { h5::writeStringAttr(g, key, v); }
+  void operator()(const char* key, bool v, bool) const { h5::writeAttr<uint8_t>(g, key, v ? 1 : 0); }
+  void operator()(const char* key, uint32_t v, bool) const { h5::writeAttr<uint32_t>(g, key, v); }
+  void operator()(const char* key, uint64_t v, bool) const { h5::writeAttr<uint64_t>(g, key, v); }
+  void operator()(const char* key, int32_t v, bool) const { h5::writeAttr<int32_t>(g, key, v); }
+  void operator()(const char* key, double v, bool) const { h5::writeAttr<double>(g, key, v); }
+};
+
+// A field added with procedure Q (`optional`) keeps its default when a file written before
+// it has none (move_threshold: 0.01, the value those runs used).
+struct ParameterReader {
+  hid_t g;
+  bool absent(const char* key, bool optional) const { return optional && !h5::hasAttr(g, key); }
+  void operator()(const char* key, std::string& v, bool opt) const { if (!absent(key, opt)) v = h5::readStringAttr(g, key); }
+  void operator()(const char* key, bool& v, bool opt) const { if (!absent(key, opt)) v = h5::readAttr<uint8_t>(g, key) != 0; }
+  template <class T>
+  void operator()(const char* key, T& v, bool opt) const { if (!absent(key, opt)) v = h5::readAttr<T>(g, key); }
+};
+
+void writeParameters(hid_t file, const RunDescription& p) {
   Handle g = h5::createGroup(file, "parameters");
-  h5::writeStringAttr(g, "procedure", p.procedure);
-  h5::writeAttr<uint32_t>(g, "n", p.n);
-  h5::writeAttr<double>(g, "kappa", p.kappa);
-  h5::writeAttr<double>(g, "zeta", p.zeta);
-  h5::writeStringAttr(g, "damping", p.damping);
-  h5::writeAttr<uint8_t>(g, "clamp_tensile", p.clampTensile ? 1 : 0);
-  h5::writeAttr<double>(g, "time_step_factor", p.timeStepFactor);
-  h5::writeAttr<double>(g, "cell_mass_factor", p.cellMassFactor);
-  h5::writeAttr<double>(g, "skin", p.skin);
-  h5::writeAttr<uint64_t>(g, "seed", p.seed);
-  h5::writeAttr<double>(g, "phi0", p.phi0);
-  h5::writeAttr<double>(g, "pressure", p.pressure);
-  h5::writeAttr<double>(g, "inertia", p.inertia);
-  h5::writeAttr<double>(g, "target_strain", p.targetStrain);
-  h5::writeAttr<double>(g, "tau_step", p.tauStep);
-  h5::writeAttr<uint64_t>(g, "max_steps_per_increment", p.maxStepsPerIncrement);
-  h5::writeAttr<uint64_t>(g, "sample_every", p.sampleEvery);
-  h5::writeAttr<double>(g, "snapshot_every_strain", p.snapshotEveryStrain);
-  h5::writeAttr<int32_t>(g, "threads", p.threads);
-  h5::writeStringAttr(g, "source", p.source);
-  h5::writeStringAttr(g, "version", p.version);
-  // Procedure Q (optional on reading: files written before it have none).
-  h5::writeAttr<double>(g, "strain_step", p.strainStep);
-  h5::writeAttr<double>(g, "force_tolerance", p.forceTolerance);
-  h5::writeAttr<double>(g, "stress_tolerance", p.stressTolerance);
-  h5::writeAttr<double>(g, "move_threshold", p.moveThreshold);
+  forEachStoredField(p, ParameterWriter{g});
 }
 
 const char* shearName(ShearControl c) {
@@ -415,10 +413,10 @@ void writeContents(hid_t file, const RunData& run) {
 }
 
 /// What makes a RunData impossible to store in this layout ("" if none): all frames must
-/// hold params.n beads, velocities all or none, increments and τ of equal length, the
+/// hold params.cell.n beads, velocities all or none, increments and τ of equal length, the
 /// checkpoint's arrays of consistent lengths.
 std::string invalidRun(const RunData& run) {
-  const size_t N = run.params.n;
+  const size_t N = run.params.cell.n;
   const bool vel = !run.snapshots.empty() && !run.snapshots[0].velocities.empty();
   for (size_t k = 0; k < run.snapshots.size(); ++k) {
     const Snapshot& s = run.snapshots[k];
@@ -589,35 +587,10 @@ std::vector<Snapshot> readParticles(hid_t file, uint32_t n, bool frames) {
   return snaps;
 }
 
-RunParameters readParameters(hid_t file) {
+RunDescription readParameters(hid_t file) {
   Handle g = h5::openGroup(file, "/parameters");
-  RunParameters p;
-  p.procedure = h5::readStringAttr(g, "procedure");
-  p.n = h5::readAttr<uint32_t>(g, "n");
-  p.kappa = h5::readAttr<double>(g, "kappa");
-  p.zeta = h5::readAttr<double>(g, "zeta");
-  p.damping = h5::readStringAttr(g, "damping");
-  p.clampTensile = h5::readAttr<uint8_t>(g, "clamp_tensile") != 0;
-  p.timeStepFactor = h5::readAttr<double>(g, "time_step_factor");
-  p.cellMassFactor = h5::readAttr<double>(g, "cell_mass_factor");
-  p.skin = h5::readAttr<double>(g, "skin");
-  p.seed = h5::readAttr<uint64_t>(g, "seed");
-  p.phi0 = h5::readAttr<double>(g, "phi0");
-  p.pressure = h5::readAttr<double>(g, "pressure");
-  p.inertia = h5::readAttr<double>(g, "inertia");
-  p.targetStrain = h5::readAttr<double>(g, "target_strain");
-  p.tauStep = h5::readAttr<double>(g, "tau_step");
-  p.maxStepsPerIncrement = h5::readAttr<uint64_t>(g, "max_steps_per_increment");
-  p.sampleEvery = h5::readAttr<uint64_t>(g, "sample_every");
-  p.snapshotEveryStrain = h5::readAttr<double>(g, "snapshot_every_strain");
-  p.threads = h5::readAttr<int32_t>(g, "threads");
-  p.source = h5::readStringAttr(g, "source");
-  p.version = h5::readStringAttr(g, "version");
-  if (h5::hasAttr(g, "strain_step")) p.strainStep = h5::readAttr<double>(g, "strain_step");
-  if (h5::hasAttr(g, "force_tolerance")) p.forceTolerance = h5::readAttr<double>(g, "force_tolerance");
-  if (h5::hasAttr(g, "stress_tolerance")) p.stressTolerance = h5::readAttr<double>(g, "stress_tolerance");
-  // Files written before it have none: 0.01, the default they were run with.
-  if (h5::hasAttr(g, "move_threshold")) p.moveThreshold = h5::readAttr<double>(g, "move_threshold");
+  RunDescription p;
+  forEachStoredField(p, ParameterReader{g});
   return p;
 }
 
@@ -720,7 +693,7 @@ Handle openRunFile(const std::string& path, RunSummary& head) {
 RunData readContents(hid_t file, bool frames) {
   RunData run;
   run.params = readParameters(file);
-  run.snapshots = readParticles(file, run.params.n, frames);
+  run.snapshots = readParticles(file, run.params.cell.n, frames);
   {
     Handle obs = h5::openGroup(file, "/observables");
     run.series = readSamples(obs);
@@ -829,17 +802,8 @@ void writeRunFile(const std::string& path, const RunData& run) {
 }
 
 std::string nonFiniteIn(const RunData& run) {
-  const RunParameters& p = run.params;
+  if (std::string why = run.params.validate(); !why.empty()) return why;
   auto positive = [](double v) { return std::isfinite(v) && v > 0; };
-  auto nonNegative = [](double v) { return std::isfinite(v) && v >= 0; };
-  if (!positive(p.kappa)) return "parameter kappa = " + fmt(p.kappa) + " (must be finite and > 0)";
-  if (!nonNegative(p.zeta)) return "parameter zeta = " + fmt(p.zeta) + " (must be finite and >= 0)";
-  if (!positive(p.timeStepFactor)) return "parameter delta = " + fmt(p.timeStepFactor) + " (must be finite and > 0)";
-  if (!positive(p.cellMassFactor)) return "parameter cell mass = " + fmt(p.cellMassFactor) + " (must be finite and > 0)";
-  if (!positive(p.skin)) return "parameter skin = " + fmt(p.skin) + " (must be finite and > 0)";
-  if (!positive(p.pressure)) return "parameter pressure = " + fmt(p.pressure) + " (must be finite and > 0)";
-  for (double v : {p.phi0, p.inertia, p.targetStrain, p.tauStep, p.snapshotEveryStrain})
-    if (!nonNegative(v)) return "a parameter is " + fmt(v) + " (must be finite and >= 0)";
   for (size_t k = 0; k < run.snapshots.size(); ++k) {
     const Snapshot& s = run.snapshots[k];
     const std::string where = "snapshot " + std::to_string(k);
@@ -907,7 +871,7 @@ RunSummary summarizeRunFile(const std::string& path) {
 
 std::string describeRunFile(const std::string& path) {
   const RunSummary s = summarizeRunFile(path);
-  const RunParameters& p = s.params;
+  const RunDescription& p = s.params;
   std::string out =
       path + ": beadpack run file (schema " + std::to_string(s.schemaVersion) +
       (s.beadpackVersion.empty() ? "" : ", written by beadpack " + s.beadpackVersion) + ")\n";
@@ -916,12 +880,12 @@ std::string describeRunFile(const std::string& path) {
     std::snprintf(buf, sizeof buf, "  %-11s ", key);
     out += buf + text + "\n";
   };
-  line("procedure", procedureName(p.procedure));
-  line("beads", "N = " + std::to_string(p.n));
-  line("material", "kappa = " + fmt(p.kappa) + ", zeta = " + fmt(p.zeta) + ", " + p.damping +
-                       " damping" + (p.clampTensile ? ", tensile forces clamped" : ""));
-  line("driving", "I = " + fmt(p.inertia) + ", P = " + fmt(p.pressure) +
-                      (p.targetStrain > 0 ? ", target strain " + fmt(p.targetStrain) : ""));
+  line("procedure", procedureName(p.control.procedure));
+  line("beads", "N = " + std::to_string(p.cell.n));
+  line("material", "kappa = " + fmt(p.material.kappa) + ", zeta = " + fmt(p.material.zeta) + ", " + p.material.damping +
+                       " damping" + (p.material.clampTensile ? ", tensile forces clamped" : ""));
+  line("driving", "I = " + fmt(p.control.inertia) + ", P = " + fmt(p.control.pressure) +
+                      (p.control.targetStrain > 0 ? ", target strain " + fmt(p.control.targetStrain) : ""));
   auto span = [](const double r[2]) { return fmt(r[0]) + " to " + fmt(r[1]); };
   line("series", std::to_string(s.seriesRows) + (s.seriesRows == 1 ? " row" : " rows") +
                      (s.seriesRows ? ", strain " + span(s.seriesStrain) : ""));

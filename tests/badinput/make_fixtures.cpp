@@ -41,9 +41,9 @@ int main(int argc, char** argv) {
     for (auto& s : r.snapshots)
       if (!s.velocities.empty()) s.velocities[0][1] = nan;
   });
-  make("neg_kappa.h5", [](RunData& r) { r.params.kappa = -1; });
-  make("nan_zeta.h5", [&](RunData& r) { r.params.zeta = nan; });
-  make("zero_pressure.h5", [](RunData& r) { r.params.pressure = 0; });
+  make("neg_kappa.h5", [](RunData& r) { r.params.material.kappa = -1; });
+  make("nan_zeta.h5", [&](RunData& r) { r.params.material.zeta = nan; });
+  make("zero_pressure.h5", [](RunData& r) { r.params.control.pressure = 0; });
   make("zero_dt.h5", [](RunData& r) {
     if (r.checkpoint) r.checkpoint->dt = 0;
   });

@@ -14,6 +14,10 @@ template <class T>
 void inRange(const std::optional<T>& v, double lo, double hi, const char* what) {
   if (v && !(double(*v) >= lo && double(*v) <= hi)) bp::fuzz::broken(std::string(what) + " out of range");
 }
+// A run-table field the preset set (Preset::runKeys), within the range the reader promises.
+void inRange(const bp::app::Preset& p, const char* key, double v, double lo, double hi, const char* what) {
+  if (p.sets(key) && !(v >= lo && v <= hi)) bp::fuzz::broken(std::string(what) + " out of range");
+}
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -25,11 +29,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   } catch (const cli::InputError&) {
     return 0;  // refused with one line: fine
   }
-  inRange(p.packing.n, 2, 1e7, "packing.n");
-  inRange(p.packing.kappa, 1e-3, 1e12, "packing.kappa");
-  inRange(p.packing.phi0, 1e-3, 0.4, "packing.phi0");
-  inRange(p.shear.inertia, 1e-9, 10, "shear.inertia");
-  inRange(p.shear.strain, 1e-6, 1e6, "shear.strain");
+  inRange(p, "n", p.run.cell.n, 2, 1e7, "packing.n");
+  inRange(p, "kappa", p.run.material.kappa, 1e-3, 1e12, "packing.kappa");
+  inRange(p, "phi0", p.run.cell.phi0, 1e-3, 0.4, "packing.phi0");
+  inRange(p, "inertia", p.run.control.inertia, 1e-9, 10, "shear.inertia");
+  inRange(p, "target_strain", p.run.control.targetStrain, 1e-6, 1e6, "shear.strain");
   inRange(p.gui.scale, 0.5, 3, "gui.scale");
   for (double I : p.sweep.inertia)
     if (!(I >= 1e-9 && I <= 10)) bp::fuzz::broken("sweep.inertia out of range");

@@ -20,7 +20,7 @@
 //                                attr /observables/extra_columns (procedure Q: iterations, energy, ...)
 //   /observables/increments/...  procedure S: the same fields, one row per equilibrated τ,
 //                                plus /observables/increments/tau/value[K]
-//   /parameters                attrs: every RunParameters field
+//   /parameters                attrs: the run description (bp::forEachStoredField)
 //   /checkpoint                the SystemState (gear arrays, edges, offset, list state, control)
 //   /procedure_s               procedure S only (absent in older files): attrs of the driver
 //                              (tau_step, pressure, max_steps_per_increment, check_every,
@@ -41,7 +41,9 @@
 //     shear_rate, max_net_force, contacts (uint64). Tensors carry attr components =
 //     ["xx", "yy", "zz", "xy", "xz", "yz"] (axes 1, 2, 3 = x, y, z).
 //   - particles/all/velocity is omitted when the snapshots carry no velocities.
-//   - /parameters attrs are the RunParameters fields in snake_case (clamp_tensile: uint8).
+//   - /parameters attrs: the RunDescription fields under their schema keys, in the order of
+//     bp::forEachStoredField (uint32 n, uint64 seed and budget, int32 threads, uint8
+//     clamp_tensile, strings, doubles); the last four are optional on reading.
 //   - /checkpoint: attrs n, time, dt, strain, steps, rebuilds, list_edges[3], list_offset,
 //     list_max_disp2; datasets id[n] (uint32), gear[12][n] (rows as SystemState::gear),
 //     edges[3][4], offset[4], list_positions[3][n or 0]; group control with attrs
@@ -59,6 +61,7 @@
 
 #include "beadpack/measure.h"
 #include "beadpack/procedures.h"
+#include "beadpack/run_description.h"
 #include "beadpack/system.h"
 
 namespace bp::io {
@@ -71,38 +74,13 @@ struct FileError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Everything that defines a run (stored as attributes of /parameters).
-struct RunParameters {
-  std::string procedure = "O";   ///< "O" (prepare), "D" (shear), "S" (static), "Q" (quasistatic), "imported"
-  uint32_t n = 0;                ///< number of beads
-  double kappa = 8400;           ///< stiffness number κ
-  double zeta = 0.98;            ///< viscous damping ζ
-  std::string damping = "secant";  ///< "secant" or "tangent"
-  bool clampTensile = false;
-  double timeStepFactor = 0.05;  ///< δ
-  double cellMassFactor = 1.0;   ///< M / (N m)
-  double skin = 0.2;             ///< Verlet skin [a]
-  uint64_t seed = 1;             ///< random seed of the initial gas
-  double phi0 = 0.3;             ///< packing fraction of the initial gas
-  double pressure = 1.0;         ///< P: imposed σ_αα (O, S) or σ22 (D) [P]
-  double inertia = 0;            ///< I = γ̇ (procedure D)
-  double targetStrain = 0;       ///< total strain to reach (D)
-  double tauStep = 0.005;        ///< δτ (procedure S) [P]
-  uint64_t maxStepsPerIncrement = 0;  ///< budget per τ increment (S), for equilibration (O) or FIRE iterations per strain step (Q)
-  uint64_t sampleEvery = 0;      ///< time series every k steps
-  double snapshotEveryStrain = 0;  ///< snapshot interval in strain (D)
-  int threads = 1;               ///< threads used (results are bit-identical per count)
-  double strainStep = 0;         ///< Δγ per step (procedure Q)
-  double forceTolerance = 1e-4;  ///< equilibrium net-force tolerance [P a²] (procedure Q)
-  double stressTolerance = 1e-4; ///< equilibrium relative σ22 tolerance (procedure Q)
-  double moveThreshold = 0.01;   ///< non-affine displacement that counts a bead as moved [a] (procedure Q)
-  std::string source;            ///< the file this run started from ("" for O)
-  std::string version;           ///< beadpack version that wrote the file
-};
+/// Everything that defines a run is the run description (beadpack/run_description.h),
+/// stored as the attributes of /parameters under the keys of bp::forEachStoredField.
+using bp::RunDescription;
 
 /// A run in memory.
 struct RunData {
-  RunParameters params;
+  RunDescription params;             ///< /parameters
   std::vector<Sample> series;          ///< /observables time series
   std::vector<Snapshot> snapshots;     ///< /particles/all frames
   std::vector<Sample> increments;      ///< procedure S: state at each equilibrated τ
@@ -148,7 +126,7 @@ RunData readUsableRunFile(const std::string& path);
 struct RunSummary {
   int schemaVersion = 0;
   std::string beadpackVersion;  ///< root attribute: the beadpack that wrote the file
-  RunParameters params;
+  RunDescription params;
   size_t seriesRows = 0;        ///< rows of /observables
   size_t snapshots = 0;         ///< frames of /particles/all
   size_t increments = 0;        ///< rows of /observables/increments
