@@ -153,8 +153,9 @@ class ReplayLesson : public Lesson {
     if (!file_) return;
     ImGui::Separator();
     const auto& p = file_->run.params;
-    ImGui::TextWrapped("%s: procedure %s, N = %u, κ = %g, ζ = %g%s", file_->path.c_str(), p.procedure.c_str(), p.n,
-                       p.kappa, p.zeta, p.procedure == "D" ? fmt(", I = %g", p.inertia).c_str() : "");
+    ImGui::TextWrapped("%s: procedure %s, N = %u, κ = %g, ζ = %g%s", file_->path.c_str(), p.control.procedure.c_str(),
+                       p.cell.n, p.material.kappa, p.material.zeta,
+                       p.control.procedure == "D" ? fmt(", I = %g", p.control.inertia).c_str() : "");
     int k = int(index()), n = int(file_->run.snapshots.size());
     if (ImGui::SliderInt("snapshot", &k, 0, std::max(0, n - 1))) pos_ = k, ended_ = false;
     float sp = float(speed_);

@@ -147,7 +147,7 @@ void ShearRun::tick() {
 
 void ShearRun::reshear(double inertia) {
   if (!packed) throw std::logic_error("ShearRun::reshear before procedure O ended");
-  sys = std::make_unique<System>(systemDefFor(s), *packed);
+  sys = std::make_unique<System>(systemDef(describe(s)), *packed);
   s.inertia = inertia;
   s.procedureS = false;
   series.clear();
