@@ -49,7 +49,7 @@ std::shared_ptr<ReplayFile> loadReplay(const std::string& path) {
   }
   if (r->run.snapshots.empty())
     throw SettingError("file: " + path + " has no snapshots to replay (shear with --snapshot-every-strain, or a packing)");
-  r->law = std::make_unique<ContactLaw>(app::systemDefFrom(r->run.params).material);
+  r->law = std::make_unique<ContactLaw>(materialDef(r->run.params.material));
   return r;
 }
 
@@ -153,8 +153,9 @@ class ReplayLesson : public Lesson {
     if (!file_) return;
     ImGui::Separator();
     const auto& p = file_->run.params;
-    ImGui::TextWrapped("%s: procedure %s, N = %u, κ = %g, ζ = %g%s", file_->path.c_str(), p.procedure.c_str(), p.n,
-                       p.kappa, p.zeta, p.procedure == "D" ? fmt(", I = %g", p.inertia).c_str() : "");
+    ImGui::TextWrapped("%s: procedure %s, N = %u, κ = %g, ζ = %g%s", file_->path.c_str(), p.control.procedure.c_str(),
+                       p.cell.n, p.material.kappa, p.material.zeta,
+                       p.control.procedure == "D" ? fmt(", I = %g", p.control.inertia).c_str() : "");
     int k = int(index()), n = int(file_->run.snapshots.size());
     if (ImGui::SliderInt("snapshot", &k, 0, std::max(0, n - 1))) pos_ = k, ended_ = false;
     float sp = float(speed_);
@@ -184,7 +185,7 @@ class ReplayLesson : public Lesson {
     }
     const io::RunData& run = file_->run;
     const Snapshot& snap = run.snapshots[index()];
-    render::RunInfo info{run.params.n, run.params.inertia, run.params.kappa, run.params.zeta, run.params.procedure};
+    render::RunInfo info{run.params.cell.n, run.params.control.inertia, run.params.material.kappa, run.params.material.zeta, run.params.control.procedure};
     f.text({A.x + fs, A.y + 1.7f * fs},
            render::titleLine(info, snap.strain) + fmt("   snapshot %zu/%zu", index() + 1, run.snapshots.size()), 1.2f * fs,
            kInk, 0, 1);
