@@ -357,8 +357,8 @@ TEST(RunAnalysis, JsonDocumentReadsBackToTheSameDocument) {
   app::AnalysisOptions none;
   none.dropThreshold = 0.5;
   io::RunData s;
-  s.params.procedure = "S";
-  s.params.n = 100;
+  s.params.control.procedure = "S";
+  s.params.cell.n = 100;
   StaticDriverState st;
   for (int k = 0; k < 3; ++k) {
     Sample x;
