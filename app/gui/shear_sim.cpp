@@ -87,8 +87,11 @@ void ShearRun::reset(const ShearSettings& settings) {
   s = settings;
   skipO = settings.skipO;
   const RunDescription d = describe(s);
-  sys = std::make_unique<System>(makeGasSystem(systemDef(d), assembleDef(d)));
-  assemble = std::make_unique<AssembleDriver>(*sys, assembleDef(d));
+  // The description's step budget is that of the lesson's D or S; O gets prepare's own.
+  AssembleDef a = assembleDef(d);
+  a.maxSteps = defaultStepBudget("O");
+  sys = std::make_unique<System>(makeGasSystem(systemDef(d), a));
+  assemble = std::make_unique<AssembleDriver>(*sys, a);
   rateClock = oStart = std::chrono::steady_clock::now();
 }
 
