@@ -2,7 +2,8 @@
 # Needs the engine, io and toymodel layers; the render layer is optional (without it, i.e.
 # render left out of BEADPACK_LAYERS, the CLI is built without `render`/`demo` and the report's
 # figures). cmd_render.cpp, cmd_demo.cpp and live_render.cpp build frames with beadpack_scene and
-# draw, encode and write them with beadpack_render (docs/ARCHITECTURE.md, "render/").
+# draw, encode and write them with beadpack_render in beadpack_offscreen's OSMesa context
+# (docs/ARCHITECTURE.md, "render/").
 find_package(nlohmann_json REQUIRED)
 find_package(tomlplusplus REQUIRED)
 file(GLOB BEADPACK_CMD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
@@ -28,7 +29,7 @@ target_include_directories(beadpack PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(beadpack PRIVATE beadpack_app_common beadpack_warnings)
 target_compile_definitions(beadpack PRIVATE BEADPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(TARGET beadpack_render)
-  target_link_libraries(beadpack PRIVATE beadpack_scene beadpack_render)
+  target_link_libraries(beadpack PRIVATE beadpack_scene beadpack_render beadpack_offscreen)
   target_compile_definitions(beadpack PRIVATE BEADPACK_WITH_RENDER=1)
 endif()
 if(BEADPACK_GUI)

@@ -24,59 +24,59 @@ bool parseFinite(const std::string& s, double& out, std::string& why) {
 }
 }  // namespace
 
-CLI::Validator finite() {
+namespace {
+// A finite number for which ok(v) holds; else the message `refused(text)`.
+template <class Ok, class Refused>
+CLI::Validator finiteWhere(Ok ok, Refused refused, const std::string& desc) {
   return CLI::Validator(
-      [](std::string& s) -> std::string {
-        double v; std::string why;
-        return parseFinite(s, v, why) ? std::string() : why;
-      },
-      "FINITE");
-}
-
-CLI::Validator positive() {
-  return CLI::Validator(
-      [](std::string& s) -> std::string {
+      [ok, refused](std::string& s) -> std::string {
         double v; std::string why;
         if (!parseFinite(s, v, why)) return why;
-        return v > 0 ? std::string() : "'" + s + "' must be > 0";
-      },
-      "> 0");
-}
-
-CLI::Validator nonNegative() {
-  return CLI::Validator(
-      [](std::string& s) -> std::string {
-        double v; std::string why;
-        if (!parseFinite(s, v, why)) return why;
-        return v >= 0 ? std::string() : "'" + s + "' must be >= 0";
-      },
-      ">= 0");
-}
-
-CLI::Validator inRange(double lo, double hi) {
-  std::string desc = "in [" + CLI::detail::to_string(lo) + ", " + CLI::detail::to_string(hi) + "]";
-  return CLI::Validator(
-      [lo, hi, desc](std::string& s) -> std::string {
-        double v; std::string why;
-        if (!parseFinite(s, v, why)) return why;
-        return (v >= lo && v <= hi) ? std::string() : "'" + s + "' must be " + desc;
+        return ok(v) ? std::string() : refused(s);
       },
       desc);
 }
+}  // namespace
+
+CLI::Validator finite() {
+  return finiteWhere([](double) { return true; }, [](const std::string&) { return std::string(); }, "FINITE");
+}
+
+CLI::Validator positive() {
+  return finiteWhere([](double v) { return v > 0; }, [](const std::string& s) { return "'" + s + "' must be > 0"; }, "> 0");
+}
+
+CLI::Validator nonNegative() {
+  return finiteWhere([](double v) { return v >= 0; }, [](const std::string& s) { return "'" + s + "' must be >= 0"; }, ">= 0");
+}
+
+CLI::Validator inRange(double lo, double hi) {
+  const std::string desc = "in [" + CLI::detail::to_string(lo) + ", " + CLI::detail::to_string(hi) + "]";
+  return finiteWhere([lo, hi](double v) { return v >= lo && v <= hi; },
+                     [desc](const std::string& s) { return "'" + s + "' must be " + desc; }, desc);
+}
+
+namespace {
+// A run-description quantity's range is its parameter's (beadpack/run_description.h).
+QuantityRange ofParameter(const char* key) {
+  const ParameterRange* r = parameterRange(key);
+  return {r->lo, r->hi, r->lowOpen, r->what, r->highOpen};
+}
+}  // namespace
 
 QuantityRange rangeOf(Quantity q) {
   switch (q) {
-    case Quantity::Kappa: return {1, 1e8, false, "stiffness number kappa"};
-    case Quantity::Zeta: return {0, 10, false, "damping zeta"};
-    case Quantity::Inertia: return {1e-6, 1, false, "inertial number I"};
-    case Quantity::Strain: return {1e-6, 1e4, false, "strain"};
-    case Quantity::StrainStep: return {0, 1e4, false, "strain interval"};
-    case Quantity::Stress: return {1e-3, 1e3, false, "stress [P]"};
-    case Quantity::StressStep: return {1e-6, 1, false, "stress increment [P]", true};
+    case Quantity::Kappa: return ofParameter("kappa");
+    case Quantity::Zeta: return ofParameter("zeta");
+    case Quantity::Inertia: return ofParameter("inertia");
+    case Quantity::Strain: return ofParameter("target_strain");
+    case Quantity::StrainStep: return ofParameter("snapshot_every_strain");
+    case Quantity::Stress: return ofParameter("pressure");
+    case Quantity::StressStep: return ofParameter("tau_step");
+    case Quantity::CellMass: return ofParameter("cell_mass_factor");
     case Quantity::Fraction: return {0, 1, true, "bead fraction", true};
     case Quantity::ImpactVelocity: return {1e-6, 100, false, "impact velocity"};
     case Quantity::TimeStep: return {1e-12, 1, false, "time step"};
-    case Quantity::CellMass: return {1e-3, 1e3, false, "cell mass [N m]"};
     case Quantity::Friction: return {1e-4, 10, false, "friction coefficient"};
     case Quantity::Length: return {1e-4, 1e4, false, "length"};
     case Quantity::SliderVelocity: return {1e-4, 1e3, false, "velocity"};
@@ -88,26 +88,26 @@ QuantityRange rangeOf(Quantity q) {
 }
 
 CLI::Option* addThreads(CLI::App* sub, int& threads, const std::string& help) {
-  return sub->add_option("--threads", threads, help)->check(CLI::Range(1, 256))->capture_default_str();
+  return sub->add_option("--threads", threads, help)->check(parameter("threads"))->capture_default_str();
 }
 
 CLI::Option* addJson(CLI::App* sub, bool& json, const std::string& help) {
   return sub->add_flag("--json", json, help);
 }
 
-CLI::Validator physical(Quantity q) {
-  const QuantityRange r = rangeOf(q);
-  const std::string desc = std::string(r.lowOpen ? "(" : "[") + CLI::detail::to_string(r.lo) + ", " +
-                           CLI::detail::to_string(r.hi) + (r.highOpen ? ")" : "]");
-  return CLI::Validator(
-      [r, desc](std::string& s) -> std::string {
-        double v; std::string why;
-        if (!parseFinite(s, v, why)) return why;
-        const bool ok = (r.lowOpen ? v > r.lo : v >= r.lo) && (r.highOpen ? v < r.hi : v <= r.hi);
-        return ok ? std::string() : "'" + s + "' is outside the meaningful range of a " + r.what + ", " + desc;
-      },
+namespace {
+// Finite and inside r; the message names the quantity and its interval.
+CLI::Validator rangeValidator(const QuantityRange& r) {
+  const ParameterRange pr{"", "", r.what, r.lo, r.hi, r.lowOpen, r.highOpen};
+  const std::string desc = rangeText(pr);
+  return finiteWhere(
+      [pr](double v) { return bp::inRange(pr, v); },
+      [r, desc](const std::string& s) { return "'" + s + "' is outside the meaningful range of a " + r.what + ", " + desc; },
       desc);
 }
+}  // namespace
+
+CLI::Validator physical(Quantity q) { return rangeValidator(rangeOf(q)); }
 
 CLI::Validator count(unsigned long long lo, unsigned long long hi) {
   const std::string desc = "integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
@@ -121,6 +121,13 @@ CLI::Validator count(unsigned long long lo, unsigned long long hi) {
         return std::string();
       },
       desc);
+}
+
+CLI::Validator parameter(const char* key) {
+  const ParameterRange* r = parameterRange(key);
+  if (!r) throw std::logic_error(std::string("cli::parameter: no range for '") + key + "'");
+  if (r->whole) return count((unsigned long long)r->lo, (unsigned long long)r->hi);
+  return rangeValidator(ofParameter(key));
 }
 
 CLI::Validator nonEmpty() {
@@ -138,11 +145,11 @@ MaterialOptions addMaterial(CLI::App* sub, RunDescription::Material& m, unsigned
   if (flags & kKappa)
     r.kappa = shown(sub->add_option("--kappa", m.kappa, "stiffness number κ = (Ẽ/P)^(2/3)" + tail(whose) +
                                                              " (39000: glass at 10 kPa; 8400: 100 kPa)")
-                        ->check(physical(Quantity::Kappa)));
+                        ->check(parameter("kappa")));
   if (flags & kZeta)
     r.zeta = shown(sub->add_option("--zeta", m.zeta, "viscous damping ζ, fraction of critical" + tail(whose) +
                                                          " (0.98: e_N ≈ 3e-3)")
-                       ->check(physical(Quantity::Zeta)));
+                       ->check(parameter("zeta")));
   if (flags & kDamping)
     r.damping = shown(sub->add_option("--damping", m.damping,
                                       "stiffness in Eq. 3" + tail(whose) + ": secant (the paper's quoted e_N) or tangent (as printed)")
@@ -155,20 +162,20 @@ MaterialOptions addMaterial(CLI::App* sub, RunDescription::Material& m, unsigned
 CellOptions addCell(CLI::App* sub, RunDescription::Cell& c, unsigned flags, bool inherited) {
   CellOptions r;
   const std::string own = inherited ? " (default: the packing's)" : "";
-  if (flags & kN) r.n = shown(sub->add_option("--n", c.n, "number of beads (>= 2)")->check(CLI::Range(2u, 10000000u)));
+  if (flags & kN) r.n = shown(sub->add_option("--n", c.n, "number of beads (>= 2)")->check(parameter("n")));
   if (flags & kSeed)
-    r.seed = shown(sub->add_option("--seed", c.seed, "random seed of the initial gas")->check(count(0, 9007199254740992ull)));
+    r.seed = shown(sub->add_option("--seed", c.seed, "random seed of the initial gas")->check(parameter("seed")));
   if (flags & kPhi0)
-    r.phi0 = shown(sub->add_option("--phi0", c.phi0, "packing fraction of the initial gas (0 < phi0 <= 0.4)")
-                       ->check(inRange(1e-3, 0.4)));
+    r.phi0 = shown(sub->add_option("--phi0", c.phi0, "packing fraction of the initial gas")
+                       ->check(parameter("phi0")));
   if (flags & kDelta)
-    r.delta = shown(sub->add_option("--delta", c.timeStepFactor, "time-step factor δ of Eq. 4" + own)->check(inRange(1e-4, 0.2)),
+    r.delta = shown(sub->add_option("--delta", c.timeStepFactor, "time-step factor δ of Eq. 4" + own)->check(parameter("time_step_factor")),
                     !inherited);
   if (flags & kCellMass)
     r.cellMass = shown(sub->add_option("--cell-mass", c.cellMassFactor, "cell mass M in units of N m" + own)
-                           ->check(physical(Quantity::CellMass)), !inherited);
+                           ->check(parameter("cell_mass_factor")), !inherited);
   if (flags & kSkin)
-    r.skin = shown(sub->add_option("--skin", c.skin, "Verlet skin [a]" + own)->check(inRange(0.01, 1.0)), !inherited);
+    r.skin = shown(sub->add_option("--skin", c.skin, "Verlet skin [a]" + own)->check(parameter("skin")), !inherited);
   return r;
 }
 
@@ -177,38 +184,38 @@ ControlOptions addControl(CLI::App* sub, RunDescription::Control& c, unsigned fl
   // Required flags (I, the strain, Δγ) have no default to show: 0 means "not given".
   if (flags & kInertia)
     r.inertia = sub->add_option("--inertia", c.inertia, "inertial number I = shear rate in reduced units (> 0)")
-                    ->check(physical(Quantity::Inertia));
+                    ->check(parameter("inertia"));
   if (flags & kStrain)
-    r.strain = sub->add_option("--strain", c.targetStrain, "total shear strain to reach (> 0)")->check(physical(Quantity::Strain));
+    r.strain = sub->add_option("--strain", c.targetStrain, "total shear strain to reach (> 0)")->check(parameter("target_strain"));
   if (flags & kSigma22)
-    r.sigma22 = shown(sub->add_option("--sigma22", c.pressure, "imposed sigma22 [P]")->check(physical(Quantity::Stress)));
+    r.sigma22 = shown(sub->add_option("--sigma22", c.pressure, "imposed sigma22 [P]")->check(parameter("pressure")));
   if (flags & kTauStep)
     r.tauStep = shown(sub->add_option("--dtau", c.tauStep, "shear stress increment δτ [P], in (0, 1)")
-                          ->check(physical(Quantity::StressStep)));
+                          ->check(parameter("tau_step")));
   if (flags & kStrainStep)  // its range is procedure Q's (app/quasistatic.h), checked with a named message
     r.strainStep = sub->add_option("--dgamma", c.strainStep, "strain step (0 < dgamma <= 0.01)")->check(finite());
   if (flags & kTolerances) {
     r.forceTol = shown(sub->add_option("--force-tol", c.forceTolerance, "equilibrium: every bead's net force below this [P a^2]")
-                           ->check(positive()));
+                           ->check(parameter("force_tolerance")));
     r.stressTol = shown(sub->add_option("--stress-tol", c.stressTolerance, "equilibrium: |sigma22 - P| below this times P")
-                            ->check(positive()));
+                            ->check(parameter("stress_tolerance")));
   }
   if (flags & kMoveThreshold)
     r.moveThreshold = shown(sub->add_option("--move-threshold", c.moveThreshold,
                                             "non-affine displacement that counts a bead as moved [a]")
-                                ->check(inRange(1e-8, 10)));
+                                ->check(parameter("move_threshold")));
   if (flags & kStepBudget) {
     if (c.stepBudget == 0) c.stepBudget = defaultStepBudget(procedure);
     if (procedure == "O")
       r.stepBudget = sub->add_option("--max-steps", c.stepBudget, "step budget; not equilibrated by then → exit code 3")
-                         ->check(CLI::Range(uint64_t(1), uint64_t(1) << 60));
+                         ->check(parameter("max_steps_per_increment"));
     else if (procedure == "S")
       r.stepBudget = sub->add_option("--max-steps-per-increment", c.stepBudget,
                                      "step budget per increment (the paper's 5e7); a failing increment may flow and re-jam within it")
-                         ->check(count(1, 1ull << 50));
+                         ->check(parameter("max_steps_per_increment"));
     else if (procedure == "Q")
       r.stepBudget = sub->add_option("--max-iterations", c.stepBudget, "FIRE iterations per step before it counts as not converged")
-                         ->check(CLI::Range(uint64_t(1), uint64_t(1) << 40));
+                         ->check(parameter("max_steps_per_increment"));
     else
       throw std::logic_error("addControl: no step budget flag for procedure '" + procedure + "'");
     r.stepBudget->capture_default_str();
@@ -220,11 +227,11 @@ OutputOptions addOutput(CLI::App* sub, RunDescription::Output& o, unsigned flags
   OutputOptions r;
   if (flags & kSampleEvery)
     r.sampleEvery = shown(sub->add_option("--sample-every", o.sampleEvery, "steps between time-series rows (0: every strain 0.002)")
-                              ->check(count(0, 1000000000000ull)));
+                              ->check(parameter("sample_every")));
   if (flags & kSnapshotEvery)
     r.snapshotEvery = shown(sub->add_option("--snapshot-every-strain", o.snapshotEveryStrain,
                                             "strain between snapshots (0: start and end only)")
-                                ->check(physical(Quantity::StrainStep)));
+                                ->check(parameter("snapshot_every_strain")));
   if (flags & kCheckpointEvery)
     r.checkpointEvery = shown(sub->add_option("--checkpoint-every", o.checkpointSeconds, "seconds between checkpoints")
                                   ->check(physical(Quantity::Seconds)));

@@ -37,19 +37,21 @@ CLI::Validator inRange(double lo, double hi);
 /// The physically meaningful range of each kind of numeric option, in reduced units
 /// (a = m = P = 1; the toy model's M = W = 1). One table (cli.cpp, docs/exit-codes.md), used
 /// by every command, so that no flag value reaches a simulation that would overflow, hang or
-/// produce NaN. Checked at parse time.
+/// produce NaN. Checked at parse time. A quantity that is a run-description parameter has
+/// that parameter's range (bp::parameterRange, beadpack/run_description.h), so that the CLI,
+/// presets, the GUI and a run file's reader check it alike.
 enum class Quantity {
-  Kappa,          ///< stiffness number κ = (Ẽ/P)^(2/3): [1, 1e8]
-  Zeta,           ///< viscous damping ζ (fraction of critical): [0, 10]
-  Inertia,        ///< inertial number I = shear rate: [1e-6, 1]
-  Strain,         ///< a total shear strain: [1e-6, 1e4]
-  StrainStep,     ///< a strain interval (dumps, snapshots, discards): [0, 1e4]
-  Stress,         ///< an imposed stress in units of P (σ22, P): [1e-3, 1e3]
-  StressStep,     ///< a stress increment δτ [P]: [1e-6, 1)
+  Kappa,          ///< stiffness number κ: parameter kappa
+  Zeta,           ///< viscous damping ζ (fraction of critical): parameter zeta
+  Inertia,        ///< inertial number I = shear rate: parameter inertia
+  Strain,         ///< a total shear strain: parameter target_strain
+  StrainStep,     ///< a strain interval (dumps, snapshots, discards): parameter snapshot_every_strain
+  Stress,         ///< an imposed stress in units of P (σ22, P): parameter pressure
+  StressStep,     ///< a stress increment δτ [P]: parameter tau_step
   Fraction,       ///< a fraction of the beads (e.g. a crystallisation threshold): (0, 1)
   ImpactVelocity, ///< collide: relative normal velocity: [1e-6, 100]
   TimeStep,       ///< an explicit Δt: [1e-12, 1]
-  CellMass,       ///< cell mass in units of N m: [1e-3, 1e3]
+  CellMass,       ///< cell mass in units of N m: parameter cell_mass_factor
   Friction,       ///< a friction coefficient μ: [1e-4, 10]
   Length,         ///< toy model: H or λ: [1e-4, 1e4]
   SliderVelocity, ///< toy model: piston velocity V: [1e-4, 1e3]
@@ -65,6 +67,11 @@ QuantityRange rangeOf(Quantity q);
 /// A whole number in [lo, hi] written as plain digits: refuses "-1" (which would wrap to
 /// 2^64 - 1 in an unsigned option), "2.5", "1e3", "0x10".
 CLI::Validator count(unsigned long long lo, unsigned long long hi);
+
+/// The validator of a flag bound to the run-description parameter `key` (schema key, e.g.
+/// "kappa"): its range (bp::parameterRange); a whole-number parameter takes plain digits
+/// only (count).
+CLI::Validator parameter(const char* key);
 
 /// A non-empty string (a list flag given as '' is a mistake, not "no list").
 CLI::Validator nonEmpty();

@@ -29,13 +29,11 @@ struct ShearOptions {
 // Nominal single-thread throughput used for the first estimate [particle-steps/s].
 constexpr double kNominalRate = 8e6;
 
-int runShear(const ShearOptions& o) {
-  installStopHandler();
-  io::RunData run;
-  std::string outPath;
+// The run to shear and where it goes: resumed in place (only --strain may extend it), or
+// started from a packing with the request's control and output settings.
+io::RunData openShearRun(const ShearOptions& o, io::OutputLock& lock, std::string& outPath, double& target) {
   const RunDescription& req = o.run;
-  double target = req.control.targetStrain;
-  io::OutputLock lock;
+  io::RunData run;
   if (!o.resume.empty()) {
     if (!o.input.empty() || !o.output.empty() || req.control.inertia > 0 || req.output.sampleEvery > 0 ||
         req.output.snapshotEveryStrain > 0 || o.numerics.delta->count() || o.numerics.cellMass->count() || o.startGiven)
@@ -47,21 +45,31 @@ int runShear(const ShearOptions& o) {
     outPath = o.resume;
     if (target == 0) target = run.params.control.targetStrain;
     run.params.control.targetStrain = target;
-  } else {
-    requirePackingAndOutput(o.input, o.output);
-    if (!(req.control.inertia > 0)) throw cli::InputError("--inertia is required and must be > 0");
-    if (!(req.control.targetStrain > 0)) throw cli::InputError("--strain is required and must be > 0");
-    lock = guardOutput(o.output, {o.input});
-    run = runFromPacking(o.input, "D", req.threads);
-    run.params.control.inertia = req.control.inertia;
-    run.params.control.targetStrain = req.control.targetStrain;
-    run.params.control.pressure = req.control.pressure;
-    run.params.output.sampleEvery = req.output.sampleEvery;
-    run.params.output.snapshotEveryStrain = req.output.snapshotEveryStrain;
-    if (o.numerics.delta->count()) run.params.cell.timeStepFactor = req.cell.timeStepFactor;
-    if (o.numerics.cellMass->count()) run.params.cell.cellMassFactor = req.cell.cellMassFactor;
-    outPath = o.output;
+    return run;
   }
+  requirePackingAndOutput(o.input, o.output);
+  if (!(req.control.inertia > 0)) throw cli::InputError("--inertia is required and must be > 0");
+  if (!(req.control.targetStrain > 0)) throw cli::InputError("--strain is required and must be > 0");
+  lock = guardOutput(o.output, {o.input});
+  run = runFromPacking(o.input, "D", req.threads);
+  run.params.control.inertia = req.control.inertia;
+  run.params.control.targetStrain = req.control.targetStrain;
+  run.params.control.pressure = req.control.pressure;
+  run.params.output.sampleEvery = req.output.sampleEvery;
+  run.params.output.snapshotEveryStrain = req.output.snapshotEveryStrain;
+  if (o.numerics.delta->count()) run.params.cell.timeStepFactor = req.cell.timeStepFactor;
+  if (o.numerics.cellMass->count()) run.params.cell.cellMassFactor = req.cell.cellMassFactor;
+  outPath = o.output;
+  return run;
+}
+
+int runShear(const ShearOptions& o) {
+  installStopHandler();
+  std::string outPath;
+  const RunDescription& req = o.run;
+  double target = req.control.targetStrain;
+  io::OutputLock lock;
+  io::RunData run = openShearRun(o, lock, outPath, target);
   SystemDef def = systemDef(run.params);
   std::unique_ptr<System> sysp = std::make_unique<System>(def, *run.checkpoint);
   ShearDef d = shearDef(run.params);
@@ -108,7 +116,7 @@ int runShear(const ShearOptions& o) {
     char extra[96];
     const auto& st = s.observables().stress;
     std::snprintf(extra, sizeof extra, " strain %.4f  mu %.3f  phi %.4f", s.shearStrain(),
-                  st.yy != 0 ? -st.xy / st.yy : 0.0, s.packingFraction());
+                  stressRatio(st), s.packingFraction());
     bar.update(s.shearStrain() - start, extra);
     return ckpt.checkpointAndContinue(run, s);
   };

@@ -83,9 +83,7 @@ io::RunData startRun(const StaticOptions& o, StaticDef& d, io::OutputLock& lock)
   io::RunData run = runFromPacking(o.input, "S", o.run.threads);
   run.params.control.tauStep = o.run.control.tauStep;
   run.params.control.stepBudget = o.run.control.stepBudget;
-  d.pressure = run.params.control.pressure;
-  d.tauStep = o.run.control.tauStep;
-  d.maxStepsPerIncrement = o.run.control.stepBudget;
+  d = staticDef(run.params);
   d.maxStrainPerIncrement = o.maxStrain;
   d.flowStrain = o.flowStrain;
   d.crystalThreshold = o.crystalThreshold;

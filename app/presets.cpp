@@ -147,48 +147,61 @@ std::string settingsToml(const std::string& title, const std::string& lesson, do
 }
 
 namespace {
-// The run tables of a preset: a TOML table and key → the run description's field (its schema
-// key, beadpack/run_description.h), with the range a preset may give it.
-struct RunKey {
-  const char* table;
-  const char* key;
-  const char* field;
-  double lo, hi;
-};
-constexpr RunKey kRunKeys[] = {
-    {"packing", "n", "n", 2, 1e7},
-    {"packing", "kappa", "kappa", 1e-3, 1e12},
-    {"packing", "zeta", "zeta", 0, 100},
-    {"packing", "seed", "seed", 0, 9e15},
-    {"packing", "phi0", "phi0", 1e-3, 0.4},
-    {"packing", "damping", "damping", 0, 0},
-    {"shear", "inertia", "inertia", 1e-9, 10},
-    {"shear", "strain", "target_strain", 1e-6, 1e6},
-    {"shear", "sample_every", "sample_every", 0, 1e12},
-    {"shear", "snapshot_every_strain", "snapshot_every_strain", 0, 1e6},
-    {"static", "dtau", "tau_step", 1e-9, 10},
-    {"static", "max_steps_per_increment", "max_steps_per_increment", 1, 1e15},
-};
+// The run tables of a preset are the parts of the run description (beadpack/run_description.h):
+// [material], [cell], [control], [output], each key a schema key of that part, with its type and
+// the parameter's range (bp::parameterRange). The procedure, the threads, source and version are
+// the command's, not a preset's.
+constexpr const char* kRunTables[] = {"material", "cell", "control", "output"};
 
-// One run table into pr.run: only its keys, each with its type and range.
+// The schema keys a run table may hold.
+std::set<std::string> runTableKeys(const std::string& table) {
+  std::set<std::string> keys;
+  size_t n = 0;
+  const ParameterRange* ranges = parameterRanges(&n);
+  for (size_t i = 0; i < n; ++i)
+    if (table == ranges[i].group) keys.insert(ranges[i].key);
+  if (table == "material") keys.insert({"damping", "clamp_tensile"});
+  return keys;
+}
+
+// The tables of the first preset format, named in the error that points to their successors.
+void refuseOldTable(const Reader& r, const toml::table& root) {
+  static const std::pair<const char*, const char*> old[] = {
+      {"packing", "[material] kappa, zeta, damping and [cell] n, seed, phi0"},
+      {"shear", "[control] inertia, target_strain and [output] sample_every, snapshot_every_strain"},
+      {"static", "[control] tau_step, max_steps_per_increment"}};
+  for (const auto& [table, now] : old)
+    if (root.get(table))
+      r.fail(std::string("[") + table + "] is the first preset format's table: its keys are now " + now +
+             " (the run description's parts, docs/cli.md \"Presets\")");
+}
+
+// One run table into pr.run: only its part's keys, each with its type and range.
 void readRunTable(const Reader& r, const toml::table& t, const std::string& table, Preset& pr) {
-  std::set<std::string> allowed;
-  for (const RunKey& k : kRunKeys)
-    if (table == k.table) allowed.insert(k.key);
-  r.onlyKeys(t, table, allowed);
-  for (const RunKey& k : kRunKeys) {
-    if (table != k.table || !t.get(k.key)) continue;
-    forEachStoredField(pr.run, [&](const char* field, auto& value, bool) {
-      using T = std::decay_t<decltype(value)>;
-      if (std::string(field) != k.field) return;
-      if constexpr (std::is_same_v<T, std::string>) value = *r.str(t, k.key, table);
-      else if constexpr (std::is_same_v<T, bool>) r.fail("[" + table + "] " + k.key + ": not a preset key");
-      else value = *r.num<T>(t, k.key, table, k.lo, k.hi);
-    });
-    pr.runKeys.insert(k.field);
-  }
+  r.onlyKeys(t, table, runTableKeys(table));
+  forEachStoredField(pr.run, [&](const char* key, auto& value, bool) {
+    using T = std::decay_t<decltype(value)>;
+    const toml::node* n = t.get(key);
+    if (!n) return;
+    const std::string where = "[" + table + "] " + key;
+    if constexpr (std::is_same_v<T, std::string>) {
+      value = *r.str(t, key, table);
+    } else if constexpr (std::is_same_v<T, bool>) {
+      auto b = n->as_boolean();
+      if (!b) r.fail(where + " must be true or false");
+      value = b->get();
+    } else {
+      double v = 0;
+      if (auto i = n->as_integer()) v = double(i->get());
+      else if (auto f = n->as_floating_point()) v = f->get();
+      else r.fail(where + " must be a number");
+      if (std::string why = checkParameter(key, v); !why.empty()) r.fail("[" + table + "] " + why);
+      value = T(v);
+    }
+    pr.runKeys.insert(key);
+  });
   const std::string& d = pr.run.material.damping;
-  if (pr.sets("damping") && d != "secant" && d != "tangent") r.fail("[packing] damping must be \"secant\" or \"tangent\"");
+  if (pr.sets("damping") && d != "secant" && d != "tangent") r.fail("[material] damping must be \"secant\" or \"tangent\"");
 }
 }  // namespace
 
@@ -205,16 +218,20 @@ Preset parsePreset(const std::string& text, const std::string& source, const std
   Preset pr;
   pr.name = name;
   pr.path = source;
-  r.onlyKeys(root, "", {"title", "description", "packing", "shear", "static", "sweep", "slider", "view", "gui"});
+  refuseOldTable(r, root);
+  r.onlyKeys(root, "", {"title", "description", "material", "cell", "control", "output", "sweep", "slider", "view", "gui"});
   pr.title = r.str(root, "title", "").value_or(pr.name);
   pr.description = r.str(root, "description", "").value_or("");
-  for (const char* table : {"packing", "shear", "static"})
+  for (const char* table : kRunTables)
     if (auto t = r.sub(root, table)) readRunTable(r, *t, table, pr);
   if (auto t = r.sub(root, "sweep")) {
     r.onlyKeys(*t, "sweep", {"inertia", "seeds", "sizes", "strain"});
-    pr.sweep.inertia = r.list<double>(*t, "inertia", "sweep", 1e-9, 10);
-    pr.sweep.seeds = r.list<unsigned long long>(*t, "seeds", "sweep", 0, 9e15);
-    pr.sweep.sizes = r.list<unsigned>(*t, "sizes", "sweep", 2, 1e7);
+    // Each value is a run's parameter: inertia, seed, n (their ranges).
+    auto lo = [](const char* key) { return parameterRange(key)->lo; };
+    auto hi = [](const char* key) { return parameterRange(key)->hi; };
+    pr.sweep.inertia = r.list<double>(*t, "inertia", "sweep", lo("inertia"), hi("inertia"));
+    pr.sweep.seeds = r.list<unsigned long long>(*t, "seeds", "sweep", lo("seed"), hi("seed"));
+    pr.sweep.sizes = r.list<unsigned>(*t, "sizes", "sweep", lo("n"), hi("n"));
     if (const toml::node* n = t->get("strain")) {
       if (auto s = n->as_string()) pr.sweep.strain = s->get();
       else if (auto f = n->as_floating_point()) pr.sweep.strain = std::to_string(f->get());

@@ -1,14 +1,17 @@
 // Presets: TOML files in assets/presets/ (or any path) that fill the same parameters as
-// the command-line flags. The tables [packing], [shear] and [static] are a file of the run
-// description (beadpack/run_description.h): each key fills one of its fields (kRunKeys in
-// presets.cpp: [shear] strain is target_strain, [static] dtau is tau_step), read into
-// Preset::run with the keys it set in Preset::runKeys. Schema (every table and key optional):
+// the command-line flags. The tables [material], [cell], [control] and [output] are a file of
+// the run description (beadpack/run_description.h): each is one of its parts, each key a schema
+// key of that part (the run file's /parameters attribute of the same name), checked against the
+// parameter's range (bp::parameterRange); read into Preset::run with the keys it set in
+// Preset::runKeys. Schema (every table and key optional):
 //
 //   title = "Classroom: shear a small bead pack"       # one line
 //   description = "what it reproduces, how long it takes here"
-//   [packing]  n = 400   kappa = 8400.0   zeta = 0.98   seed = 1   phi0 = 0.3   damping = "secant"
-//   [shear]    inertia = 0.02   strain = 2.0   sample_every = 0   snapshot_every_strain = 0.05
-//   [static]   dtau = 0.005   max_steps_per_increment = 4000000
+//   [material] kappa = 8400.0   zeta = 0.98   damping = "secant"   clamp_tensile = false
+//   [cell]     n = 400   seed = 1   phi0 = 0.3   time_step_factor = 0.05   cell_mass_factor = 1   skin = 0.3
+//   [control]  inertia = 0.02   target_strain = 2.0   pressure = 1   tau_step = 0.005
+//              max_steps_per_increment = 4000000   strain_step = 1e-3   force_tolerance = 1e-4 ...
+//   [output]   sample_every = 0   snapshot_every_strain = 0.05
 //   [sweep]    inertia = [0.3, 0.1]   seeds = [1, 2]   sizes = [500, 1372]   strain = "auto" | 3.0
 //   [slider]   profile = "sine"   height = 0.1   wavelength = 1.0   velocity = 3e-4   damping = 0.1
 //              friction = 0.0   periods = 10
@@ -31,7 +34,7 @@ namespace bp::app {
 
 struct Preset {
   std::string name, path, title, description;
-  /// [packing], [shear], [static]: the run description they describe (the struct's defaults
+  /// [material], [cell], [control], [output]: the run description they describe (the struct's defaults
   /// where they say nothing) and the schema keys (forEachStoredField) of the fields they set.
   RunDescription run;
   std::set<std::string> runKeys;

@@ -5,12 +5,14 @@
 #include <string>
 
 #include "beadpack/analysis/run_analysis.h"
+#include "beadpack/run_description.h"
 
 namespace bp::app {
 
-/// The largest strain step Δγ a quasistatic run accepts: a step must stay small next to the
-/// yield strain μ0* P / G ≈ 3e-3 (docs/validation.md, "Procedure Q").
-constexpr double kQuasistaticMaxStrainStep = 0.01;
+/// The largest strain step Δγ a quasistatic run accepts, the upper bound of parameter
+/// strain_step (beadpack/run_description.h): a step must stay small next to the yield strain
+/// μ0* P / G ≈ 3e-3 (docs/validation.md, "Procedure Q").
+inline const double kQuasistaticMaxStrainStep = parameterRange("strain_step")->hi;
 
 /// The strain from which a procedure-Q run is averaged when no window is given: the analysis
 /// layer's rule (analysis/run_analysis.h), one definition for analyze, quasistatic, sweep, render.

@@ -21,7 +21,8 @@ foreach(src ${BEADPACK_TESTS})
      (name MATCHES "^test_(run_file|io)" AND NOT TARGET beadpack_io) OR
      (name IN_LIST BEADPACK_SCENE_TESTS AND NOT TARGET beadpack_scene) OR
      (name MATCHES "^test_render" AND NOT name IN_LIST BEADPACK_SCENE_TESTS AND NOT TARGET beadpack_render) OR
-     (name MATCHES "^test_run_(analysis|description)$" AND NOT TARGET beadpack_app_common))
+     (name MATCHES "^test_run_(analysis|description)$" AND NOT TARGET beadpack_app_common) OR
+     (name MATCHES "^test_gui" AND NOT TARGET beadpack_gui_core))
     continue()
   endif()
   add_executable(${name} ${src})
@@ -29,7 +30,7 @@ foreach(src ${BEADPACK_TESTS})
   if(name IN_LIST BEADPACK_SCENE_TESTS)
     target_link_libraries(${name} PRIVATE beadpack_scene beadpack_reference)
   else()
-    foreach(lib beadpack_reference beadpack_analysis beadpack_toymodel beadpack_io beadpack_render)
+    foreach(lib beadpack_reference beadpack_analysis beadpack_toymodel beadpack_io beadpack_render beadpack_offscreen)
       if(TARGET ${lib})
         target_link_libraries(${name} PRIVATE ${lib})
       endif()
@@ -39,6 +40,10 @@ foreach(src ${BEADPACK_TESTS})
   # run description with its CLI groups and presets.
   if(name MATCHES "^test_run_(analysis|description)$" AND TARGET beadpack_app_common)
     target_link_libraries(${name} PRIVATE beadpack_app_common)
+  endif()
+  # The GUI's simulation side, headless (app/gui/CMakeLists.txt, beadpack_gui_core).
+  if(name MATCHES "^test_gui")
+    target_link_libraries(${name} PRIVATE beadpack_gui_core)
   endif()
   target_compile_definitions(${name} PRIVATE BEADPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              BEADPACK_BINARY_DIR="${PROJECT_BINARY_DIR}")

@@ -3,6 +3,8 @@
 // presets' run tables (app/presets.h). Each test states what could go wrong.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <set>
 #include <string>
@@ -87,6 +89,13 @@ TEST(RunDescription, EngineDefinitions) {
   EXPECT_EQ(sh.targetStrain, 3);
   EXPECT_EQ(sh.sampleEvery, 11u);
   EXPECT_EQ(sh.snapshotEveryStrain, 0.5);
+  const StaticDef st = staticDef(d);
+  EXPECT_EQ(st.pressure, 2);
+  EXPECT_EQ(st.tauStep, d.control.tauStep);
+  EXPECT_EQ(st.maxStepsPerIncrement, 999u);
+  RunDescription unset = d;
+  unset.control.stepBudget = 0;  // not set: StaticDef's, the paper's 5e7
+  EXPECT_EQ(staticDef(unset).maxStepsPerIncrement, StaticDef{}.maxStepsPerIncrement);
   const QuasistaticDef q = quasistaticDef(d);
   EXPECT_EQ(q.strainStep, 1e-3);
   EXPECT_EQ(q.maxIterations, 999u);
@@ -102,7 +111,8 @@ TEST(RunDescription, ValidateNamesTheParameter) {
     f(d);
     return d.validate();
   };
-  EXPECT_EQ(why([](RunDescription& d) { d.material.kappa = -1; }), "parameter kappa = -1 (must be finite and > 0)");
+  EXPECT_EQ(why([](RunDescription& d) { d.material.kappa = -1; }),
+            "parameter kappa = -1 is outside the meaningful range of a stiffness number κ, [1, 1e+08]");
   EXPECT_NE(why([](RunDescription& d) { d.material.zeta = NAN; }).find("parameter zeta = nan"), std::string::npos);
   EXPECT_NE(why([](RunDescription& d) { d.cell.skin = 0; }).find("parameter skin = 0"), std::string::npos);
   EXPECT_NE(why([](RunDescription& d) { d.control.pressure = INFINITY; }).find("parameter pressure"), std::string::npos);
@@ -222,8 +232,8 @@ TEST(RunDescription, CliGroups) {
 // listed in runKeys; a key it does not give keeps the struct's default.
 TEST(RunDescription, PresetRunTables) {
   const app::Preset p = app::parsePreset(
-      "[packing]\nn = 400\nkappa = 39000.0\ndamping = \"tangent\"\n[shear]\ninertia = 0.02\nstrain = 2.0\n"
-      "sample_every = 5\n[static]\ndtau = 0.01\nmax_steps_per_increment = 4000000\n",
+      "[cell]\nn = 400\n[material]\nkappa = 39000.0\ndamping = \"tangent\"\n[control]\ninertia = 0.02\n"
+      "target_strain = 2.0\ntau_step = 0.01\nmax_steps_per_increment = 4000000\n[output]\nsample_every = 5\n",
       "t.toml", "t");
   EXPECT_EQ(p.run.cell.n, 400u);
   EXPECT_EQ(p.run.material.kappa, 39000);
@@ -237,9 +247,90 @@ TEST(RunDescription, PresetRunTables) {
                                                "tau_step", "max_steps_per_increment"}));
   EXPECT_FALSE(p.sets("zeta"));
   EXPECT_EQ(p.run.material.zeta, RunDescription::Material{}.zeta);
-  EXPECT_THROW(app::parsePreset("[packing]\nkappa = \"x\"\n", "t.toml", "t"), cli::InputError);
-  EXPECT_THROW(app::parsePreset("[packing]\nphi0 = 0.9\n", "t.toml", "t"), cli::InputError);
-  EXPECT_THROW(app::parsePreset("[packing]\nn = 2.5\n", "t.toml", "t"), cli::InputError);
-  EXPECT_THROW(app::parsePreset("[shear]\ndtau = 0.1\n", "t.toml", "t"), cli::InputError);  // a key of [static]
-  EXPECT_THROW(app::parsePreset("[packing]\ndamping = \"linear\"\n", "t.toml", "t"), cli::InputError);
+  auto refused = [](const std::string& text) {
+    try {
+      app::parsePreset(text, "t.toml", "t");
+    } catch (const cli::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(refused("[material]\nkappa = \"x\"\n").find("[material] kappa must be a number"), std::string::npos);
+  EXPECT_NE(refused("[cell]\nphi0 = 0.9\n").find("outside the meaningful range"), std::string::npos);
+  EXPECT_NE(refused("[cell]\nn = 2.5\n").find("whole number"), std::string::npos);
+  EXPECT_NE(refused("[material]\ntau_step = 0.1\n").find("unknown key 'tau_step' in [material]"), std::string::npos);
+  EXPECT_NE(refused("[control]\nprocedure = \"S\"\n").find("unknown key 'procedure'"), std::string::npos);
+  EXPECT_NE(refused("[material]\ndamping = \"linear\"\n").find("secant"), std::string::npos);
+  // The first format's tables name their successors instead of being read differently.
+  EXPECT_NE(refused("[packing]\nn = 400\n").find("[material] kappa, zeta, damping and [cell] n, seed, phi0"), std::string::npos);
+  EXPECT_NE(refused("[static]\ndtau = 0.01\n").find("[control] tau_step"), std::string::npos);
+}
+
+// Every numeric stored field has a range, in the schema's order, and the description's
+// defaults are inside (or 0 where 0 means "not set").
+TEST(RunDescription, EveryParameterHasItsRange) {
+  std::vector<std::string> stored, ranged;
+  const RunDescription d;
+  forEachStoredField(d, [&](const char* key, const auto& value, bool) {
+    using T = std::decay_t<decltype(value)>;
+    if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
+      stored.push_back(key);
+      const ParameterRange* r = parameterRange(key);
+      ASSERT_NE(r, nullptr) << key;
+      EXPECT_TRUE(inRange(*r, double(value)) || (r->zeroUnset && value == 0)) << key << " = " << double(value);
+    }
+  });
+  size_t n = 0;
+  const ParameterRange* all = parameterRanges(&n);
+  for (size_t i = 0; i < n; ++i) ranged.push_back(all[i].key);
+  EXPECT_EQ(stored, ranged);
+  EXPECT_EQ(d.validate(), "");
+  EXPECT_EQ(parameterRange("damping"), nullptr);
+  EXPECT_EQ(parameterRange("no_such_key"), nullptr);
+}
+
+// One validation: for every parameter, a value just inside each bound and one just outside
+// are judged alike by checkParameter, by RunDescription::validate, by the CLI flag's
+// validator (cli::parameter) and by a preset's run table.
+TEST(RunDescription, OneValidationForCliPresetAndRunFile) {
+  size_t n = 0;
+  const ParameterRange* all = parameterRanges(&n);
+  for (size_t i = 0; i < n; ++i) {
+    const ParameterRange& r = all[i];
+    const double step = r.whole ? 1.0 : 1e-9 * std::max(1.0, std::abs(r.hi));
+    std::vector<std::pair<double, bool>> cases = {{r.lowOpen ? r.lo : r.lo - (r.whole ? 1 : std::max(1e-12, r.lo * 1e-6)), false},
+                                                  {r.highOpen ? r.hi : (r.whole ? 2 * r.hi : r.hi * (1 + 1e-6)), false},  // 2 hi: hi + 1 may round to hi
+                                                  {r.lowOpen ? r.lo + step : r.lo, true},
+                                                  {r.highOpen ? r.hi - step : r.hi, true}};
+    for (const auto& [v, ok] : cases) {
+      if (r.whole && v < 0) continue;  // a whole number below 0 is refused as text ("-1"), not by range
+      if (v == 0 && r.zeroUnset) continue;  // "not set" in a run file
+      const std::string text = r.whole ? std::to_string((unsigned long long)v) : app::shortestNumber(v);
+      EXPECT_EQ(checkParameter(r.key, v).empty(), ok) << r.key << " = " << text;
+      // The run file's reader.
+      RunDescription d;
+      bool assigned = false;
+      forEachStoredField(d, [&](const char* key, auto& value, bool) {
+        using T = std::decay_t<decltype(value)>;
+        if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>)
+          if (std::string(key) == r.key) { value = T(v); assigned = true; }
+      });
+      ASSERT_TRUE(assigned) << r.key;
+      EXPECT_EQ(d.validate().empty(), ok) << r.key << " = " << text << ": " << d.validate();
+      // The CLI.
+      CLI::Validator cv = cli::parameter(r.key);
+      std::string arg = text;
+      EXPECT_EQ(cv(arg).empty(), ok) << "--" << r.key << " " << text;
+      // A preset (threads belongs to the command, not to a preset table).
+      if (std::string(r.group) == "run") continue;
+      const std::string toml = "[" + std::string(r.group) + "]\n" + r.key + " = " + text + "\n";
+      bool parsed = true;
+      try {
+        app::parsePreset(toml, "t.toml", "t");
+      } catch (const cli::InputError&) {
+        parsed = false;
+      }
+      EXPECT_EQ(parsed, ok) << toml;
+    }
+  }
 }

@@ -1,6 +1,18 @@
 # beadpack-gui: the classroom GUI (GLFW + Dear ImGui) over the same engine, toy model and
 # renderer as the CLI. Optional: skipped quietly when GLFW, OpenGL or Dear ImGui is missing,
 # so everything else builds and tests without them.
+#
+# beadpack_gui_core: the lessons' simulation side without any window, GL or ImGui — the
+# registry and setting parsers (lesson.cpp), the shear lessons' run (shear_sim.cpp, procedure O,
+# D and S through the engine's drivers) and the worker thread (sim_thread.cpp). The GUI links
+# it; tests/test_gui_core.cpp tests it headless (docs/ARCHITECTURE.md, "analysis/", the GUI paragraphs).
+find_package(Threads REQUIRED)
+if(TARGET beadpack_scene AND TARGET beadpack_app_common)
+  add_library(beadpack_gui_core STATIC lesson.cpp shear_sim.cpp sim_thread.cpp)
+  target_include_directories(beadpack_gui_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..)
+  target_link_libraries(beadpack_gui_core PUBLIC beadpack_app_common beadpack_engine beadpack_scene Threads::Threads
+                        PRIVATE beadpack_warnings)
+endif()
 find_package(OpenGL QUIET)
 find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)
@@ -29,9 +41,6 @@ message(STATUS "beadpack-gui: building (imgui ${IMGUI_LIBRARY})")
 
 add_executable(beadpack-gui
   main.cpp
-  lesson.cpp
-  sim_thread.cpp
-  shear_sim.cpp
   lesson_shear.cpp
   lesson_analogy.cpp
   lesson_slider.cpp
@@ -40,7 +49,9 @@ add_executable(beadpack-gui
   lesson_friction.cpp)
 target_include_directories(beadpack-gui PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..
                            ${IMGUI_INCLUDE_DIR} ${IMGUI_INCLUDE_DIR}/backends)
-target_link_libraries(beadpack-gui PRIVATE beadpack_app_common beadpack_engine beadpack_reference beadpack_version beadpack_analysis beadpack_io beadpack_toymodel beadpack_scene beadpack_render beadpack_warnings
+# beadpack_render draws into the GLFW window's context (libGL through glfwGetProcAddress); the
+# GUI links no OSMesa (tests/gui/no_osmesa.sh checks the executable).
+target_link_libraries(beadpack-gui PRIVATE beadpack_gui_core beadpack_app_common beadpack_engine beadpack_reference beadpack_version beadpack_analysis beadpack_io beadpack_toymodel beadpack_scene beadpack_render beadpack_warnings
                       ${IMGUI_LIBRARY} $<$<BOOL:${STB_LIBRARY}>:${STB_LIBRARY}> PkgConfig::GLFW3 OpenGL::GL ${CMAKE_DL_LIBS} Threads::Threads
                       nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 target_compile_definitions(beadpack-gui PRIVATE BEADPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GLFW_INCLUDE_NONE)

@@ -13,6 +13,7 @@
 #include "beadpack/render/frame.h"
 #include "beadpack/render/plot.h"
 #include "beadpack/toymodel/profile.h"
+#include "lesson.h"  // fmt
 
 namespace bp::gui {
 
@@ -23,14 +24,6 @@ inline const render::Rgba kGreen{0.10f, 0.55f, 0.25f, 1};
 inline const render::Rgba kOrange{0.90f, 0.50f, 0.05f, 1};
 inline const render::Rgba kGrey{0.45f, 0.45f, 0.45f, 1};
 inline const render::Rgba kPanel{0.97f, 0.97f, 0.98f, 1};
-
-/// printf into a std::string.
-template <class... A>
-std::string fmt(const char* f, A... a) {
-  char buf[512];
-  std::snprintf(buf, sizeof buf, f, a...);
-  return buf;
-}
 
 /// "x − 0.072" / "x + 0.072": a difference with a signed constant, without "x − -0.072".
 inline std::string minusSigned(const std::string& x, double c, const char* f = "%.3f") {

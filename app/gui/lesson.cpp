@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "beadpack/run_description.h"
+
 namespace bp::gui {
 
 namespace {
@@ -117,6 +119,13 @@ long long parseInteger(const std::string& key, const std::string& v, long long l
   if (v.empty() || end != v.c_str() + v.size() || errno == ERANGE) throw SettingError(key + ": '" + v + "' is not an integer");
   if (x < lo || x > hi)
     throw SettingError(key + " = " + v + " is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return x;
+}
+
+double parseParameter(const std::string& key, const char* parameter, const std::string& v) {
+  const double x = parseNumber(key, v, -HUGE_VAL, HUGE_VAL);
+  if (std::string why = checkParameter(parameter, x); !why.empty())
+    throw SettingError(key == parameter ? why : key + ": " + why);
   return x;
 }
 

@@ -122,9 +122,21 @@ struct LessonHelp {
 /// The help of a lesson by name (every registered lesson has one; empty for an unknown name).
 LessonHelp lessonHelp(const std::string& name);
 
+/// printf into a std::string.
+template <class... A>
+std::string fmt(const char* f, A... a) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf, f, a...);
+  return buf;
+}
+
 // ---- value parsing for Set (throw SettingError with the key named) ----
 double parseNumber(const std::string& key, const std::string& v, double lo, double hi);
 long long parseInteger(const std::string& key, const std::string& v, long long lo, long long hi);
+/// A setting that is a run-description parameter (its schema key `parameter`, e.g. "tau_step"
+/// for the lesson's dtau): a finite number inside the parameter's range (bp::parameterRange,
+/// the CLI's and the presets' check), whole where the parameter is.
+double parseParameter(const std::string& key, const char* parameter, const std::string& v);
 bool parseBool(const std::string& key, const std::string& v);
 /// One of the choices (exact), else SettingError listing them.
 std::string parseChoice(const std::string& key, const std::string& v, const std::vector<std::string>& choices);

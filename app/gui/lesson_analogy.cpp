@@ -104,10 +104,10 @@ struct SliderChoice {
 
 SliderChoice chooseSlider(const AnalogySettings& s, const AnalogyRun* file = nullptr) {
   SliderChoice c;
-  const unsigned n = file ? file->run.params.cell.n : s.shear.n;
+  const unsigned n = file ? file->run.params.cell.n : s.shear.run.cell.n;
   c.muStatic = s.muStatic > 0 ? s.muStatic : render::paperStaticFriction(n);
   // A Q run is the limit I = 0 (Eq. 12 gives μ0* there).
-  const double inertia = file ? (file->run.params.control.procedure == "Q" ? 0.0 : file->run.params.control.inertia) : s.shear.inertia;
+  const double inertia = file ? (file->run.params.control.procedure == "Q" ? 0.0 : file->run.params.control.inertia) : s.shear.run.control.inertia;
   c.muDynamic = s.muDynamic > 0 ? s.muDynamic : render::paperDynamicFriction(inertia);
   std::string src = std::string("μ_S ") + (s.muStatic > 0 ? "set" : "from Eq. 20") + ", μ_D ";
   if (s.muDynamic > 0) src += "set";
@@ -153,9 +153,9 @@ struct AnalogyFrameData {
 class AnalogyLesson : public Lesson {
  public:
   AnalogyLesson() {
-    pending_.shear.n = 300;
+    pending_.shear.run.cell.n = 300;
     pending_.shear.stepsPerTick = 200;
-    pending_.shear.strain = 1.0;
+    pending_.shear.run.control.targetStrain = 1.0;
     view_.forceThreshold = 1;
   }
   ~AnalogyLesson() override { stopWorker(); }
@@ -270,11 +270,11 @@ class AnalogyLesson : public Lesson {
     ImGui::Text("Packing and slider (applied on Reset)");
     const bool fromFile = !pending_.file.empty();
     if (fromFile) ImGui::BeginDisabled();  // the file's N and I
-    int n = int(pending_.shear.n);
-    if (ImGui::SliderInt("N beads", &n, int(kMinBeads), 1000)) pending_.shear.n = unsigned(n);
-    float inertia = float(pending_.shear.inertia);
+    int n = int(pending_.shear.run.cell.n);
+    if (ImGui::SliderInt("N beads", &n, int(kMinBeads), 1000)) pending_.shear.run.cell.n = unsigned(n);
+    float inertia = float(pending_.shear.run.control.inertia);
     if (ImGui::SliderFloat("I inertial no.", &inertia, 0.001f, 0.3f, "%.4f", ImGuiSliderFlags_Logarithmic))
-      pending_.shear.inertia = inertia;
+      pending_.shear.run.control.inertia = inertia;
     if (fromFile) ImGui::EndDisabled();
     const char* kinds[] = {"equivalent", "sawtooth", "sine"};
     int kind = 0;
@@ -379,9 +379,9 @@ class AnalogyLesson : public Lesson {
     d.series = run_.series;
     fillSlider(d);
     d.phase = std::string(1, run_.phase);
-    d.info = {sys.size(), run_.s.inertia, run_.s.kappa, run_.s.zeta, d.phase};
+    d.info = {sys.size(), run_.s.run.control.inertia, run_.s.run.material.kappa, run_.s.run.material.zeta, d.phase};
     d.strain = sys.shearStrain();
-    d.strainEnd = std::max(d.strain, std::min(run_.s.strain, d.strain + 0.25));
+    d.strainEnd = std::max(d.strain, std::min(run_.s.run.control.targetStrain, d.strain + 0.25));
     d.status = run_.status() + fmt("   |   %.0f steps/s", run_.stepsPerSecond);
     data_.publish(std::move(d));
   }

@@ -51,8 +51,8 @@ class CollisionLesson : public Lesson {
     if (p.sets("zeta")) pending_.zeta = p.run.material.zeta;
   }
   void Set(const std::string& k, const std::string& v) override {
-    if (k == "kappa") pending_.kappa = parseNumber(k, v, 100, 1e7);
-    else if (k == "zeta") pending_.zeta = parseNumber(k, v, 0, 2);
+    if (k == "kappa") pending_.kappa = parseParameter(k, "kappa", v);
+    else if (k == "zeta") pending_.zeta = parseParameter(k, "zeta", v);
     else if (k == "velocity") pending_.velocity = parseNumber(k, v, 1e-4, 1);
     else throw SettingError("unknown key '" + k + "' for lesson collision (keys: kappa, zeta, velocity)");
   }

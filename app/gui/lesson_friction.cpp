@@ -18,9 +18,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <optional>
 #include <filesystem>
 #include <memory>
+#include <optional>
+#include <set>
+#include <string>
 
 #include <imgui.h>
 
@@ -136,8 +138,8 @@ struct FrictionData {
 class FrictionLesson : public Lesson {
  public:
   FrictionLesson() {
-    pending_.shear.n = 200;
-    pending_.shear.strain = 1.0;
+    pending_.shear.run.cell.n = 200;
+    pending_.shear.run.control.targetStrain = 1.0;
     pending_.shear.stepsPerTick = 500;
   }
   ~FrictionLesson() override { stopWorker(); }
@@ -153,10 +155,17 @@ class FrictionLesson : public Lesson {
     if (k == "n" || k == "kappa" || k == "zeta" || k == "seed" || k == "phi0" || k == "speed" || k == "threads") {
       setShearSetting(pending_.shear, k, v);
     } else if (k == "strain") {
-      pending_.shear.strain = parseNumber(k, v, 0.1, 20);
+      // The parameter's range, then the lesson's (strain per rung, the slider's 0.2..5 and beyond).
+      const double g = parseParameter(k, "target_strain", v);
+      if (g < 0.1 || g > 20) throw SettingError("strain = " + v + " is beyond the lesson's range 0.1..20 per inertial number");
+      pending_.shear.run.control.targetStrain = g;
     } else if (k == "ladder") {
       std::vector<double> l;
-      for (const std::string& x : splitList(v)) l.push_back(parseNumber(k, x, 1e-3, 1));
+      for (const std::string& x : splitList(v)) {
+        const double I = parseParameter(k, "inertia", x);  // then the lesson's: I >= 1e-3 keeps a rung under minutes
+        if (I < 1e-3) throw SettingError("ladder: I = " + x + " is below the lesson's 0.001 (use beadpack sweep for smaller I)");
+        l.push_back(I);
+      }
       pending_.ladder = checkLadder(k, l);
     } else if (k == "runs") {
       std::vector<std::string> paths = splitList(v);
@@ -175,11 +184,13 @@ class FrictionLesson : public Lesson {
     std::string ladder, runs;
     for (double I : pending_.ladder) ladder += (ladder.empty() ? "" : ",") + settingNumber(I);
     for (const std::string& r : pending_.runs) runs += (runs.empty() ? "" : ",") + fs::absolute(r).string();
-    SettingList l = {{"n", std::to_string(s.n)},           {"kappa", settingNumber(s.kappa)},
-                     {"zeta", settingNumber(s.zeta)},      {"seed", std::to_string(s.seed)},
-                     {"phi0", settingNumber(s.phi0)},      {"ladder", ladder},
-                     {"strain", settingNumber(s.strain)},  {"speed", std::to_string(s.stepsPerTick)},
-                     {"threads", std::to_string(s.threads)}, {"live", settingBool(pending_.live)}};
+    // The shear settings this lesson takes (the shear lessons' one formatter), then its own.
+    SettingList l;
+    for (const auto& kv : shearSettingList(s))
+      if (std::set<std::string>{"n", "kappa", "zeta", "seed", "phi0", "strain", "speed", "threads"}.count(kv.first))
+        l.push_back(kv);
+    l.push_back({"ladder", ladder});
+    l.push_back({"live", settingBool(pending_.live)});
     if (!runs.empty()) l.push_back({"runs", runs});
     return l;
   }
@@ -198,8 +209,8 @@ class FrictionLesson : public Lesson {
   void Reset() override {
     settings_ = pending_;
     FrictionSettings s = settings_;
-    s.shear.inertia = s.ladder.front();  // procedure O hands over to D at the first I
-    s.shear.procedureS = false;
+    s.shear.run.control.inertia = s.ladder.front();  // procedure O hands over to D at the first I
+    s.shear.setProcedure('D');
     s.shear.skipO = false;
     const std::vector<LawPoint> files = filePoints_;
     sim_.post([this, s, files] {
@@ -259,14 +270,10 @@ class FrictionLesson : public Lesson {
 
 io::RunData FrictionLesson::runData() const {
   io::RunData d;
+  // The live rung's run description, as `beadpack shear` would store it (procedure D, no budget).
+  d.params = run_.s.run;
   d.params.control.procedure = "D";
-  d.params.cell.n = uint32_t(run_.s.n);
-  d.params.material.kappa = run_.s.kappa;
-  d.params.material.zeta = run_.s.zeta;
-  d.params.cell.seed = run_.s.seed;
-  d.params.control.inertia = run_.s.inertia;
-  d.params.control.pressure = 1.0;
-  d.params.control.targetStrain = run_.s.strain;
+  d.params.control.stepBudget = 0;
   d.params.output.sampleEvery = run_.sampleEvery;
   d.series = run_.series;
   return d;
@@ -283,14 +290,14 @@ void FrictionLesson::tick() {
   if (run_.phase == 'D' && run_.finished) {
     // This rung is done: its point (the analysis of `beadpack analyze`), then the next I.
     try {
-      LawPoint p = analysePoint(runData(), fmt("live I = %g", run_.s.inertia));
+      LawPoint p = analysePoint(runData(), fmt("live I = %g", run_.s.run.control.inertia));
       p.live = true;
       points_.push_back(p);
     } catch (const std::exception&) {
       // too few samples (a very short strain): no point for this rung
     }
     curves_.push_back(run_.series);
-    curveInertia_.push_back(run_.s.inertia);
+    curveInertia_.push_back(run_.s.run.control.inertia);
     liveAnalysis_.reset();
     if (++rung_ < settingsW_.ladder.size()) run_.reshear(settingsW_.ladder[rung_]);
     publish(true);
@@ -314,7 +321,7 @@ void FrictionLesson::publish(bool force) {
   d.phase = run_.sys ? run_.phase : 'D';
   if (run_.sys && run_.phase == 'D' && !d.done) {
     d.curves.push_back(run_.series);
-    d.curveInertia.push_back(run_.s.inertia);
+    d.curveInertia.push_back(run_.s.run.control.inertia);
     // The running rung, analysed as `analyze` would now (at most twice a second).
     const auto now = std::chrono::steady_clock::now();
     if (now >= nextLive_ && run_.series.size() >= 16) {
@@ -336,8 +343,8 @@ void FrictionLesson::publish(bool force) {
   else if (!run_.sys || run_.phase == 'O') d.status = run_.sys ? run_.status() + "  (once, for every I)" : "";
   else if (d.done) d.status = fmt("ladder done: %zu inertial numbers from one packing (Φ_iso = %.4f)", points_.size(), run_.phiIso);
   else
-    d.status = fmt("I = %g (%zu of %zu): γ = %.3f of %.2f   |   %.0f steps/s", run_.s.inertia, rung_ + 1, d.rungs,
-                   run_.sys->shearStrain(), run_.s.strain, run_.stepsPerSecond);
+    d.status = fmt("I = %g (%zu of %zu): γ = %.3f of %.2f   |   %.0f steps/s", run_.s.run.control.inertia, rung_ + 1, d.rungs,
+                   run_.sys->shearStrain(), run_.s.run.control.targetStrain, run_.stepsPerSecond);
   data_.publish(std::move(d));
 }
 
@@ -346,11 +353,11 @@ void FrictionLesson::DrawControls() {
                      "gives one point of μ*(I) and Φ(I), the steady-state average of `beadpack analyze`.");
   ImGui::Separator();
   ImGui::Text("Ladder (applied on Reset)");
-  int n = int(pending_.shear.n);
-  if (ImGui::SliderInt("N beads", &n, int(kMinBeads), 2000)) pending_.shear.n = unsigned(n);
-  float kappa = float(pending_.shear.kappa), strain = float(pending_.shear.strain);
-  if (ImGui::SliderFloat("κ stiffness", &kappa, 1000, 100000, "%.0f", ImGuiSliderFlags_Logarithmic)) pending_.shear.kappa = kappa;
-  if (ImGui::SliderFloat("strain per I", &strain, 0.2f, 5.0f, "%.2f", ImGuiSliderFlags_Logarithmic)) pending_.shear.strain = strain;
+  int n = int(pending_.shear.run.cell.n);
+  if (ImGui::SliderInt("N beads", &n, int(kMinBeads), 2000)) pending_.shear.run.cell.n = unsigned(n);
+  float kappa = float(pending_.shear.run.material.kappa), strain = float(pending_.shear.run.control.targetStrain);
+  if (ImGui::SliderFloat("κ stiffness", &kappa, 1000, 100000, "%.0f", ImGuiSliderFlags_Logarithmic)) pending_.shear.run.material.kappa = kappa;
+  if (ImGui::SliderFloat("strain per I", &strain, 0.2f, 5.0f, "%.2f", ImGuiSliderFlags_Logarithmic)) pending_.shear.run.control.targetStrain = strain;
   ImGui::TextUnformatted("Inertial numbers:");
   const struct {
     const char* label;
@@ -372,10 +379,10 @@ void FrictionLesson::DrawControls() {
   }
   ImGui::Separator();
   if (!shown_.valid) return;
-  const int k = paper::kappaLevel(settings_.shear.kappa);
+  const int k = paper::kappaLevel(settings_.shear.run.material.kappa);
   ImGui::TextWrapped("Paper (%s): μ0* = %.3f, Φ0 = %.4f; Φ_iso(N = %u) = %.4f", paper::kappaLevelName(k),
-                     paper::kTableV[k].p0, paper::kTableVI[k].p0, settings_.shear.n,
-                     paper::isotropicPackingFraction(settings_.shear.n));
+                     paper::kTableV[k].p0, paper::kTableVI[k].p0, settings_.shear.run.cell.n,
+                     paper::isotropicPackingFraction(settings_.shear.run.cell.n));
   if (shown_.phiIso > 0) ImGui::Text("this packing: Φ_iso = %.4f", shown_.phiIso);
   for (const LawPoint& p : shown_.points)
     ImGui::TextWrapped("%sI = %-6g μ* = %.4f ± %.4f  Φ = %.4f ± %.4f  (%s)", p.quasistatic ? "Q: " : "", p.inertia, p.mu,
@@ -392,7 +399,7 @@ void FrictionLesson::Draw(render::Frame& f, const DrawContext& ctx) {
   const Rect A = ctx.area;
   std::string title = "Friction law μ*(I) and Φ(I)";
   if (settings_.live)
-    title += fmt("   —   N = %u, κ = %.0f, ζ = %.2f", settings_.shear.n, settings_.shear.kappa, settings_.shear.zeta);
+    title += fmt("   —   N = %u, κ = %.0f, ζ = %.2f", settings_.shear.run.cell.n, settings_.shear.run.material.kappa, settings_.shear.run.material.zeta);
   f.text({A.x + fs, A.y + 1.7f * fs}, title, fitSize(title, 1.25f * fs, A.w - 2 * fs), kInk, 0, 1);
   const float titleH = 2.4f * fs, gap = 0.5f * fs;
   const float top = A.y + titleH, H = A.h - titleH - gap;
@@ -413,7 +420,7 @@ void FrictionLesson::Draw(render::Frame& f, const DrawContext& ctx) {
 /// μ*(I) (mu) or Φ(I): the points with error bars, the paper's fit, its I → 0 limit, Φ_iso.
 void FrictionLesson::drawLawPlot(render::Frame& f, const render::Rect& r, bool mu, float fs) const {
   using render::Curve;
-  const int k = paper::kappaLevel(settings_.shear.kappa);
+  const int k = paper::kappaLevel(settings_.shear.run.material.kappa);
   const FrictionData& d = shown_;
   render::PlotDef p;
   p.rect = r;
@@ -435,7 +442,7 @@ void FrictionLesson::drawLawPlot(render::Frame& f, const render::Rect& r, bool m
   for (int i = 0; i <= 60; ++i) {
     const double I = lo * std::pow(hi / lo, i / 60.0);
     fit.x.push_back(I);
-    fit.y.push_back(mu ? paper::frictionEq12(I, settings_.shear.kappa) : paper::packingFractionEq17(I, settings_.shear.kappa));
+    fit.y.push_back(mu ? paper::frictionEq12(I, settings_.shear.run.material.kappa) : paper::packingFractionEq17(I, settings_.shear.run.material.kappa));
   }
   p.curves.push_back(fit);
   Curve limit;
@@ -498,7 +505,7 @@ void FrictionLesson::drawStrainPlot(render::Frame& f, const render::Rect& r, flo
   p.x.label = "strain γ";
   p.y.label = "Φ";
   const render::Rgba colors[] = {kRed, kOrange, kBlue, kGreen, kInk, kGrey, kRed, kBlue};
-  double gmax = settings_.shear.strain;
+  double gmax = settings_.shear.run.control.targetStrain;
   for (size_t c = 0; c < d.curves.size(); ++c) {
     render::Curve cu;
     cu.color = colors[c % 8];

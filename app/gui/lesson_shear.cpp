@@ -26,12 +26,12 @@ namespace {
 /// (docs/bands.md, docs/validation.md): soft beads at low I. The GUI's cell is a cube (the
 /// demo's is 1:3:1 and larger), so fewer beads: 400 run at ~1 unit of strain a minute.
 void applyBandsPreset(ShearSettings& s) {
-  s.n = 400;
-  s.kappa = 1000;
-  s.zeta = RunDescription::Material{}.zeta;
-  s.inertia = 0.001;
-  s.procedureS = false;
-  s.strain = 1.0;
+  s.run.cell.n = 400;
+  s.run.material.kappa = 1000;
+  s.run.material.zeta = RunDescription::Material{}.zeta;
+  s.run.control.inertia = 0.001;
+  s.setProcedure('D');
+  s.run.control.targetStrain = 1.0;
   s.stepsPerTick = 2000;
 }
 
@@ -140,32 +140,32 @@ class ShearLesson : public Lesson {
                        "inertial number I (D) or by raising the shear stress step by step (S).");
     ImGui::Separator();
     ImGui::Text("Packing (applied on Reset)");
-    int n = int(pending_.n);
-    if (ImGui::SliderInt("N beads", &n, int(kMinBeads), int(kMaxBeads))) pending_.n = unsigned(n);
-    float kappa = float(pending_.kappa), zeta = float(pending_.zeta), inertia = float(pending_.inertia);
+    int n = int(pending_.run.cell.n);
+    if (ImGui::SliderInt("N beads", &n, int(kMinBeads), int(kMaxBeads))) pending_.run.cell.n = unsigned(n);
+    float kappa = float(pending_.run.material.kappa), zeta = float(pending_.run.material.zeta), inertia = float(pending_.run.control.inertia);
     if (ImGui::SliderFloat("κ stiffness", &kappa, 1000, 100000, "%.0f", ImGuiSliderFlags_Logarithmic))
-      pending_.kappa = kappa;
-    if (ImGui::SliderFloat("ζ damping", &zeta, 0.0f, 1.5f, "%.2f")) pending_.zeta = zeta;
-    int seed = int(pending_.seed);
-    if (ImGui::InputInt("seed", &seed)) pending_.seed = (unsigned long long)std::max(0, seed);
+      pending_.run.material.kappa = kappa;
+    if (ImGui::SliderFloat("ζ damping", &zeta, 0.0f, 1.5f, "%.2f")) pending_.run.material.zeta = zeta;
+    int seed = int(pending_.run.cell.seed);
+    if (ImGui::InputInt("seed", &seed)) pending_.run.cell.seed = (unsigned long long)std::max(0, seed);
     ImGui::Text("Shear");
-    int proc = pending_.procedureS ? 1 : 0;
+    int proc = pending_.procedureS() ? 1 : 0;
     ImGui::RadioButton("D: constant I", &proc, 0);
     ImGui::SameLine();
     ImGui::RadioButton("S: stepwise τ", &proc, 1);
-    pending_.procedureS = proc == 1;
+    pending_.setProcedure((proc == 1) ? 'S' : 'D');
     if (ImGui::SliderFloat("I inertial no.", &inertia, 0.001f, 0.3f, "%.4f", ImGuiSliderFlags_Logarithmic))
-      pending_.inertia = inertia;
-    float strain = float(pending_.strain), dtau = float(pending_.dtau);
+      pending_.run.control.inertia = inertia;
+    float strain = float(pending_.run.control.targetStrain), dtau = float(pending_.run.control.tauStep);
     if (ImGui::SliderFloat("stop at strain", &strain, 0.1f, 20.0f, "%.2f", ImGuiSliderFlags_Logarithmic))
-      pending_.strain = strain;
-    if (pending_.procedureS && ImGui::SliderFloat("δτ / P", &dtau, 0.002f, 0.1f, "%.3f", ImGuiSliderFlags_Logarithmic))
-      pending_.dtau = dtau;
-    if (pending_.procedureS) {
-      float budget = float(pending_.sBudget);
+      pending_.run.control.targetStrain = strain;
+    if (pending_.procedureS() && ImGui::SliderFloat("δτ / P", &dtau, 0.002f, 0.1f, "%.3f", ImGuiSliderFlags_Logarithmic))
+      pending_.run.control.tauStep = dtau;
+    if (pending_.procedureS()) {
+      float budget = float(pending_.run.control.stepBudget);
       if (ImGui::SliderFloat("S budget (steps)", &budget, float(kMinSBudget), float(kMaxSBudget), "%.2g",
                              ImGuiSliderFlags_Logarithmic))
-        pending_.sBudget = (unsigned long long)std::llround(budget);
+        pending_.run.control.stepBudget = (unsigned long long)std::llround(budget);
     }
     if (ImGui::Button("Show shear bands")) {
       applyBandsPreset(pending_);
@@ -308,7 +308,7 @@ class ShearLesson : public Lesson {
     } else if (d.bands.size() < 2) {
       placeholder(f, band, "Local shear rate, space-time (cf. Fig. 5)", "fills in as the strain grows", fs);
     } else {
-      render::addBandsPanel(f, band, d.bands, std::max(settings_.strain, d.strain), view_, fs);
+      render::addBandsPanel(f, band, d.bands, std::max(settings_.run.control.targetStrain, d.strain), view_, fs);
     }
     if (d.phase == "S") drawStatic(f, bot, d, fs);
     else drawSeries(f, bot, d, fs);
@@ -356,7 +356,7 @@ class ShearLesson : public Lesson {
     if (r.bands.empty()) bands_.clear();
     d.bands = bands_;
     d.phase = std::string(1, r.phase);
-    d.info = {sys.size(), r.phase == 'D' ? r.s.inertia : 0.0, r.s.kappa, r.s.zeta, d.phase};
+    d.info = {sys.size(), r.phase == 'D' ? r.s.run.control.inertia : 0.0, r.s.run.material.kappa, r.s.run.material.zeta, d.phase};
     d.steps = sys.stepCount();
     d.strain = sys.shearStrain();
     d.stepsPerSecond = r.stepsPerSecond;
@@ -369,7 +369,7 @@ class ShearLesson : public Lesson {
     d.failedTau = r.failedTau;
     d.muStat = r.statics ? r.statics->summary().muStat : 0.0;
     d.phiIso = r.phiIso;
-    d.sBudget = r.s.sBudget;
+    d.sBudget = r.s.run.control.stepBudget;
     if (r.series.size() >= 16) {
       std::vector<double> mu, phi, z;
       for (const Sample& s : r.series) mu.push_back(s.mu), phi.push_back(s.phi), z.push_back(s.z);
@@ -485,7 +485,7 @@ class ShearLesson : public Lesson {
       if (!o) {
         p.x.autoRange = false;
         p.x.min = 0;
-        p.x.max = std::max(settings_.strain, d.strain);
+        p.x.max = std::max(settings_.run.control.targetStrain, d.strain);
       }
       legendAboveData(p, fs);  // the series fills the plot's width as the strain grows
       render::PlotArea pa = render::addPlot(f, p);
@@ -507,7 +507,7 @@ class ShearLesson : public Lesson {
     } qs[3] = {{"packing fraction Φ against τ/P (cf. Fig. 11)", "Φ against τ/P", "Φ", &ShearData::SPoint::phi, kBlue},
                {"coordination z against τ/P", "z against τ/P", "z", &ShearData::SPoint::z, kGreen},
                {"shear strain γ against τ/P", "γ against τ/P", "γ", &ShearData::SPoint::strain, kRed}};
-    const double tauHi = std::max({d.tau, d.failedTau, 0.05}) + 0.5 * settings_.dtau;
+    const double tauHi = std::max({d.tau, d.failedTau, 0.05}) + 0.5 * settings_.run.control.tauStep;
     for (int i = 0; i < 3; ++i) {
       render::Rect pr{r.x + float(i) * (w + gap), r.y, w, r.h};
       panelBackground(f, pr);

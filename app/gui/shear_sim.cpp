@@ -5,92 +5,89 @@
 #include <stdexcept>
 
 #include "beadpack/procedures.h"
-#include "gui_util.h"
 #include "lesson.h"
 
 namespace bp::gui {
 
+RunDescription lessonRun() {
+  RunDescription d;
+  d.cell.n = 400;
+  d.control.procedure = "D";
+  d.control.inertia = 0.02;
+  d.control.targetStrain = 2.0;  // D and S pause there
+  d.control.tauStep = 0.02;      // the paper's is 0.005
+  d.control.stepBudget = 400000; // S, per increment; the paper's is 5e7 (shown on screen)
+  return d;
+}
+
+namespace {
+// The settings that are run-description parameters: the lesson's key, the parameter's schema
+// key and the GUI's own narrower limits (none when lo = hi = 0).
+struct ShearParameter {
+  const char* key;
+  const char* parameter;
+  double lo = 0, hi = 0;
+};
+constexpr ShearParameter kShearParameters[] = {
+    {"n", "n", kMinBeads, kMaxBeads}, {"kappa", "kappa"}, {"zeta", "zeta"}, {"inertia", "inertia"},
+    {"seed", "seed"}, {"phi0", "phi0"}, {"strain", "target_strain"}, {"dtau", "tau_step"},
+    {"s_budget", "max_steps_per_increment", double(kMinSBudget), double(kMaxSBudget)}, {"threads", "threads"}};
+
+const ShearParameter* shearParameter(const std::string& key) {
+  for (const ShearParameter& p : kShearParameters)
+    if (key == p.key) return &p;
+  return nullptr;
+}
+
+// The GUI's own limit on a parameter: "" inside, else why.
+std::string beyondGuiLimit(const ShearParameter& p, double v) {
+  if (p.lo == p.hi || (v >= p.lo && v <= p.hi)) return "";
+  return std::string(p.key) + " = " + settingNumber(v) + " is beyond the GUI's range " + settingNumber(p.lo) + ".." +
+         settingNumber(p.hi) + (std::string(p.key) == "n" ? " (use the beadpack CLI for larger packings)" : "");
+}
+}  // namespace
+
 void applyShearPreset(ShearSettings& s, const app::Preset& p) {
-  const RunDescription& r = p.run;
-  if (p.sets("n")) {
-    if (r.cell.n > kMaxBeads || r.cell.n < kMinBeads)
-      throw SettingError("preset '" + p.name + "': n = " + std::to_string(r.cell.n) +
-                         " is beyond the GUI's range 50..4000 (use the beadpack CLI for larger packings)");
-    s.n = r.cell.n;
-  }
-  if (p.sets("kappa")) s.kappa = r.material.kappa;
-  if (p.sets("zeta")) s.zeta = r.material.zeta;
-  if (p.sets("seed")) s.seed = r.cell.seed;
-  if (p.sets("phi0")) s.phi0 = r.cell.phi0;
-  if (p.sets("inertia")) s.inertia = r.control.inertia;
-  if (p.sets("target_strain")) s.strain = r.control.targetStrain;
-  if (p.sets("tau_step")) s.dtau = r.control.tauStep;
-  if (p.sets("max_steps_per_increment")) {
-    if (r.control.stepBudget < kMinSBudget || r.control.stepBudget > kMaxSBudget)
-      throw SettingError("preset '" + p.name + "': max_steps_per_increment = " + std::to_string(r.control.stepBudget) +
-                         " is beyond the GUI's range 1000..50000000");
-    s.sBudget = r.control.stepBudget;
+  for (const ShearParameter& sp : kShearParameters) {
+    if (!p.sets(sp.parameter)) continue;  // the preset reader has checked the parameter's range
+    const double v = parameterValue(p.run, sp.parameter);
+    if (std::string why = beyondGuiLimit(sp, v); !why.empty()) throw SettingError("preset '" + p.name + "': " + why);
+    setParameterValue(s.run, sp.parameter, v);
   }
 }
 
 bool setShearSetting(ShearSettings& s, const std::string& k, const std::string& v) {
-  if (k == "n") s.n = unsigned(parseInteger(k, v, kMinBeads, kMaxBeads));
-  else if (k == "kappa") s.kappa = parseNumber(k, v, 100, 1e7);
-  else if (k == "zeta") s.zeta = parseNumber(k, v, 0, 10);
-  else if (k == "inertia") s.inertia = parseNumber(k, v, 1e-4, 1);
-  else if (k == "seed") s.seed = (unsigned long long)parseInteger(k, v, 0, (1LL << 62));
-  else if (k == "phi0") s.phi0 = parseNumber(k, v, 0.05, 0.5);
-  else if (k == "procedure") s.procedureS = parseChoice(k, v, {"D", "S"}) == "S";
-  else if (k == "strain") s.strain = parseNumber(k, v, 0.01, 100);
-  else if (k == "dtau") s.dtau = parseNumber(k, v, 1e-4, 0.5);
-  else if (k == "s_budget") s.sBudget = (unsigned long long)parseInteger(k, v, (long long)kMinSBudget, (long long)kMaxSBudget);
+  if (const ShearParameter* sp = shearParameter(k)) {
+    const double x = parseParameter(k, sp->parameter, v);
+    if (std::string why = beyondGuiLimit(*sp, x); !why.empty()) throw SettingError(why);
+    setParameterValue(s.run, sp->parameter, x);
+  } else if (k == "procedure") s.setProcedure(parseChoice(k, v, {"D", "S"})[0]);
   else if (k == "speed") s.stepsPerTick = int(parseInteger(k, v, 1, 20000));
-  else if (k == "threads") s.threads = int(parseInteger(k, v, 1, 64));
   else if (k == "skip_o") s.skipO = parseBool(k, v);
   else return false;
   return true;
 }
 
 std::vector<std::pair<std::string, std::string>> shearSettingList(const ShearSettings& s) {
-  return {{"n", std::to_string(s.n)},
-          {"kappa", settingNumber(s.kappa)},
-          {"zeta", settingNumber(s.zeta)},
-          {"inertia", settingNumber(s.inertia)},
-          {"seed", std::to_string(s.seed)},
-          {"phi0", settingNumber(s.phi0)},
-          {"procedure", s.procedureS ? "S" : "D"},
-          {"strain", settingNumber(s.strain)},
-          {"dtau", settingNumber(s.dtau)},
-          {"s_budget", std::to_string(s.sBudget)},
-          {"speed", std::to_string(s.stepsPerTick)},
-          {"threads", std::to_string(s.threads)},
-          {"skip_o", settingBool(s.skipO)}};
-}
-
-RunDescription describe(const ShearSettings& s) {
-  RunDescription d;
-  d.cell.n = s.n;
-  d.cell.seed = s.seed;
-  d.cell.phi0 = s.phi0;
-  d.material.kappa = s.kappa;
-  d.material.zeta = s.zeta;
-  d.threads = s.threads;
-  d.control.procedure = s.procedureS ? "S" : "D";
-  d.control.inertia = s.inertia;
-  d.control.tauStep = s.dtau;
-  d.control.stepBudget = s.procedureS ? s.sBudget : 0;
-  return d;
+  std::vector<std::pair<std::string, std::string>> l;
+  for (const char* k : {"n", "kappa", "zeta", "inertia", "seed", "phi0", "procedure", "strain", "dtau", "s_budget", "speed",
+                        "threads", "skip_o"}) {
+    if (const ShearParameter* sp = shearParameter(k)) l.push_back({k, settingNumber(parameterValue(s.run, sp->parameter))});
+    else if (std::string(k) == "procedure") l.push_back({k, s.procedureS() ? "S" : "D"});
+    else if (std::string(k) == "speed") l.push_back({k, std::to_string(s.stepsPerTick)});
+    else l.push_back({k, settingBool(s.skipO)});
+  }
+  return l;
 }
 
 void ShearRun::reset(const ShearSettings& settings) {
   *this = ShearRun{};
   s = settings;
   skipO = settings.skipO;
-  const RunDescription d = describe(s);
-  // The description's step budget is that of the lesson's D or S; O gets prepare's own.
-  AssembleDef a = assembleDef(d);
+  // The description's step budget is that of the lesson's S; O gets prepare's own.
+  AssembleDef a = assembleDef(s.run);
   a.maxSteps = defaultStepBudget("O");
-  sys = std::make_unique<System>(makeGasSystem(systemDef(d), a));
+  sys = std::make_unique<System>(makeGasSystem(systemDef(s.run), a));
   assemble = std::make_unique<AssembleDriver>(*sys, a);
   rateClock = oStart = std::chrono::steady_clock::now();
 }
@@ -153,9 +150,9 @@ void ShearRun::tick() {
 
 void ShearRun::reshear(double inertia) {
   if (!packed) throw std::logic_error("ShearRun::reshear before procedure O ended");
-  sys = std::make_unique<System>(systemDef(describe(s)), *packed);
-  s.inertia = inertia;
-  s.procedureS = false;
+  sys = std::make_unique<System>(systemDef(s.run), *packed);
+  s.run.control.inertia = inertia;
+  s.setProcedure('D');
   series.clear();
   bands.clear();
   finished = false;
@@ -174,21 +171,18 @@ void ShearRun::startShear() {
     oEquilibrated = assemble->equilibrated();
     assemble.reset();
   }
-  phase = s.procedureS ? 'S' : 'D';
+  phase = s.procedureS() ? 'S' : 'D';
   if (phase == 'D') {
-    ShearDef sd;
-    sd.inertia = s.inertia;
-    sd.sigma22 = 1.0;
-    sd.targetStrain = s.strain;
+    // Procedure D of the description (σ22 = P), with the driver's own sampling cadence.
+    ShearDef sd = shearDef(s.run);
+    sd.sampleEvery = 0;
+    sd.snapshotEveryStrain = 0;
     shear = std::make_unique<ShearDriver>(sy, sd);
     sampleEvery = shear->sampleEvery();
   } else {
     sStart = std::chrono::steady_clock::now();
     oSeconds = std::chrono::duration<double>(sStart - oStart).count();
-    StaticDef d;
-    d.tauStep = s.dtau;
-    d.maxStepsPerIncrement = s.sBudget;
-    statics = std::make_unique<StaticDriver>(sy, d);
+    statics = std::make_unique<StaticDriver>(sy, staticDef(s.run));
     tau = 0;
   }
   incrementStart = sy.stepCount();
@@ -225,11 +219,12 @@ std::string ShearRun::status() const {
                     assemble->def().criteria.force)
               : std::string());
   else if (phase == 'D')
-    st = fmt("Procedure D: shearing at I = %g, γ = %.3f of %.2f", s.inertia, sy.shearStrain(), s.strain);
+    st = fmt("Procedure D: shearing at I = %g, γ = %.3f of %.2f", s.run.control.inertia, sy.shearStrain(),
+             s.run.control.targetStrain);
   else
     st = fmt("Procedure S: τ = %.3f P (largest equilibrated %.3f P), γ = %.3f; step %llu of this increment's "
              "budget %.2g (paper: 5e7)",
-             tau, tauMax, sy.shearStrain(), (unsigned long long)statics->stepsInIncrement(), double(s.sBudget)) +
+             tau, tauMax, sy.shearStrain(), (unsigned long long)statics->stepsInIncrement(), double(s.run.control.stepBudget)) +
          fmt("; %zu increments in equilibrium", increments.size());
   if (phase != 'O' && !oEquilibrated && !skipO) st += " (O's step budget ran out before equilibrium)";
   if (phase == 'S' && !finished)

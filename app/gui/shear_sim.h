@@ -18,37 +18,33 @@
 
 namespace bp::gui {
 
-inline constexpr unsigned kMaxBeads = 4000;  // the GUI's limit (docs/gui.md)
+// The GUI's own limits on top of the parameters' ranges (bp::parameterRange), docs/gui.md:
+inline constexpr unsigned kMaxBeads = 4000;  ///< a packing stays interactive
 inline constexpr unsigned kMinBeads = 50;
-inline constexpr unsigned long long kMinSBudget = 1000, kMaxSBudget = 50000000;  ///< S: steps per increment
+inline constexpr unsigned long long kMinSBudget = 1000, kMaxSBudget = 50000000;  ///< S: steps per increment, up to the paper's 5e7
 
-/// What the user chooses (Box2D-style Def: one line and unit per field).
+/// The run description of the shear lessons (N = 400 at I = 0.02 to strain 2, the classroom
+/// preset's; S with δτ = 0.02 P and 4e5 steps per increment); κ, ζ, the seed and Φ0 are the
+/// description's defaults.
+RunDescription lessonRun();
+
+/// What the user chooses: the run description of the packing and its shear (material, cell,
+/// control: procedure "D" or "S", I, δτ, the S budget, the target strain; threads), the one
+/// parameter set of the CLI and the run file, and the lesson's own playback settings.
 struct ShearSettings {
-  // κ, ζ, the seed and Φ0 default to the run description's (beadpack/run_description.h);
-  // N and I are the lesson's (the classroom preset's: 400 beads at I = 0.02).
-  unsigned n = 400;                 ///< beads [-]; 50..4000
-  double kappa = RunDescription::Material{}.kappa;  ///< stiffness number κ [-]; 8400 (100 kPa glass) .. 39000
-  double zeta = RunDescription::Material{}.zeta;    ///< viscous damping ζ [-]; 0.05..0.98
-  double inertia = 0.02;            ///< inertial number I of procedure D [-]; 1e-3..0.3
-  unsigned long long seed = RunDescription::Cell{}.seed;  ///< RNG seed of the initial gas [-]
-  double phi0 = RunDescription::Cell{}.phi0;        ///< packing fraction of the initial gas [-]
-  bool procedureS = false;          ///< false: D after O; true: S after O
-  double strain = 2.0;              ///< D/S: pause at this accumulated strain [-]
-  double dtau = 0.02;               ///< S: τ increment [P]; paper 0.005
-  unsigned long long sBudget = 400000;  ///< S: step budget per increment [-]; paper 5e7 (shown on screen)
-  int stepsPerTick = 100;           ///< speed: time steps per worker tick [-]
-  int threads = 1;                  ///< OpenMP threads of the engine [-] (1: best on a loaded machine)
-  bool skipO = false;               ///< start shearing the gas without waiting for equilibrium (demos)
+  RunDescription run = lessonRun();
+  int stepsPerTick = 100;  ///< speed: time steps per worker tick [-]
+  bool skipO = false;      ///< start shearing the gas without waiting for equilibrium (demos)
+
+  bool procedureS() const { return run.control.procedure == "S"; }
+  void setProcedure(char p) { run.control.procedure = std::string(1, p); }
 };
 
-/// The run description the settings stand for (the packing's N, κ, ζ, seed, Φ0; the threads;
-/// procedure D's I or procedure S's δτ and budget): its engine definitions are the lesson's.
-RunDescription describe(const ShearSettings& s);
-
-/// The packing and shear parts of a preset (throws SettingError, naming the preset).
+/// The packing and shear parts of a preset (throws SettingError, naming the preset): the
+/// fields it sets, within the GUI's limits.
 void applyShearPreset(ShearSettings& s, const app::Preset& p);
 /// One `key=value` of the packing/shear keys below; false if the key is not one of them
-/// (throws SettingError for a bad value).
+/// (throws SettingError for a bad value: the parameter's range, then the GUI's limits).
 bool setShearSetting(ShearSettings& s, const std::string& key, const std::string& value);
 /// The settings as key=value pairs setShearSetting takes back.
 std::vector<std::pair<std::string, std::string>> shearSettingList(const ShearSettings& s);

@@ -36,7 +36,7 @@ Sample measure(System& sys) {
   s.time = sys.time();
   s.strain = sys.shearStrain();
   s.stress = o.stress;
-  s.mu = o.stress.yy != 0 ? -o.stress.xy / o.stress.yy : 0.0;
+  s.mu = stressRatio(o.stress);
   s.phi = sys.packingFraction();
   putNetworkAndCell(s, sys.contacts(), sys.size(), sys.cell());
   s.kineticEnergy = o.kineticEnergy;
@@ -180,7 +180,7 @@ Sample measureSnapshot(const Snapshot& snap, const ContactLaw& law, const std::v
   s.stress += kin * iv;
   s.kineticEnergy = 0.5 * kin.trace();
   s.fluctEnergy = n > 0 ? s.kineticEnergy / n : 0.0;
-  s.mu = s.stress.yy != 0 ? -s.stress.xy / s.stress.yy : 0.0;
+  s.mu = stressRatio(s.stress);
   s.phi = units::packingFraction(n, c.volume());
   putNetworkAndCell(s, contacts, n, c);
   double mx = 0;

@@ -95,12 +95,12 @@ for name, text in tables.items():
 # TOML presets (--preset PATH.toml)
 presets = {
     "preset_malformed.toml": "title = \"x\"\n[packing\nn = 3\n",
-    "preset_nan.toml": "title = \"x\"\n[packing]\nkappa = nan\n",
-    "preset_inf.toml": "title = \"x\"\n[packing]\nkappa = inf\n",
-    "preset_neg.toml": "title = \"x\"\n[packing]\nn = -3\n",
-    "preset_huge.toml": "title = \"x\"\n[packing]\nn = 100000000000\n",
-    "preset_type.toml": "title = \"x\"\n[packing]\nn = \"many\"\n",
-    "preset_key.toml": "title = \"x\"\n[packing]\nbogus = 1\n",
+    "preset_nan.toml": "title = \"x\"\n[material]\nkappa = nan\n",
+    "preset_inf.toml": "title = \"x\"\n[material]\nkappa = inf\n",
+    "preset_neg.toml": "title = \"x\"\n[cell]\nn = -3\n",
+    "preset_huge.toml": "title = \"x\"\n[cell]\nn = 100000000000\n",
+    "preset_type.toml": "title = \"x\"\n[cell]\nn = \"many\"\n",
+    "preset_key.toml": "title = \"x\"\n[cell]\nbogus = 1\n",
     "preset_empty.toml": "",
     "preset_binary.toml": "\x00\x01\x02\x03",
     "preset_inertia.toml": "title = \"x\"\n[sweep]\ninertia = [1e300]\n",

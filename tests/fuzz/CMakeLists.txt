@@ -17,9 +17,11 @@ find_package(nlohmann_json REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 QUIET)
 beadpack_fuzz_target(fuzz_preset fuzz_preset.cpp ${PROJECT_SOURCE_DIR}/app/presets.cpp ${PROJECT_SOURCE_DIR}/app/cli.cpp)
-target_link_libraries(fuzz_preset PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+# The option checks and the preset reader check run-description parameters (their ranges are
+# the engine's, beadpack/run_description.h).
+target_link_libraries(fuzz_preset PRIVATE beadpack_engine tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 beadpack_fuzz_target(fuzz_quantity fuzz_quantity.cpp ${PROJECT_SOURCE_DIR}/app/cli.cpp)
-target_link_libraries(fuzz_quantity PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(fuzz_quantity PRIVATE beadpack_engine nlohmann_json::nlohmann_json)
 beadpack_fuzz_target(fuzz_dump fuzz_dump.cpp)
 target_link_libraries(fuzz_dump PRIVATE beadpack_io beadpack_engine)
 beadpack_fuzz_target(fuzz_runfile fuzz_runfile.cpp)

@@ -1,5 +1,6 @@
 // libFuzzer target: the command line's numeric parsers (app/cli.h): the range table of every
-// Quantity (cli::physical), whole-number counts (cli::count) and --frames specs
+// Quantity (cli::physical), every run parameter's flag (cli::parameter), whole-number counts
+// (cli::count) and --frames specs
 // (cli::parseFrames). Invariants of an accepted value: it reads as a finite number inside the
 // documented range; a count is plain digits within [lo, hi]; frames are valid indices.
 #include <cerrno>
@@ -26,6 +27,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const double x = std::strtod(text.c_str(), &end);
     if (!std::isfinite(x) || x < r.lo || x > r.hi || (r.lowOpen && x == r.lo))
       bp::fuzz::broken("Quantity " + std::to_string(q) + " accepted '" + text + "' outside its range");
+  }
+  // Every run-description parameter's flag (cli::parameter): an accepted text is a value
+  // the engine's own check (bp::checkParameter) accepts too.
+  size_t np = 0;
+  const ParameterRange* params = parameterRanges(&np);
+  for (size_t i = 0; i < np; ++i) {
+    std::string v = text;
+    if (!cli::parameter(params[i].key)(v).empty()) continue;
+    const double x = std::strtod(text.c_str(), nullptr);
+    if (!checkParameter(params[i].key, x).empty())
+      bp::fuzz::broken(std::string("--") + params[i].key + " accepted '" + text + "': " + checkParameter(params[i].key, x));
   }
   {
     std::string v = text;

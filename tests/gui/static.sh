@@ -71,9 +71,9 @@ bad() {
 bad --lesson shear --set s_budget=10 --frames 1
 bad --lesson shear --set s_budget=2e5x --frames 1
 bad --lesson shear --set procedure=Q --frames 1
-printf '[static]\nmax_steps_per_increment = 10\n[gui]\nlesson = "shear"\n' >tiny.toml
+printf '[control]\nmax_steps_per_increment = 10\n[gui]\nlesson = "shear"\n' >tiny.toml
 bad --preset tiny.toml --frames 1
-printf '[static]\nmax_steps_per_increment = 100000000\n[gui]\nlesson = "shear"\n' >huge.toml
+printf '[control]\nmax_steps_per_increment = 100000000\n[gui]\nlesson = "shear"\n' >huge.toml
 bad --preset huge.toml --frames 1
 [ $fail -eq 0 ] && echo "static: all checks passed"
 exit $fail

@@ -39,6 +39,10 @@ struct Sample {
   double localization = std::numeric_limits<double>::quiet_NaN();
 };
 
+/// The stress ratio μ = −σ12/σ22 of Eq. 5's stress (positive for the imposed sense of shear;
+/// 0 when σ22 = 0, a gas): the one definition of Sample::mu and of every μ shown live.
+inline double stressRatio(const SymTensor& stress) { return stress.yy != 0 ? -stress.xy / stress.yy : 0.0; }
+
 /// Evaluates the System at its current state (forces recomputed there) and measures.
 Sample measure(System& sys);
 

@@ -9,13 +9,14 @@
 //     addOutput), so a flag, its range and its default are written once for all commands;
 //   - presets and GUI settings files fill it (app/presets.h);
 //   - the engine definitions are made from it (materialDef, systemDef, assembleDef,
-//     shearDef, quasistaticDef below).
+//     shearDef, staticDef, quasistaticDef below).
 // Where a default is the engine's, it is taken from the engine definition (MaterialDef,
 // SystemDef, AssembleDef, StaticDef, QuasistaticDef), so that it is stated once.
 #pragma once
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 #include "beadpack/contact.h"
 #include "beadpack/procedures.h"
@@ -74,12 +75,44 @@ struct RunDescription {
   std::string source;   ///< the file this run started from ("" for O)
   std::string version;  ///< beadpack version that wrote the file
 
-  /// "" when every stored number can define a run (κ, δ, M, skin, P > 0 and finite; ζ, Φ0,
-  /// I, strains, δτ, tolerances ≥ 0 and finite; damping secant or tangent), else one line
-  /// naming the first bad parameter by its schema key: "parameter kappa = -1 (must be finite
-  /// and > 0)".
+  /// "" when every stored number is inside its range (parameterRange below; 0 also for the
+  /// fields where it means "not set") and the damping is secant or tangent, else one line
+  /// naming the first bad parameter by its schema key: "parameter kappa = -1 is outside the
+  /// meaningful range of a stiffness number κ, [1, 1e+08]".
   std::string validate() const;
 };
+
+/// The meaningful range of one stored parameter, by its schema key (forEachStoredField): the
+/// one check that RunDescription::validate, the CLI's flags (app/cli.h), presets
+/// (app/presets.h) and the GUI's settings (docs/gui.md) apply to it. A front end may narrow
+/// it with a limit of its own (the GUI's 4000 beads), never widen it.
+struct ParameterRange {
+  const char* key;    ///< schema key ("kappa")
+  const char* group;  ///< the part of RunDescription that holds it: "material", "cell", "control", "output", "run"
+  const char* what;   ///< what it is, for messages ("stiffness number κ")
+  double lo, hi;
+  bool lowOpen = false, highOpen = false;  ///< lo (hi) itself excluded
+  bool whole = false;      ///< a whole number (N, seed, step counts)
+  bool zeroUnset = false;  ///< 0 stands for "not set" (I, target strain, step budget, Δγ)
+};
+/// The range of the numeric stored parameter `key`; nullptr for a key without one (procedure,
+/// damping, clamp_tensile, source, version) or an unknown key.
+const ParameterRange* parameterRange(std::string_view key);
+/// Every numeric stored parameter's range, in forEachStoredField's order (count in *n).
+const ParameterRange* parameterRanges(size_t* n);
+/// The range as text: "[1, 1e+08]", "(0, 0.01]".
+std::string rangeText(const ParameterRange& r);
+/// True when v is finite and inside r (a zeroUnset parameter's 0 is not: callers that store
+/// "not set" test for it first).
+bool inRange(const ParameterRange& r, double v);
+/// The numeric stored parameter `key` of d, as a double; NaN for a key without a range.
+double parameterValue(const RunDescription& d, std::string_view key);
+/// Sets the numeric stored parameter `key` of d to v (converted to the field's type, unchecked:
+/// checkParameter first); false for a key without a range.
+bool setParameterValue(RunDescription& d, std::string_view key, double v);
+/// "" when v is a valid value of parameter `key`, else "kappa = -1 is outside the meaningful
+/// range of a stiffness number κ, [1, 1e+08]" (a whole-number parameter also refuses 2.5).
+std::string checkParameter(std::string_view key, double v);
 
 /// The step budget of a procedure when none is given: O, AssembleDef::maxSteps; S,
 /// StaticDef::maxStepsPerIncrement; Q, QuasistaticDef::maxIterations; else 0.
@@ -126,6 +159,9 @@ SystemDef systemDef(const RunDescription& d);
 AssembleDef assembleDef(const RunDescription& d);
 /// Procedure D's definition: I, σ22 = P, the target strain and the output cadence.
 ShearDef shearDef(const RunDescription& d);
+/// Procedure S's definition: P, δτ and the budget per increment (its StaticDef default when
+/// the description's is 0); the opt-in rules keep StaticDef's defaults.
+StaticDef staticDef(const RunDescription& d);
 /// Procedure Q's definition: Σ22 = P, Δγ, the target strain, the FIRE budget, the tolerances.
 QuasistaticDef quasistaticDef(const RunDescription& d);
 
