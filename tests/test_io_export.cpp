@@ -6,7 +6,6 @@
 
 #include <cmath>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -16,17 +15,14 @@
 #include "beadpack/io/export.h"
 #include "beadpack/io/lammps.h"
 #include "beadpack/scene.h"
+#include "scratch_fixture.h"
 #include "snapshot_fixture.h"
 
 using namespace bp;
 
 namespace {
 
-std::string scratch(const std::string& name) {
-  auto dir = std::filesystem::path(BEADPACK_BINARY_DIR) / "test-export-io";
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
-}
+std::string scratch(const std::string& name) { return fixture::scratchFile("test-export-io", name); }
 
 ContactLaw testLaw() {
   MaterialDef m;

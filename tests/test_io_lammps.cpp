@@ -13,17 +13,14 @@
 #include "beadpack/measure.h"
 #include "beadpack/scene.h"
 #include "beadpack/system.h"
+#include "scratch_fixture.h"
 #include "snapshot_fixture.h"
 
 using namespace bp;
 
 namespace {
 
-std::string scratch(const std::string& name) {
-  auto dir = std::filesystem::path(BEADPACK_BINARY_DIR) / "test-lammps-io";
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
-}
+std::string scratch(const std::string& name) { return fixture::scratchFile("test-lammps-io", name); }
 
 void writeFile(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary | std::ios::trunc) << text;

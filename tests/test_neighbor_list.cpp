@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "beadpack/neighbor_list.h"
+#include "beadpack/procedures.h"
 #include "beadpack/scene.h"
 #include "beadpack/system.h"
 
@@ -168,15 +169,12 @@ TEST(NeighborList, SystemInAThinCellFindsContactsThroughEveryImage) {
   SystemDef def;
   def.material.stiffnessNumber = 1000;
   System sys(def, c, cfg.positions);
-  ControlDef ctl;
+  ControlDef ctl;  // σ11 = σ22 = 2 (the slab's thin edge L3 stays as it is), then the shear
   ctl.stressControlled = {true, true, false};
   ctl.targetStress = {2, 2, 2};
   sys.setControl(ctl);
   sys.step(3000);
-  ctl.stressControlled = {false, true, false};
-  ctl.shear = ShearControl::Rate;
-  ctl.shearRate = 0.3;
-  sys.setControl(ctl);
+  sys.setControl(shearRateControl(0.3, 2.0));
   size_t doubleImage = 0;
   for (int round = 0; round < 6; ++round) {
     sys.step(300);
@@ -217,16 +215,10 @@ TEST(NeighborList, SystemNeverMissesAContactUnderShearAndCompression) {
   def.material.stiffnessNumber = 1000;
   def.skin = 0.15;
   System sys(def, cfg.cell, cfg.positions);
-  ControlDef ctl;
-  ctl.stressControlled = {true, true, true};
-  ctl.targetStress = {5, 5, 5};
-  sys.setControl(ctl);
+  sys.setControl(isotropicControl(5.0));
   sys.step(6000);  // compress into contact
   EXPECT_GT(sys.observables().contacts, 300u);
-  ctl.stressControlled = {false, true, false};
-  ctl.shear = ShearControl::Rate;
-  ctl.shearRate = 0.5;
-  sys.setControl(ctl);
+  sys.setControl(shearRateControl(0.5, 5.0));
   for (int round = 0; round < 8; ++round) {
     sys.step(400);
     PeriodicCell c = sys.cell();

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "snapshot_fixture.h"
+#include "packing_fixture.h"
 #include "beadpack/procedures.h"
 #include "beadpack/statistics.h"
 
@@ -12,23 +12,19 @@ using namespace bp;
 namespace {
 SystemDef smallDef() { return fixture::kappa2Def(); }
 
-System assembled(uint32_t n, uint64_t seed) {
-  AssembleDef a;
-  a.n = n;
-  a.seed = seed;
-  a.maxSteps = 3000000;
-  System sys = makeGasSystem(smallDef(), a);
-  AssembleResult r = runProcedureO(sys, a);
-  EXPECT_TRUE(r.equilibrated);
-  return sys;
+System assembled(uint32_t n, uint64_t seed) { return fixture::assembledPacking(n, seed); }
+
+/// Procedure D at inertial number I up to strain γ, the other settings at their defaults.
+ShearDef shearDef(double inertia, double targetStrain) {
+  ShearDef d;
+  d.inertia = inertia;
+  d.targetStrain = targetStrain;
+  return d;
 }
 }  // namespace
 
 TEST(ProcedureO, SmallPackingMeetsAllThreeCriteria) {
-  AssembleDef a;
-  a.n = 100;
-  a.seed = 3;
-  a.maxSteps = 3000000;
+  const AssembleDef a = fixture::smallAssembleDef(100, 3);
   System sys = makeGasSystem(smallDef(), a);
   AssembleResult r = runProcedureO(sys, a);
   ASSERT_TRUE(r.equilibrated) << "steps " << r.steps;
@@ -66,10 +62,7 @@ TEST(ProcedureO, ReportsNotEquilibratedWhenBudgetTooSmall) {
 // The steppable driver (what the GUI runs, a tick at a time) against one call to the end
 // (what `beadpack prepare` runs): the same tests on the same grid, the same trajectory.
 TEST(ProcedureO, DriverInUnevenChunksFollowsTheOneCallTrajectory) {
-  AssembleDef a;
-  a.n = 100;
-  a.seed = 3;
-  a.maxSteps = 3000000;
+  const AssembleDef a = fixture::smallAssembleDef(100, 3);
   System one = makeGasSystem(smallDef(), a);
   std::vector<uint64_t> reported;
   DriverCallbacks cb;
@@ -111,11 +104,8 @@ TEST(ProcedureO, DriverStopsAtItsBudgetWithAFinalTest) {
 }
 
 TEST(ProcedureD, DriverInUnevenChunksGivesTheSameSamplesSnapshotsAndState) {
-  System base = assembled(150, 8);
-  const SystemState s0 = base.state();
-  ShearDef d;
-  d.inertia = 0.05;
-  d.targetStrain = 0.05;
+  const SystemState s0 = assembled(150, 8).state();
+  ShearDef d = shearDef(0.05, 0.05);
   d.snapshotEveryStrain = 0.01;
   std::vector<Sample> samples[2];
   std::vector<uint64_t> snaps[2];
@@ -151,9 +141,7 @@ TEST(ProcedureD, DriverInUnevenChunksGivesTheSameSamplesSnapshotsAndState) {
 
 TEST(ProcedureD, ShortRunHoldsSigma22AndShearsMonotonically) {
   System sys = assembled(200, 5);
-  ShearDef d;
-  d.inertia = 0.05;
-  d.targetStrain = 2.0;  // long enough for a blocking error bar on σ22 below 0.05 at N = 200
+  const ShearDef d = shearDef(0.05, 2.0);  // long enough for a blocking error bar on σ22 below 0.05 at N = 200
   std::vector<double> s22, strain, mu, L2;
   DriverCallbacks cb;
   cb.sample = [&](const Sample& s) {
@@ -186,11 +174,8 @@ TEST(ProcedureD, ShortRunHoldsSigma22AndShearsMonotonically) {
 }
 
 TEST(ProcedureD, CheckpointAndResumeIsBitIdentical) {
-  System base = assembled(150, 8);
-  const SystemState s0 = base.state();
-  ShearDef d;
-  d.inertia = 0.05;
-  d.targetStrain = 0.1;
+  const SystemState s0 = assembled(150, 8).state();
+  const ShearDef d = shearDef(0.05, 0.1);
   std::vector<Sample> full, split;
   DriverCallbacks cbFull;
   cbFull.sample = [&](const Sample& s) { full.push_back(s); };

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <deque>
 
-#include "snapshot_fixture.h"
+#include "packing_fixture.h"
 #include "beadpack/procedures.h"
 #include "beadpack/quasistatic.h"
 #include "beadpack/analysis/stress_drops.h"
@@ -14,21 +14,12 @@
 using namespace bp;
 
 namespace {
-SystemDef smallDef() { return fixture::kappa2Def(); }
-
 // A procedure-O packing (cached per (n, seed): assembling is the slow part).
 const System& packing(uint32_t n, uint64_t seed) {
   static std::deque<std::pair<std::pair<uint32_t, uint64_t>, System>> cache;  // stable references
   for (auto& [key, sys] : cache)
     if (key.first == n && key.second == seed) return sys;
-  AssembleDef a;
-  a.n = n;
-  a.seed = seed;
-  a.maxSteps = 3000000;
-  System sys = makeGasSystem(smallDef(), a);
-  AssembleResult r = runProcedureO(sys, a);
-  EXPECT_TRUE(r.equilibrated);
-  cache.emplace_back(std::make_pair(n, seed), std::move(sys));
+  cache.emplace_back(std::make_pair(n, seed), fixture::assembledPacking(n, seed));
   return cache.back().second;
 }
 

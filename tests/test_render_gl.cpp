@@ -76,26 +76,21 @@ void checkGolden(const std::string& name, const Image& img) {
   EXPECT_LT(d.fractionOver, 0.01) << name << ": max channel difference " << d.maxDiff;
   if (d.fractionOver >= 0.01) writePng(std::string(BEADPACK_BINARY_DIR) + "/tests/" + name + ".actual.png", img);
 }
+
+/// One view of the fixture's data, rendered and checked against golden `name`.
+void checkGoldenView(const std::string& name, View view, const FrameData& data, double forceThreshold = ViewDef{}.forceThreshold,
+                     int width = 320, int height = 200) {
+  ViewDef def;
+  def.forceThreshold = forceThreshold;
+  checkGolden(name, renderer().render(buildFrame(view, data, def, width, height)));
+}
 }  // namespace
 
-TEST(RenderGl, GoldenPacking) {
-  Fixture fx;
-  ViewDef def;
-  checkGolden("packing_small.png", renderer().render(buildFrame(View::Packing, fx.data, def, 320, 200)));
-}
+TEST(RenderGl, GoldenPacking) { checkGoldenView("packing_small.png", View::Packing, Fixture().data); }
 
-TEST(RenderGl, GoldenForces) {
-  Fixture fx;
-  ViewDef def;
-  def.forceThreshold = 0.8;
-  checkGolden("forces_small.png", renderer().render(buildFrame(View::Forces, fx.data, def, 320, 200)));
-}
+TEST(RenderGl, GoldenForces) { checkGoldenView("forces_small.png", View::Forces, Fixture().data, 0.8); }
 
-TEST(RenderGl, GoldenBands) {
-  Fixture fx;
-  ViewDef def;
-  checkGolden("bands_small.png", renderer().render(buildFrame(View::Bands, fx.data, def, 320, 200)));
-}
+TEST(RenderGl, GoldenBands) { checkGoldenView("bands_small.png", View::Bands, Fixture().data); }
 
 TEST(RenderGl, GoldenAnalogy) {
   // The packing of the fixture beside its equivalent slider (μ_S = 0.21, μ_D = 0.14), a
@@ -131,9 +126,7 @@ TEST(RenderGl, GoldenAnalogy) {
   fx.data.strain = series.back().strain;
   fx.data.slider = &sf;
   fx.data.analogy = &ad;
-  ViewDef def;
-  def.forceThreshold = 0.8;
-  checkGolden("analogy_small.png", renderer().render(buildFrame(View::Analogy, fx.data, def, 640, 360)));
+  checkGoldenView("analogy_small.png", View::Analogy, fx.data, 0.8, 640, 360);
 }
 
 TEST(RenderGl, IdenticalInputGivesIdenticalPngBytes) {

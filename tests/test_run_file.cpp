@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include "beadpack/io/run_file.h"
 #include "beadpack/scene.h"
 #include "beadpack/system.h"
+#include "packing_fixture.h"
 
 namespace fs = std::filesystem;
 using namespace bp;
@@ -35,6 +37,26 @@ bool sameBits(double a, double b) {
 
 #define EXPECT_BITS(a, b) EXPECT_TRUE(sameBits((a), (b))) << #a << " = " << (a) << " vs " << (b)
 
+// Bit-for-bit comparisons, field by field (the test's own list, independent of the io layer's
+// schema). Vectors and arrays of anything comparable compare element by element.
+void expectSame(double a, double b) { EXPECT_BITS(a, b); }
+void expectSame(const SymTensor& a, const SymTensor& b);
+void expectSame(const gear::Scalar& a, const gear::Scalar& b);
+void expectSame(const Sample& a, const Sample& b);
+void expectSame(const Snapshot& a, const Snapshot& b);
+template <class T, size_t N>
+void expectSame(const std::array<T, N>& a, const std::array<T, N>& b);
+
+template <class T>
+void expectSame(const std::vector<T>& a, const std::vector<T>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t k = 0; k < a.size(); ++k) expectSame(a[k], b[k]);
+}
+template <class T, size_t N>
+void expectSame(const std::array<T, N>& a, const std::array<T, N>& b) {
+  for (size_t k = 0; k < N; ++k) expectSame(a[k], b[k]);
+}
+
 void expectSame(const SymTensor& a, const SymTensor& b) {
   EXPECT_BITS(a.xx, b.xx);
   EXPECT_BITS(a.yy, b.yy);
@@ -42,13 +64,6 @@ void expectSame(const SymTensor& a, const SymTensor& b) {
   EXPECT_BITS(a.xy, b.xy);
   EXPECT_BITS(a.xz, b.xz);
   EXPECT_BITS(a.yz, b.yz);
-}
-void expectSame(const Vec3& a, const Vec3& b) {
-  for (int k = 0; k < 3; ++k) EXPECT_BITS(a[k], b[k]);
-}
-void expectSame(const std::vector<double>& a, const std::vector<double>& b) {
-  ASSERT_EQ(a.size(), b.size());
-  for (size_t k = 0; k < a.size(); ++k) EXPECT_BITS(a[k], b[k]);
 }
 void expectSame(const gear::Scalar& a, const gear::Scalar& b) {
   for (int k = 0; k < 4; ++k) EXPECT_BITS(a.x[k], b.x[k]);
@@ -63,7 +78,7 @@ void expectSame(const Sample& a, const Sample& b) {
   EXPECT_BITS(a.phi, b.phi);
   EXPECT_BITS(a.z, b.z);
   EXPECT_BITS(a.zBackbone, b.zBackbone);
-  for (int k = 0; k < 13; ++k) EXPECT_BITS(a.pn[k], b.pn[k]);
+  expectSame(a.pn, b.pn);
   EXPECT_BITS(a.fluctEnergy, b.fluctEnergy);
   EXPECT_BITS(a.kineticEnergy, b.kineticEnergy);
   expectSame(a.fabric, b.fabric);
@@ -83,17 +98,15 @@ void expectSame(const Snapshot& a, const Snapshot& b) {
   expectSame(a.cell.Ldot, b.cell.Ldot);
   EXPECT_BITS(a.cell.offset, b.cell.offset);
   EXPECT_BITS(a.cell.offsetRate, b.cell.offsetRate);
-  ASSERT_EQ(a.positions.size(), b.positions.size());
-  for (size_t i = 0; i < a.positions.size(); ++i) expectSame(a.positions[i], b.positions[i]);
-  ASSERT_EQ(a.velocities.size(), b.velocities.size());
-  for (size_t i = 0; i < a.velocities.size(); ++i) expectSame(a.velocities[i], b.velocities[i]);
+  expectSame(a.positions, b.positions);
+  expectSame(a.velocities, b.velocities);
 }
 
 void expectSame(const SystemState& a, const SystemState& b) {
   EXPECT_EQ(a.n, b.n);
   EXPECT_EQ(a.id, b.id);
-  for (int k = 0; k < 12; ++k) expectSame(a.gear[k], b.gear[k]);
-  for (int k = 0; k < 3; ++k) expectSame(a.edges[k], b.edges[k]);
+  expectSame(a.gear, b.gear);
+  expectSame(a.edges, b.edges);
   expectSame(a.offset, b.offset);
   EXPECT_BITS(a.time, b.time);
   EXPECT_BITS(a.dt, b.dt);
@@ -104,7 +117,7 @@ void expectSame(const SystemState& a, const SystemState& b) {
   EXPECT_EQ(a.control.shear, b.control.shear);
   EXPECT_BITS(a.control.shearRate, b.control.shearRate);
   EXPECT_BITS(a.control.shearStress, b.control.shearStress);
-  for (int k = 0; k < 3; ++k) expectSame(a.listPositions[k], b.listPositions[k]);
+  expectSame(a.listPositions, b.listPositions);
   expectSame(a.listEdges, b.listEdges);
   EXPECT_BITS(a.listOffset, b.listOffset);
   EXPECT_BITS(a.listMaxDisp2, b.listMaxDisp2);
@@ -137,12 +150,9 @@ void expectSame(const io::RunDescription& a, const io::RunDescription& b) {
 
 void expectSame(const io::RunData& a, const io::RunData& b) {
   expectSame(a.params, b.params);
-  ASSERT_EQ(a.series.size(), b.series.size());
-  for (size_t k = 0; k < a.series.size(); ++k) expectSame(a.series[k], b.series[k]);
-  ASSERT_EQ(a.snapshots.size(), b.snapshots.size());
-  for (size_t k = 0; k < a.snapshots.size(); ++k) expectSame(a.snapshots[k], b.snapshots[k]);
-  ASSERT_EQ(a.increments.size(), b.increments.size());
-  for (size_t k = 0; k < a.increments.size(); ++k) expectSame(a.increments[k], b.increments[k]);
+  expectSame(a.series, b.series);
+  expectSame(a.snapshots, b.snapshots);
+  expectSame(a.increments, b.increments);
   expectSame(a.incrementTau, b.incrementTau);
   ASSERT_EQ(a.checkpoint.has_value(), b.checkpoint.has_value());
   if (a.checkpoint) expectSame(*a.checkpoint, *b.checkpoint);
@@ -330,17 +340,8 @@ TEST(RunFile, SnapshotsWithoutVelocitiesStayWithout) {
 }
 
 TEST(RunFile, CheckpointContinuesBitIdentically) {
-  Configuration cfg = randomGas(200, 0.3, 31);
-  SystemDef def;
-  System a(def, cfg.cell, cfg.positions);
-  ControlDef ctl;
-  ctl.stressControlled = {true, true, true};
-  a.setControl(ctl);
-  a.step(1500);
-  ctl.stressControlled = {false, true, false};
-  ctl.shear = ShearControl::Rate;
-  ctl.shearRate = 0.05;
-  a.setControl(ctl);
+  const SystemDef def{};
+  System a = fixture::compressedShearingGas(def, 200, 0.3, 31, 1500, 0.05);
   a.step(500);
 
   io::RunData run;

@@ -3,26 +3,35 @@
 
 #include <cmath>
 
+#include "beadpack/procedures.h"
 #include "beadpack/scene.h"
 #include "beadpack/system.h"
+#include "packing_fixture.h"
 
 using namespace bp;
+
+namespace {
+// A configuration at rest on the default SystemDef.
+System atRest(const Configuration& cfg) { return System(SystemDef{}, cfg.cell, cfg.positions); }
+
+// σ = P I to within tol: the three normal stresses P, the three shear stresses zero.
+void expectIsotropicStress(const SymTensor& s, double P, double tol) {
+  EXPECT_NEAR(s.xx, P, tol);
+  EXPECT_NEAR(s.yy, P, tol);
+  EXPECT_NEAR(s.zz, P, tol);
+  EXPECT_NEAR(s.xy, 0, tol);
+  EXPECT_NEAR(s.xz, 0, tol);
+  EXPECT_NEAR(s.yz, 0, tol);
+}
+}  // namespace
 
 // Simple cubic, spacing d < a: 6 contacts per bead with h = a - d.
 // σ = (1/Ω) Σ_pairs F d n⊗n = (F/d²) I (N pairs per axis, Ω = N d³).
 TEST(System, StressOfCompressedSimpleCubicLattice) {
   const double d = 0.999;
-  Configuration cfg = simpleCubicLattice(5, d);
-  SystemDef def;
-  System sys(def, cfg.cell, cfg.positions);
+  System sys = atRest(simpleCubicLattice(5, d));
   const double F = sys.contactLaw().elasticForce(1 - d);
-  const auto& s = sys.observables().stress;
-  EXPECT_NEAR(s.xx, F / (d * d), 1e-12 * F);
-  EXPECT_NEAR(s.yy, F / (d * d), 1e-12 * F);
-  EXPECT_NEAR(s.zz, F / (d * d), 1e-12 * F);
-  EXPECT_NEAR(s.xy, 0, 1e-12 * F);
-  EXPECT_NEAR(s.xz, 0, 1e-12 * F);
-  EXPECT_NEAR(s.yz, 0, 1e-12 * F);
+  expectIsotropicStress(sys.observables().stress, F / (d * d), 1e-12 * F);
   EXPECT_EQ(sys.observables().contacts, 3u * 125);
   EXPECT_LT(sys.observables().maxNetForce, 1e-10);
 }
@@ -31,16 +40,11 @@ TEST(System, StressOfCompressedSimpleCubicLattice) {
 // Ω per bead = d³/√2, so P = 2√2 F / d².
 TEST(System, StressOfCompressedFccLatticeUnderShearOffset) {
   const double d = 0.998;
-  Configuration cfg = fccLattice(3, d);
-  SystemDef def;
-  System sys(def, cfg.cell, cfg.positions);
+  const Configuration cfg = fccLattice(3, d);
+  System sys = atRest(cfg);
   const double F = sys.contactLaw().elasticForce(1 - d);
   const double P = 2 * std::sqrt(2.0) * F / (d * d);
-  const auto& s = sys.observables().stress;
-  EXPECT_NEAR(s.xx, P, 1e-11 * P);
-  EXPECT_NEAR(s.yy, P, 1e-11 * P);
-  EXPECT_NEAR(s.zz, P, 1e-11 * P);
-  EXPECT_NEAR(s.xy, 0, 1e-11 * P);
+  expectIsotropicStress(sys.observables().stress, P, 1e-11 * P);
   EXPECT_EQ(sys.observables().contacts, 6u * cfg.positions.size());
 }
 
@@ -50,8 +54,7 @@ TEST(System, LatticeStressInvariantUnderOffsetOfLatticePeriods) {
   const double d = 0.999;
   Configuration cfg = simpleCubicLattice(5, d);
   cfg.cell.offset = 2 * d;
-  SystemDef def;
-  System sys(def, cfg.cell, cfg.positions);
+  System sys = atRest(cfg);
   const double F = sys.contactLaw().elasticForce(1 - d);
   EXPECT_NEAR(sys.observables().stress.yy, F / (d * d), 1e-12 * F);
   EXPECT_EQ(sys.observables().contacts, 3u * 125);
@@ -59,19 +62,10 @@ TEST(System, LatticeStressInvariantUnderOffsetOfLatticePeriods) {
 
 namespace {
 uint64_t runHash(int threads, uint64_t steps) {
-  Configuration cfg = randomGas(400, 0.35, 2024);
   SystemDef def;
   def.threads = threads;
   def.material.stiffnessNumber = 8400;
-  System sys(def, cfg.cell, cfg.positions);
-  ControlDef ctl;
-  ctl.stressControlled = {true, true, true};
-  sys.setControl(ctl);
-  sys.step(steps / 2);
-  ctl.stressControlled = {false, true, false};
-  ctl.shear = ShearControl::Rate;
-  ctl.shearRate = 0.05;
-  sys.setControl(ctl);
+  System sys = fixture::compressedShearingGas(def, 400, 0.35, 2024, steps / 2, 0.05);
   sys.step(steps / 2);
   return sys.stateHash();
 }
@@ -87,9 +81,7 @@ TEST(System, SavedStateContinuesBitIdentically) {
   Configuration cfg = randomGas(300, 0.35, 9);
   SystemDef def;
   System a(def, cfg.cell, cfg.positions);
-  ControlDef ctl;
-  ctl.stressControlled = {true, true, true};
-  a.setControl(ctl);
+  a.setControl(isotropicControl(1.0));
   a.step(3000);
   System b(def, a.state());
   a.step(2000);
@@ -106,10 +98,7 @@ TEST(System, StressControlRelaxesCrystalToTarget) {
   const double h0 = std::cbrt(std::pow(3 * F0 / ContactLaw(def.material).youngModulus, 2.0));
   Configuration cfg = fccLattice(3, 1 - h0);
   System sys(def, cfg.cell, cfg.positions);
-  ControlDef ctl;
-  ctl.stressControlled = {true, true, true};
-  ctl.targetStress = {1, 1, 1};
-  sys.setControl(ctl);
+  sys.setControl(isotropicControl(1.0));
   EXPECT_NEAR(sys.observables().stress.xx, 2.0, 1e-2);
   sys.step(10000);
   const auto& s = sys.observables().stress;
@@ -122,17 +111,7 @@ TEST(System, StressControlRelaxesCrystalToTarget) {
 }
 
 TEST(System, ConstantShearRateGivesMonotonicStrain) {
-  Configuration cfg = randomGas(300, 0.35, 4);
-  SystemDef def;
-  System sys(def, cfg.cell, cfg.positions);
-  ControlDef ctl;
-  ctl.stressControlled = {true, true, true};
-  sys.setControl(ctl);
-  sys.step(5000);
-  ctl.stressControlled = {false, true, false};
-  ctl.shear = ShearControl::Rate;
-  ctl.shearRate = 0.1;
-  sys.setControl(ctl);
+  System sys = fixture::compressedShearingGas(SystemDef{}, 300, 0.35, 4, 5000, 0.1);
   double prev = sys.shearStrain();
   const double t0 = sys.time();
   for (int k = 0; k < 20; ++k) {
