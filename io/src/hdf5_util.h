@@ -85,36 +85,20 @@ bool hasAttr(hid_t obj, const std::string& name);
 // ---- types: memory type (native) and file type (little-endian, fixed width) ----
 template <class T>
 struct Type;
-template <>
-struct Type<double> {
-  static hid_t mem() { return H5T_NATIVE_DOUBLE; }
-  static hid_t file() { return H5T_IEEE_F64LE; }
-};
-template <>
-struct Type<int64_t> {
-  static hid_t mem() { return H5T_NATIVE_INT64; }
-  static hid_t file() { return H5T_STD_I64LE; }
-};
-template <>
-struct Type<uint64_t> {
-  static hid_t mem() { return H5T_NATIVE_UINT64; }
-  static hid_t file() { return H5T_STD_U64LE; }
-};
-template <>
-struct Type<int32_t> {
-  static hid_t mem() { return H5T_NATIVE_INT32; }
-  static hid_t file() { return H5T_STD_I32LE; }
-};
-template <>
-struct Type<uint32_t> {
-  static hid_t mem() { return H5T_NATIVE_UINT32; }
-  static hid_t file() { return H5T_STD_U32LE; }
-};
-template <>
-struct Type<uint8_t> {
-  static hid_t mem() { return H5T_NATIVE_UINT8; }
-  static hid_t file() { return H5T_STD_U8LE; }
-};
+// One row a type: T, its native memory type, its file type.
+#define BEADPACK_H5_TYPE(T, MEM, FILE)            \
+  template <>                                     \
+  struct Type<T> {                                \
+    static hid_t mem() { return MEM; }            \
+    static hid_t file() { return FILE; }          \
+  };
+BEADPACK_H5_TYPE(double, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE)
+BEADPACK_H5_TYPE(int64_t, H5T_NATIVE_INT64, H5T_STD_I64LE)
+BEADPACK_H5_TYPE(uint64_t, H5T_NATIVE_UINT64, H5T_STD_U64LE)
+BEADPACK_H5_TYPE(int32_t, H5T_NATIVE_INT32, H5T_STD_I32LE)
+BEADPACK_H5_TYPE(uint32_t, H5T_NATIVE_UINT32, H5T_STD_U32LE)
+BEADPACK_H5_TYPE(uint8_t, H5T_NATIVE_UINT8, H5T_STD_U8LE)
+#undef BEADPACK_H5_TYPE
 
 // ---- datasets ----
 /// Writes a contiguous dataset of the given shape (a zero extent gives an empty dataset).

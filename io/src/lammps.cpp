@@ -240,23 +240,25 @@ LammpsData readLammpsData(const std::string& path) {
     uint64_t id;
     if (f.empty() || !toUint(f[0], id) || id < 1 || id > natoms) fail(path, L.lineNo, "bad atom id");
     const size_t i = size_t(id - 1);
+    // The m numbers from field `first` on; then atom i is marked seen in this section (a
+    // second line for it is an error).
+    const auto numbers = [&](size_t first, double* v, int m, std::vector<bool>& seen, const char* what) {
+      for (int k = 0; k < m; ++k)
+        if (!toDouble(f[first + k], v[k])) fail(path, L.lineNo, "non-numeric field '" + std::string(f[first + k]) + "'");
+      if (seen[i]) fail(path, L.lineNo, "duplicate " + std::string(what) + " id " + std::to_string(id));
+      seen[i] = true;
+    };
     if (section == "Atoms") {
       if (f.size() < 7) fail(path, L.lineNo, "Atoms line needs id type diameter density x y z");
       double v[5];
-      for (int k = 0; k < 5; ++k)
-        if (!toDouble(f[2 + k], v[k])) fail(path, L.lineNo, "non-numeric field '" + std::string(f[2 + k]) + "'");
-      if (seenPos[i]) fail(path, L.lineNo, "duplicate atom id " + std::to_string(id));
-      seenPos[i] = true;
+      numbers(2, v, 5, seenPos, "atom");
       d.diameters[i] = v[0];
       d.densities[i] = v[1];
       d.positions[i] = {v[2], v[3], v[4]};
     } else {
       if (f.size() < 4) fail(path, L.lineNo, "Velocities line needs id vx vy vz");
       double v[3];
-      for (int k = 0; k < 3; ++k)
-        if (!toDouble(f[1 + k], v[k])) fail(path, L.lineNo, "non-numeric field '" + std::string(f[1 + k]) + "'");
-      if (seenVel[i]) fail(path, L.lineNo, "duplicate velocity id " + std::to_string(id));
-      seenVel[i] = true;
+      numbers(1, v, 3, seenVel, "velocity");
       d.velocities[i] = {v[0], v[1], v[2]};
     }
   }

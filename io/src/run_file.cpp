@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "beadpack/version.h"
@@ -207,9 +208,10 @@ void writeObservables(hid_t file, const RunData& run) {
   writeElement(inc, "tau", increments, run.incrementTau.data(), {run.incrementTau.size()});
 }
 
-// /parameters: the run description's stored fields, one attribute each, under the keys and in
-// the order of bp::forEachStoredField (so the writer and the reader cannot disagree).
-struct ParameterWriter {
+// Attribute visitors: one attribute a field, under the key and in the order a field list
+// gives — bp::forEachStoredField for /parameters, the forEach*Attr lists below for
+// /checkpoint and /procedure_s — so that the writer and the reader cannot disagree.
+struct AttrWriter {
   hid_t g;
   void operator()(const char* key, const std::string& v, bool) const { h5::writeStringAttr(g, key, v); }
   void operator()(const char* key, bool v, bool) const { h5::writeAttr<uint8_t>(g, key, v ? 1 : 0); }
@@ -217,47 +219,86 @@ struct ParameterWriter {
   void operator()(const char* key, uint64_t v, bool) const { h5::writeAttr<uint64_t>(g, key, v); }
   void operator()(const char* key, int32_t v, bool) const { h5::writeAttr<int32_t>(g, key, v); }
   void operator()(const char* key, double v, bool) const { h5::writeAttr<double>(g, key, v); }
+  void operator()(const char* key, const Vec3& v, bool) const { h5::writeAttrArray<double>(g, key, v.data(), 3); }
 };
 
-// A field added with procedure Q (`optional`) keeps its default when a file written before
-// it has none (move_threshold: 0.01, the value those runs used).
-struct ParameterReader {
+// A field added later (`optional`: procedure Q's move_threshold, procedure S's stop_at_crystal)
+// keeps its default when a file written before it has none (0.01 and false, the values those
+// runs used).
+struct AttrReader {
   hid_t g;
   bool absent(const char* key, bool optional) const { return optional && !h5::hasAttr(g, key); }
   void operator()(const char* key, std::string& v, bool opt) const { if (!absent(key, opt)) v = h5::readStringAttr(g, key); }
   void operator()(const char* key, bool& v, bool opt) const { if (!absent(key, opt)) v = h5::readAttr<uint8_t>(g, key) != 0; }
+  void operator()(const char* key, Vec3& v, bool opt) const {
+    if (absent(key, opt)) return;
+    const std::vector<double> a = h5::readAttrArray<double>(g, key, 3);
+    std::copy(a.begin(), a.end(), v.begin());
+  }
   template <class T>
   void operator()(const char* key, T& v, bool opt) const { if (!absent(key, opt)) v = h5::readAttr<T>(g, key); }
 };
 
-void writeParameters(hid_t file, const RunDescription& p) {
-  Handle g = h5::createGroup(file, "parameters");
-  forEachStoredField(p, ParameterWriter{g});
+// The attributes of /checkpoint (the SystemState's clock and list bookkeeping) and of
+// /procedure_s (the StaticDef, then the StaticDriverState). S is the struct, const for the
+// writer.
+template <class S, class V>
+void forEachCheckpointAttr(S& st, V&& v) {
+  v("n", st.n, false);
+  v("time", st.time, false);
+  v("dt", st.dt, false);
+  v("strain", st.strain, false);
+  v("steps", st.steps, false);
+  v("rebuilds", st.rebuilds, false);
+  v("list_edges", st.listEdges, false);
+  v("list_offset", st.listOffset, false);
+  v("list_max_disp2", st.listMaxDisp2, false);
 }
 
+template <class S, class V>
+void forEachStaticDefAttr(S& d, V&& v) {
+  v("tau_step", d.tauStep, false);
+  v("pressure", d.pressure, false);
+  v("max_steps_per_increment", d.maxStepsPerIncrement, false);
+  v("check_every", d.checkEvery, false);
+  v("max_tau", d.maxTau, false);
+  v("max_strain_per_increment", d.maxStrainPerIncrement, false);
+  v("flow_strain", d.flowStrain, false);
+  v("crystal_threshold", d.crystalThreshold, false);
+  v("stop_at_crystal", d.stopAtCrystal, true);  // files from before the opt-in rule ran without it
+}
+
+template <class S, class V>
+void forEachStaticStateAttr(S& st, V&& v) {
+  v("k", st.k, false);
+  v("increment_open", st.incrementOpen, false);
+  v("increment_start_step", st.incrementStartStep, false);
+  v("increment_start_strain", st.incrementStartStrain, false);
+  v("finished", st.finished, false);
+}
+
+void writeParameters(hid_t file, const RunDescription& p) {
+  Handle g = h5::createGroup(file, "parameters");
+  forEachStoredField(p, AttrWriter{g});
+}
+
+// /checkpoint/control's "shear": the drive's name, for the writer and the reader.
+struct ShearName {
+  ShearControl control;
+  const char* name;
+};
+constexpr ShearName kShearNames[] = {
+    {ShearControl::None, "none"}, {ShearControl::Rate, "rate"}, {ShearControl::Stress, "stress"}};
+
 const char* shearName(ShearControl c) {
-  switch (c) {
-    case ShearControl::None:
-      return "none";
-    case ShearControl::Rate:
-      return "rate";
-    case ShearControl::Stress:
-      return "stress";
-  }
+  for (const ShearName& e : kShearNames)
+    if (e.control == c) return e.name;
   return "none";
 }
 
 void writeCheckpoint(hid_t file, const SystemState& st) {
   Handle g = h5::createGroup(file, "checkpoint");
-  h5::writeAttr<uint32_t>(g, "n", st.n);
-  h5::writeAttr<double>(g, "time", st.time);
-  h5::writeAttr<double>(g, "dt", st.dt);
-  h5::writeAttr<double>(g, "strain", st.strain);
-  h5::writeAttr<uint64_t>(g, "steps", st.steps);
-  h5::writeAttr<uint64_t>(g, "rebuilds", st.rebuilds);
-  h5::writeAttrArray<double>(g, "list_edges", st.listEdges.data(), 3);
-  h5::writeAttr<double>(g, "list_offset", st.listOffset);
-  h5::writeAttr<double>(g, "list_max_disp2", st.listMaxDisp2);
+  forEachCheckpointAttr(st, AttrWriter{g});
 
   h5::writeDataset(g, "id", st.id.data(), {st.id.size()});
   const size_t m = st.gear[0].size();
@@ -294,22 +335,9 @@ void writeCheckpoint(hid_t file, const SystemState& st) {
 
 void writeStaticProgress(hid_t file, const RunData::StaticProgress& sp) {
   Handle g = h5::createGroup(file, "procedure_s");
-  const StaticDef& d = sp.def;
-  h5::writeAttr<double>(g, "tau_step", d.tauStep);
-  h5::writeAttr<double>(g, "pressure", d.pressure);
-  h5::writeAttr<uint64_t>(g, "max_steps_per_increment", d.maxStepsPerIncrement);
-  h5::writeAttr<uint64_t>(g, "check_every", d.checkEvery);
-  h5::writeAttr<double>(g, "max_tau", d.maxTau);
-  h5::writeAttr<double>(g, "max_strain_per_increment", d.maxStrainPerIncrement);
-  h5::writeAttr<double>(g, "flow_strain", d.flowStrain);
-  h5::writeAttr<double>(g, "crystal_threshold", d.crystalThreshold);
-  h5::writeAttr<uint8_t>(g, "stop_at_crystal", d.stopAtCrystal);
+  forEachStaticDefAttr(sp.def, AttrWriter{g});
   const StaticDriverState& st = sp.state;
-  h5::writeAttr<int32_t>(g, "k", st.k);
-  h5::writeAttr<uint8_t>(g, "increment_open", st.incrementOpen);
-  h5::writeAttr<uint64_t>(g, "increment_start_step", st.incrementStartStep);
-  h5::writeAttr<double>(g, "increment_start_strain", st.incrementStartStrain);
-  h5::writeAttr<uint8_t>(g, "finished", st.finished);
+  forEachStaticStateAttr(st, AttrWriter{g});
   const size_t K = st.log.size();
   std::vector<double> tau, s0, s1, fcc, hcp;
   std::vector<uint64_t> steps;
@@ -337,24 +365,11 @@ RunData::StaticProgress readStaticProgress(hid_t file) {
   Handle g = h5::openGroup(file, "/procedure_s");
   RunData::StaticProgress sp;
   StaticDef& d = sp.def;
-  d.tauStep = h5::readAttr<double>(g, "tau_step");
-  d.pressure = h5::readAttr<double>(g, "pressure");
-  d.maxStepsPerIncrement = h5::readAttr<uint64_t>(g, "max_steps_per_increment");
-  d.checkEvery = h5::readAttr<uint64_t>(g, "check_every");
-  d.maxTau = h5::readAttr<double>(g, "max_tau");
-  d.maxStrainPerIncrement = h5::readAttr<double>(g, "max_strain_per_increment");
-  d.flowStrain = h5::readAttr<double>(g, "flow_strain");
-  d.crystalThreshold = h5::readAttr<double>(g, "crystal_threshold");
-  // Files from before the opt-in rule ran without it.
-  d.stopAtCrystal = h5::hasAttr(g, "stop_at_crystal") && h5::readAttr<uint8_t>(g, "stop_at_crystal") != 0;
+  forEachStaticDefAttr(d, AttrReader{g});
   for (double v : {d.tauStep, d.pressure, d.maxTau, d.flowStrain, d.crystalThreshold, d.maxStrainPerIncrement})
     if (!std::isfinite(v) || v < 0) throw Error("/procedure_s: a driver setting is negative or not finite");
   StaticDriverState& st = sp.state;
-  st.k = h5::readAttr<int32_t>(g, "k");
-  st.incrementOpen = h5::readAttr<uint8_t>(g, "increment_open") != 0;
-  st.incrementStartStep = h5::readAttr<uint64_t>(g, "increment_start_step");
-  st.incrementStartStrain = h5::readAttr<double>(g, "increment_start_strain");
-  st.finished = h5::readAttr<uint8_t>(g, "finished") != 0;
+  forEachStaticStateAttr(st, AttrReader{g});
   std::vector<hsize_t> shape;
   std::vector<double> tau = h5::readDataset<double>(g, "tau", {-1}, &shape);
   const long long K = (long long)shape[0];
@@ -590,23 +605,14 @@ std::vector<Snapshot> readParticles(hid_t file, uint32_t n, bool frames) {
 RunDescription readParameters(hid_t file) {
   Handle g = h5::openGroup(file, "/parameters");
   RunDescription p;
-  forEachStoredField(p, ParameterReader{g});
+  forEachStoredField(p, AttrReader{g});
   return p;
 }
 
 SystemState readCheckpoint(hid_t file) {
   Handle g = h5::openGroup(file, "/checkpoint");
   SystemState st;
-  st.n = h5::readAttr<uint32_t>(g, "n");
-  st.time = h5::readAttr<double>(g, "time");
-  st.dt = h5::readAttr<double>(g, "dt");
-  st.strain = h5::readAttr<double>(g, "strain");
-  st.steps = h5::readAttr<uint64_t>(g, "steps");
-  st.rebuilds = h5::readAttr<uint64_t>(g, "rebuilds");
-  std::vector<double> le = h5::readAttrArray<double>(g, "list_edges", 3);
-  std::copy(le.begin(), le.end(), st.listEdges.begin());
-  st.listOffset = h5::readAttr<double>(g, "list_offset");
-  st.listMaxDisp2 = h5::readAttr<double>(g, "list_max_disp2");
+  forEachCheckpointAttr(st, AttrReader{g});
 
   const long long n = st.n;
   st.id = h5::readDataset<uint32_t>(g, "id", {n});
@@ -632,14 +638,10 @@ SystemState readCheckpoint(hid_t file) {
   std::vector<double> ts = h5::readAttrArray<double>(c, "target_stress", 3);
   std::copy(ts.begin(), ts.end(), st.control.targetStress.begin());
   const std::string shear = h5::readStringAttr(c, "shear");
-  if (shear == "none")
-    st.control.shear = ShearControl::None;
-  else if (shear == "rate")
-    st.control.shear = ShearControl::Rate;
-  else if (shear == "stress")
-    st.control.shear = ShearControl::Stress;
-  else
-    throw Error("/checkpoint/control: unknown shear control '" + shear + "'");
+  const auto known = std::find_if(std::begin(kShearNames), std::end(kShearNames),
+                                  [&](const ShearName& e) { return shear == e.name; });
+  if (known == std::end(kShearNames)) throw Error("/checkpoint/control: unknown shear control '" + shear + "'");
+  st.control.shear = known->control;
   st.control.shearRate = h5::readAttr<double>(c, "shear_rate");
   st.control.shearStress = h5::readAttr<double>(c, "shear_stress");
   return st;
