@@ -111,12 +111,20 @@ std::string deckText(const ExportOptions& o, const RunDescription& p, const Snap
     << "include in.settings\n"
     << "timestep ${dt}\n"
     << "compute pvir all pressure NULL virial\n";
-  const auto dumpLine = [&](uint64_t every) {
+  // The end of a dynamic deck: thermo output every th steps, the trajectory dump every `every`
+  // steps, the run and the final data.
+  const auto runLines = [](uint64_t th, const char* thermoStyle, const char* thermoModify, uint64_t every,
+                           uint64_t steps) {
     std::ostringstream d;
-    // fx fy fz: the forces of velocity Verlet's evaluation, from which import-lammps recovers
-    // the half-step velocities those (damping) forces were computed with.
-    d << "dump trj all custom " << every << " dump.lammpstrj id x y z vx vy vz fx fy fz\n"
-      << "dump_modify trj sort id time yes format float %.17g\n";
+    d << "thermo " << th << "\n"
+      << "thermo_style custom " << thermoStyle << "\n"
+      << "thermo_modify " << thermoModify << "\n"
+      // fx fy fz: the forces of velocity Verlet's evaluation, from which import-lammps recovers
+      // the half-step velocities those (damping) forces were computed with.
+      << "dump trj all custom " << every << " dump.lammpstrj id x y z vx vy vz fx fy fz\n"
+      << "dump_modify trj sort id time yes format float %.17g\n"
+      << "run " << steps << "\n"
+      << "write_data final.data\n";
     return d.str();
   };
   if (o.run == "none") {
@@ -149,12 +157,7 @@ std::string deckText(const ExportOptions& o, const RunDescription& p, const Snap
       << "variable eq equal \"(c_fmax < 1e-4) && (abs(pxx/v_P-1) < 1e-4) && (abs(pyy/v_P-1) < 1e-4) && "
          "(abs(pzz/v_P-1) < 1e-4) && (ke/atoms < 1e-8)\"\n"
       << "fix stop all halt " << th << " v_eq == 1 error continue\n"
-      << "thermo " << th << "\n"
-      << "thermo_style custom step time ke pxx pyy pzz pxy lx ly lz c_fmax\n"
-      << "thermo_modify norm no\n"
-      << dumpLine(every)
-      << "run " << steps << "\n"
-      << "write_data final.data\n";
+      << runLines(th, "step time ke pxx pyy pzz pxy lx ly lz c_fmax", "norm no", every, steps);
     return s.str();
   }
   // shear: procedure D
@@ -173,12 +176,7 @@ std::string deckText(const ExportOptions& o, const RunDescription& p, const Snap
     << "fix integ all nph/sphere y ${P} ${P} ${pdamp2} ptemp 1.0 mtk no dilate all\n"
     << "fix_modify integ temp tflow\n"
     << "fix shear all deform 1 xy erate ${gdot} remap v flip yes\n"
-    << "thermo " << th << "\n"
-    << "thermo_style custom step time temp pxx pyy pzz pxy ly xy vol\n"
-    << "thermo_modify temp tflow norm no\n"
-    << dumpLine(every)
-    << "run " << steps << "\n"
-    << "write_data final.data\n";
+    << runLines(th, "step time temp pxx pyy pzz pxy ly xy vol", "temp tflow norm no", every, steps);
   return s.str();
 }
 

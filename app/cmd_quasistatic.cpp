@@ -10,6 +10,7 @@
 #include "beadpack/quasistatic.h"
 #include "quasistatic.h"
 #include "run_common.h"
+#include "run_output.h"
 
 namespace bp::app {
 
@@ -200,12 +201,7 @@ int runQuasistatic(const QuasistaticOptions& o, const CLI::App& sub) {
   run.checkpoint = drv.state();
   run.resultsJson = "{}";
   nlohmann::json j = summary(run, outPath, wall, interrupted);
-  run.resultsJson = j.dump();
-  ckpt.write(run);
-  const size_t bad = j["not_converged"].get<size_t>();
-  if (o.json) {
-    cli::printJson(j);
-  } else {
+  finishRun(run, ckpt, j, o.json, [&] {
     std::printf("%s at strain %.4f after %llu steps (%.1f s, %.0f FIRE iterations per step, max %.0f)\n",
                 interrupted ? "Interrupted (checkpoint written)" : "Reached", drv.strain(),
                 (unsigned long long)drv.index(), wall, j["iterations_mean"].get<double>(),
@@ -216,7 +212,8 @@ int runQuasistatic(const QuasistaticOptions& o, const CLI::App& sub) {
                   j["steady_from_strain"].get<double>());
     std::printf("wrote %s (%zu steps, %zu snapshots); analyse with: beadpack analyze %s\n", outPath.c_str(),
                 run.series.size(), run.snapshots.size(), outPath.c_str());
-  }
+  });
+  const size_t bad = j["not_converged"].get<size_t>();
   if (bad > 0)
     std::fprintf(stderr, "warning: %zu step(s) did not reach the tolerances within %llu iterations (see the converged column)\n",
                  bad, (unsigned long long)d.maxIterations);

@@ -32,6 +32,14 @@ namespace {
 
 bool sameI(double a, double b) { return std::abs(a / b - 1) < 0.01; }
 
+/// The Table IV row at (I, N), or null (Table IV is at κ1 only: k = 0).
+const ref::SteadyStateBySize* tableIVRow(double I, unsigned n, int k) {
+  if (k == 0)
+    for (const auto& t : ref::kTable4)
+      if (sameI(t.inertia, I) && t.n == n) return &t;
+  return nullptr;
+}
+
 /// The paper's μ* at I for κ: Table IV where (I, N) match at κ1, else Table III (exact, or
 /// interpolated as a power law in μ* − μ0 between the bracketing entries); at I = 0 (the Q
 /// point) μ0* of Table V.
@@ -39,9 +47,7 @@ struct Ref { double value = NAN, err = NAN; std::string source; };
 Ref paperMu(double I, unsigned n, double kappa) {
   const int k = paperKappa(kappa);
   if (I == 0) return {ref::kTable5[k].p0, ref::kTable5[k].e0, "Table V μ0*"};  // the Q point
-  if (k == 0)
-    for (const auto& t : ref::kTable4)
-      if (sameI(t.inertia, I) && t.n == n) return {t.mu, ref::kTable4MuErr, "Table IV"};
+  if (const auto* t = tableIVRow(I, n, k)) return {t->mu, ref::kTable4MuErr, "Table IV"};
   auto mu = [&](const ref::MuAtInertia& t) { return k == 0 ? t.mu1 : t.mu2; };
   auto er = [&](const ref::MuAtInertia& t) { return k == 0 ? t.err1 : t.err2; };
   for (const auto& t : ref::kTable3)
@@ -61,9 +67,7 @@ Ref paperMu(double I, unsigned n, double kappa) {
 Ref paperPhi(double I, unsigned n, double kappa) {
   const int k = paperKappa(kappa);
   if (I == 0) return {ref::kTable6[k].p0, ref::kTable6[k].e0, "Table VI Φ0"};  // the Q point
-  if (k == 0)
-    for (const auto& t : ref::kTable4)
-      if (sameI(t.inertia, I) && t.n == n) return {t.phi, ref::kPhiErr, "Table IV"};
+  if (const auto* t = tableIVRow(I, n, k)) return {t->phi, ref::kPhiErr, "Table IV"};
   return {ref::eq17Phi(I, ref::kTable6[k]), ref::kPhiErr,
           I <= ref::kFitMaxInertia ? "Eq. 17" : "Eq. 17 (I > " + fmtI(ref::kFitMaxInertia) + ")"};
 }

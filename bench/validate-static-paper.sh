@@ -10,6 +10,7 @@
 # STATIC_EXTRA (environment) adds options to every `static` call, e.g. the opt-in
 # STATIC_EXTRA=--stop-at-crystal (docs/validation.md; allowed when resuming too).
 set -uo pipefail
+source "$(dirname "$0")/lib.sh"  # stamp_json
 bp="$1"; runs="$2"; res="$3"; shift 3
 mkdir -p "$runs" "$res"
 for sample in "$@"; do
@@ -30,14 +31,7 @@ for sample in "$@"; do
   fi
   "${cmd[@]}" >"$res/$name.tmp"; rc=$?
   if [ $rc -ne 0 ]; then echo "stopped $name rc=$rc (resume by running this script again)"; rm -f "$res/$name.tmp"; exit $rc; fi
-  python3 - "$res/$name.tmp" "$res/$name.json" "$t0" "$(date +%s)" "${cmd[*]}" <<'PY'
-import json, sys
-d = json.load(open(sys.argv[1]))
-d["_command"] = sys.argv[5].replace(sys.argv[5].split()[0], "beadpack", 1)
-d["_wall_seconds_last_leg"] = float(sys.argv[4]) - float(sys.argv[3])
-json.dump(d, open(sys.argv[2], "w"), indent=1)
-PY
-  rm -f "$res/$name.tmp"
+  stamp_json "$res/$name.tmp" "$res/$name.json" "$t0" "$(date +%s)" _wall_seconds_last_leg "${cmd[*]}"
   "$bp" analyze "$run" --json >"$res/$name-analysis.json" 2>/dev/null || true
 done
 echo "all done"

@@ -37,17 +37,22 @@ StaticFrictionResult measureStaticFriction(std::shared_ptr<const Profile> profil
     throw std::runtime_error("slider: no equilibrium at F = 0");
   const double W = def.weight;
   double fGood = 0, fBad = std::numeric_limits<double>::infinity();
+  // One trial at force f from the last equilibrium; if it holds, it becomes the last equilibrium.
+  Slider trial = good;
+  const auto holdsAt = [&](double f) {
+    trial = good;
+    trial.setForce(f);
+    ++r.steps;
+    if (trial.relax(ramp.maxTravel, tMax) != RelaxOutcome::Equilibrium) return false;
+    good = trial;
+    fGood = f;
+    return true;
+  };
   // Ramp: continue from each equilibrium.
   for (;;) {
     const double f = fGood + ramp.forceStep * W;
     if (f > ramp.maxForce * W) break;
-    Slider trial = good;
-    trial.setForce(f);
-    ++r.steps;
-    if (trial.relax(ramp.maxTravel, tMax) == RelaxOutcome::Equilibrium) {
-      good = trial;
-      fGood = f;
-    } else {
+    if (!holdsAt(f)) {
       r.takeoffs += trial.state().takeoffs - good.state().takeoffs;
       fBad = f;
       break;
@@ -61,15 +66,7 @@ StaticFrictionResult measureStaticFriction(std::shared_ptr<const Profile> profil
   // Bisect the failing step, always restarting from the last equilibrium.
   while (fBad - fGood > ramp.resolution * W) {
     const double f = 0.5 * (fGood + fBad);
-    Slider trial = good;
-    trial.setForce(f);
-    ++r.steps;
-    if (trial.relax(ramp.maxTravel, tMax) == RelaxOutcome::Equilibrium) {
-      good = trial;
-      fGood = f;
-    } else {
-      fBad = f;
-    }
+    if (!holdsAt(f)) fBad = f;
   }
   r.muStatic = fGood / W;
   r.position = good.state().position.x;

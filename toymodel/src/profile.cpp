@@ -31,6 +31,21 @@ void requirePositive(double v, const char* what) {
     throw std::invalid_argument(std::string(what) + " must be finite and > 0 (got " + fmt(v) + ")");
 }
 
+// A smooth profile whose h, h′ and h″ all come from one member derivative(s, d), d = 0, 1, 2
+// (the Fourier series and the spline locate their term or interval once for all three).
+// CRTP, so the calls stay direct.
+template <class Derived>
+class ByOrderProfile : public Profile {
+ protected:
+  using Profile::Profile;
+  double hLocal(double s) const final { return self().derivative(s, 0); }
+  double dhLocal(double s) const final { return self().derivative(s, 1); }
+  double d2hLocal(double s) const final { return self().derivative(s, 2); }
+
+ private:
+  const Derived& self() const { return static_cast<const Derived&>(*this); }
+};
+
 class SineProfile final : public Profile {
  public:
   SineProfile(double H, double lambda) : Profile(lambda, false), amp_(H / 2), k_(kTwoPi / lambda) {
@@ -80,10 +95,10 @@ class SawtoothProfile final : public Profile {
   double H_;
 };
 
-class FourierProfile final : public Profile {
+class FourierProfile final : public ByOrderProfile<FourierProfile> {
  public:
   FourierProfile(std::vector<double> c, double lambda)
-      : Profile(lambda, false), c_(std::move(c)), k_(kTwoPi / lambda) {
+      : ByOrderProfile(lambda, false), c_(std::move(c)), k_(kTwoPi / lambda) {
     computeStatsNumerically(std::max<int>(4096, 512 * int(c_.size())));
   }
   std::string describe() const override {
@@ -96,14 +111,10 @@ class FourierProfile final : public Profile {
   }
   std::string kind() const override { return "fourier"; }
 
- protected:
-  double hLocal(double s) const override { return sum(s, 0); }
-  double dhLocal(double s) const override { return sum(s, 1); }
-  double d2hLocal(double s) const override { return sum(s, 2); }
-
  private:
+  friend ByOrderProfile<FourierProfile>;
   // d-th derivative of Σ a_k cos(kκs) + b_k sin(kκs).
-  double sum(double s, int d) const {
+  double derivative(double s, int d) const {
     double r = 0;
     for (size_t i = 0; i + 1 < c_.size(); i += 2) {
       double kk = double(i / 2 + 1) * k_;
@@ -121,10 +132,10 @@ class FourierProfile final : public Profile {
 // Periodic cubic spline (C²): second derivatives m_i from the cyclic tridiagonal system
 //   d_{i-1} m_{i-1} + 2(d_{i-1}+d_i) m_i + d_i m_{i+1} = 6[(y_{i+1}-y_i)/d_i - (y_i-y_{i-1})/d_{i-1}],
 // solved by the Thomas algorithm with a Sherman–Morrison correction for the corner terms.
-class TableProfile final : public Profile {
+class TableProfile final : public ByOrderProfile<TableProfile> {
  public:
   TableProfile(std::vector<double> x, std::vector<double> y)
-      : Profile(x.back() - x.front(), false), x_(std::move(x)), y_(std::move(y)) {
+      : ByOrderProfile(x.back() - x.front(), false), x_(std::move(x)), y_(std::move(y)) {
     const size_t n = x_.size() - 1;  // intervals = unknowns
     std::vector<double> d(n), a(n), b(n), c(n), r(n);
     for (size_t i = 0; i < n; ++i) d[i] = x_[i + 1] - x_[i];
@@ -146,12 +157,8 @@ class TableProfile final : public Profile {
   }
   std::string kind() const override { return "table"; }
 
- protected:
-  double hLocal(double s) const override { return eval(s, 0); }
-  double dhLocal(double s) const override { return eval(s, 1); }
-  double d2hLocal(double s) const override { return eval(s, 2); }
-
  private:
+  friend ByOrderProfile<TableProfile>;
   static std::vector<double> solveCyclic(std::vector<double> a, std::vector<double> b,
                                          std::vector<double> c, std::vector<double> r) {
     const size_t n = b.size();
@@ -181,7 +188,7 @@ class TableProfile final : public Profile {
     for (size_t i = 0; i < n; ++i) y[i] -= fact * z[i];
     return y;
   }
-  double eval(double s, int deriv) const {
+  double derivative(double s, int deriv) const {
     // The table keeps its own abscissae: wrap s into [x_0, x_0 + λ).
     double xs = s - lambda_ * std::floor((s - x_.front()) / lambda_);
     auto it = std::upper_bound(x_.begin(), x_.end(), xs);

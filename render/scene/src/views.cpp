@@ -36,11 +36,12 @@ const char* nameOf(const Named (&t)[N], int v) {
     if (e.value == v) return e.name;
   return "?";
 }
-template <size_t N>
-bool parse(const Named (&t)[N], const std::string& s, int& v) {
+/// Sets v to the enumerator named s in t; false (v untouched) for an unknown name.
+template <class Enum, size_t N>
+bool parse(const Named (&t)[N], const std::string& s, Enum& v) {
   for (auto& e : t)
     if (s == e.name) {
-      v = e.value;
+      v = Enum(e.value);
       return true;
     }
   return false;
@@ -105,12 +106,7 @@ float fontFor(int height, float base) { return std::clamp(float(height) / 720.0f
 }  // namespace
 
 const char* viewName(View v) { return nameOf(kViews, int(v)); }
-bool parseView(const std::string& name, View& v) {
-  int i = 0;
-  if (!parse(kViews, name, i)) return false;
-  v = View(i);
-  return true;
-}
+bool parseView(const std::string& name, View& v) { return parse(kViews, name, v); }
 std::string viewNames() {
   std::string s;
   for (auto& e : kViews) s += (s.empty() ? "" : ", ") + std::string(e.name);
@@ -121,19 +117,9 @@ bool viewNeedsSnapshot(View v) {
          v == View::Analogy;
 }
 const char* colorByName(ColorBy c) { return nameOf(kColorBy, int(c)); }
-bool parseColorBy(const std::string& name, ColorBy& c) {
-  int i = 0;
-  if (!parse(kColorBy, name, i)) return false;
-  c = ColorBy(i);
-  return true;
-}
+bool parseColorBy(const std::string& name, ColorBy& c) { return parse(kColorBy, name, c); }
 const char* cameraPresetName(CameraPreset c) { return nameOf(kCameras, int(c)); }
-bool parseCameraPreset(const std::string& name, CameraPreset& c) {
-  int i = 0;
-  if (!parse(kCameras, name, i)) return false;
-  c = CameraPreset(i);
-  return true;
-}
+bool parseCameraPreset(const std::string& name, CameraPreset& c) { return parse(kCameras, name, c); }
 
 double shearStressRatio(const Sample& s) { return s.stress.yy != 0 ? std::abs(s.stress.xy) / s.stress.yy : NAN; }
 
