@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "beadpack/analysis/localization.h"
+#include "beadpack/analysis/run_analysis.h"
 #include "beadpack/procedures.h"
 #include "beadpack/render/image_io.h"
 #include "beadpack/scene.h"
@@ -110,27 +111,16 @@ int runDemo(const DemoOptions& o) {
   std::fprintf(stderr, "      %llu steps, %d frames (%.1f s)\n", (unsigned long long)sr.steps, rec.frames(), elapsed());
 
   std::fprintf(stderr, "[3/3] averages over the steady part\n");
-  const auto& S = rec.series();
-  std::vector<double> mu, phi, z, s12, loc;
-  for (const Sample& s : S) {
-    mu.push_back(s.mu);
-    phi.push_back(s.phi);
-    z.push_back(s.z);
-    s12.push_back(-s.stress.xy);
-  }
-  bool found = false;
-  size_t start = stats::steadyStart({s12, phi, z}, 2.5, found);
-  for (size_t k = start; k < S.size(); ++k)
-    if (std::isfinite(S[k].localization)) loc.push_back(S[k].localization);
-  auto tail = [&](const std::vector<double>& x) { return std::vector<double>(x.begin() + start, x.end()); };
-  auto bmu = stats::blocking(tail(mu)), bphi = stats::blocking(tail(phi)), bz = stats::blocking(tail(z));
-  auto bloc = loc.empty() ? stats::BlockingResult{} : stats::blocking(loc);
+  // The steady part as `beadpack analyze` finds it for this series (one rule, analysis/).
+  const analysis::SteadyState st = analysis::liveSteadyState(rec.series(), d.inertia, d.sigma22);
+  const analysis::Estimate &bmu = st.mu, &bphi = st.phi, &bz = st.z;
+  const analysis::Estimate bloc = st.localization ? st.localization->index : analysis::Estimate{NAN, NAN};
   const std::string summary = (fs::path(o.out) / (o.bands ? "shear-bands.png" : "summary.png")).string();
   render::writePng(summary, rec.still(sys, o.bands ? render::View::Bands : render::View::Dashboard, width, height));
   const double wall = elapsed();
   if (o.json) {
     cli::printJson({{"mu", bmu.mean}, {"mu_err", bmu.error}, {"phi", bphi.mean}, {"phi_err", bphi.error},
-                    {"z", bz.mean}, {"z_err", bz.error}, {"phi_iso", iso.phi}, {"steady_from_strain", S[start].strain},
+                    {"z", bz.mean}, {"z_err", bz.error}, {"phi_iso", iso.phi}, {"steady_from_strain", st.window.fromStrain},
                     {"localization", bloc.mean}, {"localization_err", bloc.error}, {"n", o.run.cell.n}, {"kappa", o.run.material.kappa},
                     {"inertia", o.run.control.inertia}, {"strain", o.run.control.targetStrain}, {"bands", o.bands},
                     {"L", {sys.cell().L[0], sys.cell().L[1], sys.cell().L[2]}},
@@ -139,7 +129,7 @@ int runDemo(const DemoOptions& o) {
     std::printf("beadpack demo: N = %u frictionless beads, kappa = %g, I = %g, strain %g (%.0f s)\n", o.run.cell.n, o.run.material.kappa,
                 o.run.control.inertia, o.run.control.targetStrain, wall);
     std::printf("  isotropic packing     Phi_iso = %.4f\n", iso.phi);
-    std::printf("  steady shear from strain %.2f:\n", S[start].strain);
+    std::printf("  steady shear from strain %.2f:\n", st.window.fromStrain);
     std::printf("    friction  mu* = |sigma12|/sigma22 = %.3f ± %.3f   (frictionless beads, yet friction)\n",
                 bmu.mean, bmu.error);
     std::printf("    density   Phi = %.4f ± %.4f\n", bphi.mean, bphi.error);

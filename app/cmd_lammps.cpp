@@ -57,6 +57,84 @@ std::string settingsText(const RunDescription& p, const io::GranularCoefficients
   return s.str();
 }
 
+// The end of a dynamic deck: thermo output every th steps, the trajectory dump every `every`
+// steps, the run and the final data.
+std::string runLines(uint64_t th, const char* thermoStyle, const char* thermoModify, uint64_t every, uint64_t steps) {
+  std::ostringstream d;
+  d << "thermo " << th << "\n"
+    << "thermo_style custom " << thermoStyle << "\n"
+    << "thermo_modify " << thermoModify << "\n"
+    // fx fy fz: the forces of velocity Verlet's evaluation, from which import-lammps recovers
+    // the half-step velocities those (damping) forces were computed with.
+    << "dump trj all custom " << every << " dump.lammpstrj id x y z vx vy vz fx fy fz\n"
+    << "dump_modify trj sort id time yes format float %.17g\n"
+    << "run " << steps << "\n"
+    << "write_data final.data\n";
+  return d.str();
+}
+
+// The deck's end without dynamics: forces and stress of the exported configuration, to compare
+// with beadpack's (tests/lammps_crosscheck.cpp).
+std::string deckNoDynamics() {
+  std::ostringstream s;
+  s << "# No dynamics: forces and stress of the exported configuration (cross-check).\n"
+    << "thermo_style custom step pxx pyy pzz pxy pxz pyz c_pvir[1] c_pvir[2] c_pvir[3] c_pvir[4] c_pvir[5] c_pvir[6]\n"
+    << "thermo_modify norm no format float %.17g\n"
+    << "run 0\n"
+    << "write_dump all custom forces.dump id x y z vx vy vz fx fy fz modify sort id format float %.17g\n"
+    << "variable s1 equal pxx\nvariable s2 equal pyy\nvariable s3 equal pzz\n"
+    << "variable s4 equal pxy\nvariable s5 equal pxz\nvariable s6 equal pyz\n"
+    << "variable c1 equal c_pvir[1]\nvariable c2 equal c_pvir[2]\nvariable c3 equal c_pvir[3]\n"
+    << "variable c4 equal c_pvir[4]\nvariable c5 equal c_pvir[5]\nvariable c6 equal c_pvir[6]\n";
+  for (const char* v : {"s1", "s2", "s3", "s4", "s5", "s6", "c1", "c2", "c3", "c4", "c5", "c6"})
+    s << "variable f" << v << " format " << v << " %.17g\n";
+  s << "print \"total ${fs1} ${fs2} ${fs3} ${fs4} ${fs5} ${fs6}\" file stress.txt\n"
+    << "print \"virial ${fc1} ${fc2} ${fc3} ${fc4} ${fc5} ${fc6}\" append stress.txt\n";
+  return s.str();
+}
+
+// The deck's end for procedure O: each edge controlled to P, stopped at O's equilibrium.
+std::string deckPrepare(const ExportOptions& o) {
+  std::ostringstream s;
+  const uint64_t steps = o.steps;
+  const uint64_t every = o.dumpEvery > 0 ? o.dumpEvery : std::max<uint64_t>(1, steps / 20);
+  const uint64_t th = o.thermoEvery > 0 ? o.thermoEvery : std::max<uint64_t>(1, steps / 100);
+  s << "# Procedure O's control: sigma11 = sigma22 = sigma33 = P, each edge on its own.\n"
+    << "# Stops at procedure O's equilibrium (net forces < 1e-4, stresses within 1e-4 of P,\n"
+    << "# kinetic energy per bead < 1e-8) or after " << steps << " steps.\n"
+    << "fix integ all nph/sphere x ${P} ${P} ${pdamp1} y ${P} ${P} ${pdamp2} z ${P} ${P} ${pdamp3} "
+       "couple none ptemp 1.0 mtk no dilate all\n"
+    << "variable fmag atom sqrt(fx*fx+fy*fy+fz*fz)\n"
+    << "compute fmax all reduce max v_fmag\n"
+    << "variable eq equal \"(c_fmax < 1e-4) && (abs(pxx/v_P-1) < 1e-4) && (abs(pyy/v_P-1) < 1e-4) && "
+       "(abs(pzz/v_P-1) < 1e-4) && (ke/atoms < 1e-8)\"\n"
+    << "fix stop all halt " << th << " v_eq == 1 error continue\n"
+    << runLines(th, "step time ke pxx pyy pzz pxy lx ly lz c_fmax", "norm no", every, steps);
+  return s.str();
+}
+
+// The deck's end for procedure D: shear rate I under sigma22 = P from the affine profile.
+std::string deckShear(const ExportOptions& o, const PeriodicCell& c, double dt, double I) {
+  std::ostringstream s;
+  const uint64_t steps = std::max<uint64_t>(1, uint64_t(std::llround(o.strain / (I * dt))));
+  const uint64_t every = o.dumpEvery > 0 ? o.dumpEvery
+                                         : std::max<uint64_t>(1, uint64_t(std::llround(o.dumpStrain / (I * dt))));
+  const uint64_t th = o.thermoEvery > 0 ? o.thermoEvery : every;
+  s << "# Procedure D: shear rate gdot = I (total strain " << exactNumber(o.strain) << " in " << steps
+    << " steps), sigma22 = P, L1 and L3 fixed.\n"
+    << "# Positive erate: v_x grows with y (beadpack's sign; mu = -pxy/pyy).\n"
+    << "# Affine start v_x = gdot y: LAMMPS's streaming profile (compute temp/deform) is zero at\n"
+    << "# ylo, beadpack's at L2/2 -- a uniform drift, irrelevant to forces and removed on import.\n"
+    << "variable vtop equal " << exactNumber(I * c.L[1]) << "\n"
+    << "velocity all ramp vx 0 ${vtop} y 0 " << exactNumber(c.L[1]) << " sum yes units box\n"
+    << "compute tflow all temp/deform\n"
+    << "fix integ all nph/sphere y ${P} ${P} ${pdamp2} ptemp 1.0 mtk no dilate all\n"
+    << "fix_modify integ temp tflow\n"
+    << "fix shear all deform 1 xy erate ${gdot} remap v flip yes\n"
+    << runLines(th, "step time temp pxx pyy pzz pxy ly xy vol", "temp tflow norm no", every, steps);
+  return s.str();
+}
+
 std::string deckText(const ExportOptions& o, const RunDescription& p, const Snapshot& snap, double dt, const std::string& source) {
   const PeriodicCell c = snap.cell.withCanonicalOffset();
   const double P = o.pressure > 0 ? o.pressure : (p.control.pressure > 0 ? p.control.pressure : 1.0);
@@ -111,73 +189,9 @@ std::string deckText(const ExportOptions& o, const RunDescription& p, const Snap
     << "include in.settings\n"
     << "timestep ${dt}\n"
     << "compute pvir all pressure NULL virial\n";
-  // The end of a dynamic deck: thermo output every th steps, the trajectory dump every `every`
-  // steps, the run and the final data.
-  const auto runLines = [](uint64_t th, const char* thermoStyle, const char* thermoModify, uint64_t every,
-                           uint64_t steps) {
-    std::ostringstream d;
-    d << "thermo " << th << "\n"
-      << "thermo_style custom " << thermoStyle << "\n"
-      << "thermo_modify " << thermoModify << "\n"
-      // fx fy fz: the forces of velocity Verlet's evaluation, from which import-lammps recovers
-      // the half-step velocities those (damping) forces were computed with.
-      << "dump trj all custom " << every << " dump.lammpstrj id x y z vx vy vz fx fy fz\n"
-      << "dump_modify trj sort id time yes format float %.17g\n"
-      << "run " << steps << "\n"
-      << "write_data final.data\n";
-    return d.str();
-  };
-  if (o.run == "none") {
-    s << "# No dynamics: forces and stress of the exported configuration (cross-check).\n"
-      << "thermo_style custom step pxx pyy pzz pxy pxz pyz c_pvir[1] c_pvir[2] c_pvir[3] c_pvir[4] c_pvir[5] c_pvir[6]\n"
-      << "thermo_modify norm no format float %.17g\n"
-      << "run 0\n"
-      << "write_dump all custom forces.dump id x y z vx vy vz fx fy fz modify sort id format float %.17g\n"
-      << "variable s1 equal pxx\nvariable s2 equal pyy\nvariable s3 equal pzz\n"
-      << "variable s4 equal pxy\nvariable s5 equal pxz\nvariable s6 equal pyz\n"
-      << "variable c1 equal c_pvir[1]\nvariable c2 equal c_pvir[2]\nvariable c3 equal c_pvir[3]\n"
-      << "variable c4 equal c_pvir[4]\nvariable c5 equal c_pvir[5]\nvariable c6 equal c_pvir[6]\n";
-    for (const char* v : {"s1", "s2", "s3", "s4", "s5", "s6", "c1", "c2", "c3", "c4", "c5", "c6"})
-      s << "variable f" << v << " format " << v << " %.17g\n";
-    s << "print \"total ${fs1} ${fs2} ${fs3} ${fs4} ${fs5} ${fs6}\" file stress.txt\n"
-      << "print \"virial ${fc1} ${fc2} ${fc3} ${fc4} ${fc5} ${fc6}\" append stress.txt\n";
-    return s.str();
-  }
-  if (o.run == "prepare") {
-    const uint64_t steps = o.steps;
-    const uint64_t every = o.dumpEvery > 0 ? o.dumpEvery : std::max<uint64_t>(1, steps / 20);
-    const uint64_t th = o.thermoEvery > 0 ? o.thermoEvery : std::max<uint64_t>(1, steps / 100);
-    s << "# Procedure O's control: sigma11 = sigma22 = sigma33 = P, each edge on its own.\n"
-      << "# Stops at procedure O's equilibrium (net forces < 1e-4, stresses within 1e-4 of P,\n"
-      << "# kinetic energy per bead < 1e-8) or after " << steps << " steps.\n"
-      << "fix integ all nph/sphere x ${P} ${P} ${pdamp1} y ${P} ${P} ${pdamp2} z ${P} ${P} ${pdamp3} "
-         "couple none ptemp 1.0 mtk no dilate all\n"
-      << "variable fmag atom sqrt(fx*fx+fy*fy+fz*fz)\n"
-      << "compute fmax all reduce max v_fmag\n"
-      << "variable eq equal \"(c_fmax < 1e-4) && (abs(pxx/v_P-1) < 1e-4) && (abs(pyy/v_P-1) < 1e-4) && "
-         "(abs(pzz/v_P-1) < 1e-4) && (ke/atoms < 1e-8)\"\n"
-      << "fix stop all halt " << th << " v_eq == 1 error continue\n"
-      << runLines(th, "step time ke pxx pyy pzz pxy lx ly lz c_fmax", "norm no", every, steps);
-    return s.str();
-  }
-  // shear: procedure D
-  const uint64_t steps = std::max<uint64_t>(1, uint64_t(std::llround(o.strain / (I * dt))));
-  const uint64_t every = o.dumpEvery > 0 ? o.dumpEvery
-                                         : std::max<uint64_t>(1, uint64_t(std::llround(o.dumpStrain / (I * dt))));
-  const uint64_t th = o.thermoEvery > 0 ? o.thermoEvery : every;
-  s << "# Procedure D: shear rate gdot = I (total strain " << exactNumber(o.strain) << " in " << steps
-    << " steps), sigma22 = P, L1 and L3 fixed.\n"
-    << "# Positive erate: v_x grows with y (beadpack's sign; mu = -pxy/pyy).\n"
-    << "# Affine start v_x = gdot y: LAMMPS's streaming profile (compute temp/deform) is zero at\n"
-    << "# ylo, beadpack's at L2/2 -- a uniform drift, irrelevant to forces and removed on import.\n"
-    << "variable vtop equal " << exactNumber(I * c.L[1]) << "\n"
-    << "velocity all ramp vx 0 ${vtop} y 0 " << exactNumber(c.L[1]) << " sum yes units box\n"
-    << "compute tflow all temp/deform\n"
-    << "fix integ all nph/sphere y ${P} ${P} ${pdamp2} ptemp 1.0 mtk no dilate all\n"
-    << "fix_modify integ temp tflow\n"
-    << "fix shear all deform 1 xy erate ${gdot} remap v flip yes\n"
-    << runLines(th, "step time temp pxx pyy pzz pxy ly xy vol", "temp tflow norm no", every, steps);
-  return s.str();
+  if (o.run == "none") return s.str() + deckNoDynamics();
+  if (o.run == "prepare") return s.str() + deckPrepare(o);
+  return s.str() + deckShear(o, c, dt, I);
 }
 
 int runExport(const ExportOptions& o) {
@@ -261,10 +275,10 @@ struct ImportOptions {
   bool json = false;
 };
 
-int runImport(const ImportOptions& o) {
-  const io::OutputLock lock = guardOutput(o.output, o.dumps);
+// The frames of every dump, in step order; a frame repeated at a file boundary (a restarted
+// run) is kept once. firstSource is the first file's path.
+std::vector<io::DumpFrame> readSortedFrames(const ImportOptions& o, std::string& firstSource) {
   std::vector<io::DumpFrame> frames;
-  std::string firstSource;
   for (const std::string& path : o.dumps) {
     std::vector<io::DumpFrame> f;
     try {
@@ -275,34 +289,55 @@ int runImport(const ImportOptions& o) {
     if (firstSource.empty()) firstSource = path;
     for (auto& fr : f) frames.push_back(std::move(fr));
   }
-  // Order by step; a frame repeated at a file boundary (restarted run) is kept once.
   std::stable_sort(frames.begin(), frames.end(),
                    [](const io::DumpFrame& a, const io::DumpFrame& b) { return a.step < b.step; });
   frames.erase(std::unique(frames.begin(), frames.end(),
                            [](const io::DumpFrame& a, const io::DumpFrame& b) { return a.step == b.step; }),
                frames.end());
-  const uint32_t n = uint32_t(frames.front().positions.size());
-  std::vector<double> time(frames.size());
+  return frames;
+}
+
+// Per frame: the time, the accumulated strain and the Lees-Edwards rate.
+struct ImportTimeline {
+  std::vector<double> time, strain, rate;
+};
+
+ImportTimeline timeline(const std::vector<io::DumpFrame>& frames, const ImportOptions& o) {
+  ImportTimeline t;
+  t.time.resize(frames.size());
   for (size_t k = 0; k < frames.size(); ++k) {
-    if (frames[k].time >= 0) time[k] = frames[k].time;
-    else if (o.dt > 0) time[k] = double(frames[k].step) * o.dt;
+    if (frames[k].time >= 0) t.time[k] = frames[k].time;
+    else if (o.dt > 0) t.time[k] = double(frames[k].step) * o.dt;
     else throw cli::InputError("dump frame at step " + std::to_string(frames[k].step) +
                                " has no 'ITEM: TIME': give --dt (or dump_modify time yes)");
   }
   // Accumulated tilt (flips removed) → strain and the Lees-Edwards rate.
   const std::vector<double> tilt = io::unwrapTilt(frames);
-  std::vector<double> strain(frames.size()), rate(frames.size(), 0.0);
-  strain[0] = frames[0].xy / frames[0].length()[1];
+  t.strain.assign(frames.size(), 0.0);
+  t.rate.assign(frames.size(), 0.0);
+  t.strain[0] = frames[0].xy / frames[0].length()[1];
   for (size_t k = 1; k < frames.size(); ++k)
-    strain[k] = strain[k - 1] + (tilt[k] - tilt[k - 1]) / (0.5 * (frames[k].length()[1] + frames[k - 1].length()[1]));
+    t.strain[k] = t.strain[k - 1] + (tilt[k] - tilt[k - 1]) / (0.5 * (frames[k].length()[1] + frames[k - 1].length()[1]));
   // The Lees-Edwards rate (image velocity): LAMMPS's own h_rate, i.e. the tilt's rate of
   // change from the dump (fix deform xy erate: erate × the initial ly, constant); --inertia
   // (γ̇ L2) only when there is a single frame.
   for (size_t k = 0; k < frames.size(); ++k) {
     const size_t a = k == 0 ? 0 : k - 1, b = k + 1 < frames.size() ? k + 1 : k;
-    if (frames.size() >= 2 && time[b] > time[a]) rate[k] = (tilt[b] - tilt[a]) / (time[b] - time[a]);
-    else if (o.inertia > 0) rate[k] = o.inertia * frames[k].length()[1];
+    if (frames.size() >= 2 && t.time[b] > t.time[a]) t.rate[k] = (tilt[b] - tilt[a]) / (t.time[b] - t.time[a]);
+    else if (o.inertia > 0) t.rate[k] = o.inertia * frames[k].length()[1];
   }
+  return t;
+}
+
+int runImport(const ImportOptions& o) {
+  const io::OutputLock lock = guardOutput(o.output, o.dumps);
+  std::string firstSource;
+  std::vector<io::DumpFrame> frames = readSortedFrames(o, firstSource);
+  const uint32_t n = uint32_t(frames.front().positions.size());
+  const ImportTimeline tl = timeline(frames, o);
+  const std::vector<double>& time = tl.time;
+  const std::vector<double>& strain = tl.strain;
+  const std::vector<double>& rate = tl.rate;
   io::RunData run;
   run.params.control.procedure = "imported";
   run.params.cell.n = n;

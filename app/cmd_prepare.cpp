@@ -9,6 +9,7 @@
 #include "beadpack/procedures.h"
 #include "beadpack/scene.h"
 #include "run_common.h"
+#include "run_output.h"
 
 namespace bp::app {
 
@@ -110,12 +111,7 @@ int runPrepare(const PrepareOptions& o) {
   j["L"] = {L[0], L[1], L[2]};
   j["aspect"] = {L[0] / L[0], L[1] / L[0], L[2] / L[0]};
   j["aspect_requested"] = {aspect[0] / aspect[0], aspect[1] / aspect[0], aspect[2] / aspect[0]};
-  run.resultsJson = j.dump();
-  ckpt.write(run);
-
-  if (o.json) {
-    cli::printJson(j);
-  } else {
+  finishRun(run, ckpt, j, o.json, [&] {
     std::printf("%s after %llu steps (%.1f s)\n",
                 r.equilibrated ? "Equilibrated" : (r.interrupted ? "INTERRUPTED" : "NOT equilibrated"),
                 (unsigned long long)r.steps, wall);
@@ -128,7 +124,7 @@ int runPrepare(const PrepareOptions& o) {
     std::printf("  stress error              %.2e  (tolerance %.0e)\n", r.status.stressError, a.criteria.stress);
     std::printf("  kinetic energy per bead   %.2e  (tolerance %.0e)\n", r.status.kineticPerBead, a.criteria.kinetic);
     std::printf("wrote %s\n", o.output.c_str());
-  }
+  });
   return r.equilibrated ? 0 : 3;
 }
 }  // namespace

@@ -119,38 +119,38 @@ nlohmann::json summary(const io::RunData& run, const std::string& path, double w
   return j;
 }
 
+// A run to continue in place to `target` (0: the run's own): only the strain, the threads
+// and the checkpoint cadence may change; rows after the checkpoint would be redone.
+io::RunData resumeRun(const QuasistaticOptions& o, const CLI::App& sub, io::OutputLock& lock, double& target) {
+  for (const char* opt : {"packing", "-o", "--dgamma", "--force", "--sigma22", "--force-tol", "--stress-tol",
+                          "--max-iterations", "--snapshot-every-strain", "--move-threshold"})
+    if (sub.count(opt))
+      throw cli::InputError(std::string("--resume continues a run in place: only --strain, --threads, "
+                                        "--checkpoint-every and --json may be given, not ") + opt);
+  lock = guardOutput(o.resume);  // a second writer or resumer of the same run is refused
+  io::RunData run = readRunOrFail(o.resume);
+  if (run.params.control.procedure != "Q" || !run.checkpoint || !run.columns.count("iterations"))
+    throw cli::InputError("'" + o.resume + "' is not a procedure-Q run with a checkpoint");
+  if (target == 0) target = run.params.control.targetStrain;
+  cli::requireStepEstimate(std::max(0.0, target - run.checkpoint->strain) / run.params.control.strainStep,
+                           "quasistatic strain steps");
+  run.params.control.targetStrain = target;
+  run.params.threads = o.run.threads;
+  // Rows written after the checkpoint (none: checkpoints fall between steps) would be redone.
+  while (!run.series.empty() && run.series.back().step > run.checkpoint->steps) {
+    run.series.pop_back();
+    for (auto& [name, v] : run.columns) v.pop_back();
+  }
+  return run;
+}
+
 int runQuasistatic(const QuasistaticOptions& o, const CLI::App& sub) {
   installStopHandler();
   if (o.run.control.strainStep != 0) requireQuasistaticStrainStep(o.run.control.strainStep, "--dgamma");
-  io::RunData run;
   io::OutputLock lock;
-  std::string outPath;
   double target = o.run.control.targetStrain;
-  if (!o.resume.empty()) {
-    for (const char* opt : {"packing", "-o", "--dgamma", "--force", "--sigma22", "--force-tol", "--stress-tol",
-                            "--max-iterations", "--snapshot-every-strain", "--move-threshold"})
-      if (sub.count(opt))
-        throw cli::InputError(std::string("--resume continues a run in place: only --strain, --threads, "
-                                          "--checkpoint-every and --json may be given, not ") + opt);
-    lock = guardOutput(o.resume);  // a second writer or resumer of the same run is refused
-    run = readRunOrFail(o.resume);
-    if (run.params.control.procedure != "Q" || !run.checkpoint || !run.columns.count("iterations"))
-      throw cli::InputError("'" + o.resume + "' is not a procedure-Q run with a checkpoint");
-    outPath = o.resume;
-    if (target == 0) target = run.params.control.targetStrain;
-    cli::requireStepEstimate(std::max(0.0, target - run.checkpoint->strain) / run.params.control.strainStep,
-                             "quasistatic strain steps");
-    run.params.control.targetStrain = target;
-    run.params.threads = o.run.threads;
-    // Rows written after the checkpoint (none: checkpoints fall between steps) would be redone.
-    while (!run.series.empty() && run.series.back().step > run.checkpoint->steps) {
-      run.series.pop_back();
-      for (auto& [name, v] : run.columns) v.pop_back();
-    }
-  } else {
-    run = newRun(o, lock);
-    outPath = o.output;
-  }
+  io::RunData run = o.resume.empty() ? newRun(o, lock) : resumeRun(o, sub, lock, target);
+  const std::string outPath = o.resume.empty() ? o.output : o.resume;
   SystemDef def = systemDef(run.params);
   System sys(def, *run.checkpoint);
   QuasistaticDef d = quasistaticDef(run.params);

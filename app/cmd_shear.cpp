@@ -8,6 +8,7 @@
 #include "beadpack/analysis/localization.h"
 #include "beadpack/procedures.h"
 #include "run_common.h"
+#include "run_output.h"
 #include "shear_start.h"
 
 namespace bp::app {
@@ -25,9 +26,6 @@ struct ShearOptions {
   std::string output;
   bool json = false;
 };
-
-// Nominal single-thread throughput used for the first estimate [particle-steps/s].
-constexpr double kNominalRate = 8e6;
 
 // The run to shear and where it goes: resumed in place (only --strain may extend it), or
 // started from a packing with the request's control and output settings.
@@ -90,7 +88,7 @@ int runShear(const ShearOptions& o) {
   cli::requireStepEstimate((target - start) / (d.inertia * sys.timeStep()),
                            "shearing by strain " + std::to_string(target - start) + " at I = " + std::to_string(d.inertia));
   const uint64_t est = estimateShearSteps(sys.timeStep(), d.inertia, target - start);
-  const double estWall = double(est) * sys.size() / (kNominalRate * std::max(1, run.params.threads) * 0.9);
+  const double estWall = double(est) * sys.size() / (kFirstEstimateRate * std::max(1, run.params.threads));
   if (!o.json || cli::stderrIsTty())
     std::fprintf(stderr,
                  "procedure D: N = %u, I = %g, kappa = %g, strain %.3f -> %.3f: about %llu steps "
@@ -132,17 +130,13 @@ int runShear(const ShearOptions& o) {
                    {"snapshots", run.snapshots.size()}, {"output", outPath},
                    {"particle_steps_per_s", wall > 0 ? double(r.steps) * sys.size() / wall : 0.0},
                    {"localization_seconds", locSeconds}};
-  run.resultsJson = j.dump();
-  ckpt.write(run);
-  if (o.json) {
-    cli::printJson(j);
-  } else {
+  finishRun(run, ckpt, j, o.json, [&] {
     std::printf("%s at strain %.4f after %llu steps (%.1f s, %.2e particle-steps/s)\n",
                 r.interrupted ? "Interrupted (checkpoint written)" : "Reached", sys.shearStrain(),
                 (unsigned long long)r.steps, wall, j["particle_steps_per_s"].get<double>());
     std::printf("wrote %s (%zu samples, %zu snapshots); analyse with: beadpack analyze %s\n", outPath.c_str(),
                 run.series.size(), run.snapshots.size(), outPath.c_str());
-  }
+  });
   return r.interrupted ? 130 : 0;
 }
 }  // namespace

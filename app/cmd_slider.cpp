@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "beadpack/toymodel/experiments.h"
-#include "beadpack/statistics.h"
+#include "analysis.h"
 #include "cli.h"
 #include "run_common.h"
 
@@ -35,24 +35,18 @@ struct SliderOptions {
   double muStatic = 0, muDynamic = 0;
 };
 
-// μ* of a procedure-D run: the steady part's mean of -σ12/σ22 (as `beadpack analyze`).
+// μ* of a procedure-D run: the steady part's mean of -σ12/σ22, `beadpack analyze`'s.
 double dynamicFrictionOf(const std::string& path, double& err) {
   io::RunData run = readRunOrFail(path);
   if (run.params.control.procedure != "D" && run.params.control.procedure != "imported")
     throw cli::InputError("'" + path + "' is not a shear run (procedure D)");
-  std::vector<double> mu, s12, phi, z;
-  for (const Sample& x : run.series) {
-    mu.push_back(x.mu);
-    s12.push_back(-x.stress.xy);
-    phi.push_back(x.phi);
-    z.push_back(x.z);
-  }
-  bool found = false;
-  const size_t start = mu.size() >= 16 ? stats::steadyStart({s12, phi, z}, 2.5, found) : 0;
-  if (!found) throw cli::InputError("'" + path + "' has no steady part (shear it longer: beadpack shear --resume)");
-  auto b = stats::blocking(std::vector<double>(mu.begin() + start, mu.end()));
-  err = b.error;
-  return b.mean;
+  AnalysisOptions ao;
+  ao.microstructure = false;
+  const analysis::RunAnalysis a = analyzeRun(run, path, ao);
+  if (!a.steady || !a.steady->window.detected)
+    throw cli::InputError("'" + path + "' has no steady part (shear it longer: beadpack shear --resume)");
+  err = a.steady->mu.error;
+  return a.steady->mu.mean;
 }
 
 // μ_stat of a procedure-S run that completed (reached τ_max).

@@ -9,6 +9,7 @@
 
 #include "beadpack/procedures.h"
 #include "run_common.h"
+#include "run_output.h"
 
 namespace bp::app {
 
@@ -183,11 +184,7 @@ int runStatic(const StaticOptions& o, const CLI::App& sub) {
   nlohmann::json j = staticResults(run, drv, drv.done() && !interrupted, wall(), sys.stepCount() - steps0);
   j["output"] = outPath;
   j["interrupted"] = interrupted;
-  run.resultsJson = j.dump();
-  ckpt.write(run);
-  if (o.json) {
-    cli::printJson(j);
-  } else {
+  finishRun(run, ckpt, j, o.json, [&] {
     const StaticSummary s = drv.summary();
     std::printf("%s: mu_stat = %.3f (tau_max %.3f, first flow above %.3f%s%s), %zu equilibrated increments, %.1f s\n",
                 interrupted ? "Interrupted (checkpoint written; continue with --resume)" : "Done", s.muStat, s.tauMax,
@@ -198,7 +195,7 @@ int runStatic(const StaticOptions& o, const CLI::App& sub) {
       std::printf("  Phi from %.5f (tau = 0) to %.5f (tau_max): no dilatancy\n", run.increments.front().phi,
                   run.increments.back().phi);
     std::printf("wrote %s\n", outPath.c_str());
-  }
+  });
   if (noneHeld) {
     std::fprintf(stderr, "beadpack static: not even tau = 0 equilibrated within the budget of %llu steps (exit 3)\n",
                  (unsigned long long)d.maxStepsPerIncrement);

@@ -49,7 +49,7 @@ struct SweepOptions {
   bool quasistatic = false;
   double qDgamma = 1e-3, qStrain = 0.5;
   double discard = 1.0;  // strain always left out of the averages
-  double rate = 6e6;  // assumed particle-steps/s per thread for the first estimate
+  double rate = kFirstEstimateRate;  // assumed particle-steps/s per thread for the first estimate
 };
 
 /// `text` read whole as a double (std::stod); false when it is not a number or has a tail.
@@ -276,7 +276,7 @@ bool shearPoint(const Folder& F, const Point& p, int threads, double checkpointS
 // ---------------------------------------------------------------------------------------
 // beadpack sweep
 // ---------------------------------------------------------------------------------------
-/// The sweep's lists after the preset's [packing] and [sweep] tables and the flags over them.
+/// The sweep's lists after the preset's [cell], [material] and [sweep] tables and the flags over them.
 struct SweepLists {
   std::vector<double> inertia;
   std::vector<unsigned long long> seeds{1};
@@ -761,7 +761,7 @@ std::string joinArgs() {
 void addSweep(CLI::App& app, cli::CommandBody& body) {
   auto o = std::make_shared<SweepOptions>();
   auto* sub = app.add_subcommand("sweep", "Sweep procedure D over inertial numbers (or sizes), resumable; fits and report");
-  sub->add_option("--preset", o->preset, "take the lists from a preset's [sweep] and [packing] tables (flags override)");
+  sub->add_option("--preset", o->preset, "take the lists from a preset's [sweep], [cell] and [material] tables (flags override)");
   sub->add_option("--inertia", o->inertia, "comma-separated inertial numbers, e.g. 0.3,0.1,0.032,0.01,0.0032");
   cli::addCell(sub, o->run.cell, cli::kN);
   sub->add_option("--sizes", o->sizes, "comma-separated N values (instead of --n), e.g. 500,1372,4000");

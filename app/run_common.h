@@ -15,6 +15,12 @@
 
 namespace bp::app {
 
+/// The throughput assumed for a first time estimate, before a run has measured its own
+/// [particle-steps/s per thread]: half the single-thread rate of docs/benchmarks.md (16 M at
+/// N = 4000), for a machine shared with other jobs. `shear` and `sweep` (its --rate default)
+/// start from it and replace it with the measured rate as the run goes.
+inline constexpr double kFirstEstimateRate = 8e6;
+
 using bp::kVersion;  // beadpack/version.h: the one version string, from CMake
 
 /// The description of a new packing (procedure O) with the packing commands' defaults

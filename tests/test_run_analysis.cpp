@@ -122,6 +122,24 @@ TEST(RunAnalysis, DetectedSteadyPartSkipsTheTransient) {
   EXPECT_EQ(app::toJson(a, "transient.h5")["steady_rule"], "detected");
 }
 
+// A live series (the GUI's shear lesson, `beadpack demo`) gets analyze's steady part and
+// averages, not an estimate of its own: same window, same μ, Φ, z as the run file's analysis.
+TEST(RunAnalysis, LiveSeriesHasAnalyzesSteadyState) {
+  const io::RunData run = shearedRun(400, 0.005, 0.3, 3);
+  const analysis::RunAnalysis a = app::analyzeRun(run, "live.h5");
+  const analysis::SteadyState live =
+      analysis::liveSteadyState(run.series, run.params.control.inertia, run.params.control.pressure);
+  ASSERT_TRUE(a.steady);
+  EXPECT_GT(live.window.fromStrain, 0.2);  // the transient is skipped
+  EXPECT_EQ(live.window.start, a.steady->window.start);
+  EXPECT_EQ(live.mu.mean, a.steady->mu.mean);
+  EXPECT_EQ(live.mu.error, a.steady->mu.error);
+  EXPECT_EQ(live.phi.mean, a.steady->phi.mean);
+  EXPECT_EQ(live.z.mean, a.steady->z.mean);
+  EXPECT_EQ(live.fluctEnergy.mean, a.steady->fluctEnergy.mean);
+  EXPECT_THROW(analysis::liveSteadyState(std::span<const Sample>(run.series.data(), 10), 0.05), analysis::AnalysisError);
+}
+
 TEST(RunAnalysis, MuIsTheAverageOfMinusSigma12OverSigma22) {
   // σ22 fluctuates by 2 %: the mean of the per-sample ratio −σ12/σ22 differs from the ratio of
   // the means, and it is the former the analysis reports (positive for the imposed sense, σ12 < 0).

@@ -326,6 +326,16 @@ std::vector<StressDrop> quasistaticStressDrops(const RunInput& run, double thres
                            fixedStepRule(threshold));
 }
 
+SteadyState liveSteadyState(std::span<const Sample> series, double inertia, double pressure) {
+  RunInput in;
+  in.label = "the live run";
+  in.procedure = "D";
+  in.inertia = inertia;
+  in.pressure = pressure;
+  in.series = series;
+  return steadyState(in, RunAnalysisOptions{});
+}
+
 RunAnalysis analyzeRun(const RunInput& run, const RunAnalysisOptions& o) {
   ContactLaw law(run.material);
   RunAnalysis a;

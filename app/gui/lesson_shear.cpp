@@ -9,11 +9,11 @@
 
 #include <imgui.h>
 
+#include "beadpack/analysis/run_analysis.h"
 #include "beadpack/procedures.h"
 #include "beadpack/reference/paper.h"
 #include "beadpack/render/plot.h"
 #include "beadpack/render/views.h"
-#include "beadpack/statistics.h"
 #include "gui_util.h"
 #include "lesson.h"
 #include "shear_sim.h"
@@ -57,7 +57,7 @@ struct ShearData {
   unsigned long long sBudget = 0;
   bool finished = false;     ///< target strain reached
   size_t steadyFrom = 0;     ///< first sample of the steady part
-  stats::BlockingResult mu, phi, z;  ///< averages over the steady part
+  analysis::Estimate mu, phi, z;     ///< averages over the steady part (analysis::liveSteadyState)
 };
 
 class ShearLesson : public Lesson {
@@ -208,7 +208,7 @@ class ShearLesson : public Lesson {
     if (shown_.valid) {
       ImGui::Text("phase %s   steps %llu   γ = %.3f", shown_.phase.c_str(), (unsigned long long)shown_.steps,
                   shown_.strain);
-      if (shown_.phase == "D" && shown_.series.size() >= 16) {
+      if (shown_.phase == "D" && shown_.series.size() >= analysis::kMinSteadySamples) {
         ImGui::Text("steady part from γ = %.2f:", shown_.series[shown_.steadyFrom].strain);
         ImGui::Text("  μ = %.4f ± %.4f", shown_.mu.mean, shown_.mu.error);
         ImGui::Text("  Φ = %.4f ± %.4f", shown_.phi.mean, shown_.phi.error);
@@ -370,15 +370,13 @@ class ShearLesson : public Lesson {
     d.muStat = r.statics ? r.statics->summary().muStat : 0.0;
     d.phiIso = r.phiIso;
     d.sBudget = r.s.run.control.stepBudget;
-    if (r.series.size() >= 16) {
-      std::vector<double> mu, phi, z;
-      for (const Sample& s : r.series) mu.push_back(s.mu), phi.push_back(s.phi), z.push_back(s.z);
-      bool found = false;
-      d.steadyFrom = std::min(stats::steadyStart({mu, phi, z}, 2.5, found), r.series.size() - 8);
-      auto tail = [&](const std::vector<double>& x) { return std::vector<double>(x.begin() + long(d.steadyFrom), x.end()); };
-      d.mu = stats::blocking(tail(mu));
-      d.phi = stats::blocking(tail(phi));
-      d.z = stats::blocking(tail(z));
+    if (r.phase == 'D' && r.series.size() >= analysis::kMinSteadySamples) {
+      // The steady part and its averages as `beadpack analyze` finds them for this series.
+      const analysis::SteadyState st = analysis::liveSteadyState(r.series, r.s.run.control.inertia, r.s.run.control.pressure);
+      d.steadyFrom = st.window.start;
+      d.mu = st.mu;
+      d.phi = st.phi;
+      d.z = st.z;
     }
     data_.publish(std::move(d));
   }
@@ -434,7 +432,7 @@ class ShearLesson : public Lesson {
       const char* symbol;
       double Sample::*field;
       render::Rgba color;
-      const stats::BlockingResult* avg;
+      const analysis::Estimate* avg;
     } qs[3] = {{"friction μ = −σ₁₂/σ₂₂", "μ", &Sample::mu, kRed, &d.mu},
                {"packing fraction Φ", "Φ", &Sample::phi, kBlue, &d.phi},
                {"coordination z", "z", &Sample::z, kGreen, &d.z}};

@@ -219,6 +219,11 @@ struct RunAnalysis {
 /// (fewer than kMinSteadySamples, also after fromStrain) or a packing holds no state.
 RunAnalysis analyzeRun(const RunInput& run, const RunAnalysisOptions& o = {});
 
+/// The steady part of a procedure-D series held in memory (a live run: the GUI's shear
+/// lessons, `beadpack demo`) with analyzeRun's rule and averages, so that a live μ* is the μ*
+/// `beadpack analyze` reports for the same series. Throws AnalysisError below kMinSteadySamples rows.
+SteadyState liveSteadyState(std::span<const Sample> series, double inertia, double pressure = 1.0);
+
 /// A procedure-Q run's stress drops as `analyze` counts them: analysis::fixedStepRule(threshold)
 /// on the series' strain and μ with the run's energy and moved-bead columns (zeros when absent).
 std::vector<StressDrop> quasistaticStressDrops(const RunInput& run, double threshold);
