@@ -422,11 +422,21 @@ class ShearLesson : public Lesson {
     return double(d.view->snapshot.positions.size()) * M_PI / 6.0 / vol;
   }
 
+  // Panel i of three side by side in r (its background drawn): a plot filling it.
+  static render::PlotDef plotInPanel(render::Frame& f, const render::Rect& r, int i, float fs) {
+    const float gap = 0.5f * fs, w = (r.w - 2 * gap) / 3;
+    const render::Rect pr{r.x + float(i) * (w + gap), r.y, w, r.h};
+    panelBackground(f, pr);
+    render::PlotDef p;
+    p.rect = pr;
+    p.fontSize = fs;
+    return p;
+  }
+
   void drawSeries(render::Frame& f, const render::Rect& r, const ShearData& d, float fs) {
     using render::Curve;
     const bool o = d.phase == "O" || d.series.empty();
     const std::vector<Sample>& S = o ? d.oSeries : d.series;
-    const float gap = 0.5f * fs, w = (r.w - 2 * gap) / 3;
     struct Q {
       const char* name;
       const char* symbol;
@@ -437,11 +447,8 @@ class ShearLesson : public Lesson {
                {"packing fraction Φ", "Φ", &Sample::phi, kBlue, &d.phi},
                {"coordination z", "z", &Sample::z, kGreen, &d.z}};
     for (int i = 0; i < 3; ++i) {
-      render::Rect pr{r.x + float(i) * (w + gap), r.y, w, r.h};
-      panelBackground(f, pr);
-      render::PlotDef p;
-      p.rect = pr;
-      p.fontSize = fs;
+      render::PlotDef p = plotInPanel(f, r, i, fs);
+      const render::Rect pr = p.rect;
       p.x.label = o ? "time t (procedure O)" : "strain γ";
       p.y.label = qs[i].symbol;
       Curve raw;
@@ -495,7 +502,6 @@ class ShearLesson : public Lesson {
   /// increment, the failing τ marked once the driver stops; Φ_iso (the packing O made) as a
   /// line, so "no dilatancy" is seen: Φ stays flat while τ rises to τ_max.
   void drawStatic(render::Frame& f, const render::Rect& r, const ShearData& d, float fs) {
-    const float gap = 0.5f * fs, w = (r.w - 2 * gap) / 3;
     struct Q {
       const char* name;
       const char* shortName;
@@ -507,11 +513,8 @@ class ShearLesson : public Lesson {
                {"shear strain γ against τ/P", "γ against τ/P", "γ", &ShearData::SPoint::strain, kRed}};
     const double tauHi = std::max({d.tau, d.failedTau, 0.05}) + 0.5 * settings_.run.control.tauStep;
     for (int i = 0; i < 3; ++i) {
-      render::Rect pr{r.x + float(i) * (w + gap), r.y, w, r.h};
-      panelBackground(f, pr);
-      render::PlotDef p;
-      p.rect = pr;
-      p.fontSize = fs;
+      render::PlotDef p = plotInPanel(f, r, i, fs);
+      const render::Rect pr = p.rect;
       p.x.label = "τ / P";
       p.y.label = qs[i].symbol;
       p.title = fitTitle({qs[i].name, qs[i].shortName, qs[i].symbol}, fs, titleRoom(p));
