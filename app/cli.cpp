@@ -206,18 +206,18 @@ ControlOptions addControl(CLI::App* sub, RunDescription::Control& c, unsigned fl
                                 ->check(parameter("move_threshold")));
   if (flags & kStepBudget) {
     if (c.stepBudget == 0) c.stepBudget = defaultStepBudget(procedure);
-    if (procedure == "O")
-      r.stepBudget = sub->add_option("--max-steps", c.stepBudget, "step budget; not equilibrated by then → exit code 3")
-                         ->check(parameter("max_steps_per_increment"));
-    else if (procedure == "S")
-      r.stepBudget = sub->add_option("--max-steps-per-increment", c.stepBudget,
-                                     "step budget per increment (the paper's 5e7); a failing increment may flow and re-jam within it")
-                         ->check(parameter("max_steps_per_increment"));
-    else if (procedure == "Q")
-      r.stepBudget = sub->add_option("--max-iterations", c.stepBudget, "FIRE iterations per step before it counts as not converged")
-                         ->check(parameter("max_steps_per_increment"));
-    else
-      throw std::logic_error("addControl: no step budget flag for procedure '" + procedure + "'");
+    // One stored budget, one flag per procedure.
+    struct BudgetFlag { const char *procedure, *name, *help; };
+    static constexpr BudgetFlag kBudgetFlags[] = {
+        {"O", "--max-steps", "step budget; not equilibrated by then → exit code 3"},
+        {"S", "--max-steps-per-increment",
+         "step budget per increment (the paper's 5e7); a failing increment may flow and re-jam within it"},
+        {"Q", "--max-iterations", "FIRE iterations per step before it counts as not converged"}};
+    const BudgetFlag* f = nullptr;
+    for (const BudgetFlag& b : kBudgetFlags)
+      if (procedure == b.procedure) f = &b;
+    if (!f) throw std::logic_error("addControl: no step budget flag for procedure '" + procedure + "'");
+    r.stepBudget = sub->add_option(f->name, c.stepBudget, f->help)->check(parameter("max_steps_per_increment"));
     r.stepBudget->capture_default_str();
   }
   return r;

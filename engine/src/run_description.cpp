@@ -72,20 +72,16 @@ std::string checkParameter(std::string_view key, double v) {
 
 double parameterValue(const RunDescription& d, std::string_view key) {
   double out = std::nan("");
-  forEachStoredField(d, [&](const char* k, const auto& value, bool) {
-    using T = std::decay_t<decltype(value)>;
-    if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>)
-      if (key == k) out = double(value);
+  forEachNumericField(d, [&](const char* k, const auto& value) {
+    if (key == k) out = double(value);
   });
   return out;
 }
 
 bool setParameterValue(RunDescription& d, std::string_view key, double v) {
   bool set = false;
-  forEachStoredField(d, [&](const char* k, auto& value, bool) {
-    using T = std::decay_t<decltype(value)>;
-    if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>)
-      if (key == k) value = T(v), set = true;
+  forEachNumericField(d, [&](const char* k, auto& value) {
+    if (key == k) value = std::decay_t<decltype(value)>(v), set = true;
   });
   return set;
 }
@@ -93,13 +89,10 @@ bool setParameterValue(RunDescription& d, std::string_view key, double v) {
 std::string RunDescription::validate() const {
   // Every numeric field against its range, in the schema's order; 0 passes where it means "not set".
   std::string why;
-  forEachStoredField(*this, [&](const char* key, const auto& value, bool) {
-    using T = std::decay_t<decltype(value)>;
-    if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
-      const ParameterRange* r = parameterRange(key);
-      if (!why.empty() || !r || (r->zeroUnset && value == 0)) return;
-      if (std::string w = checkParameter(key, double(value)); !w.empty()) why = "parameter " + w;
-    }
+  forEachNumericField(*this, [&](const char* key, const auto& value) {
+    const ParameterRange* r = parameterRange(key);
+    if (!why.empty() || !r || (r->zeroUnset && value == 0)) return;
+    if (std::string w = checkParameter(key, double(value)); !w.empty()) why = "parameter " + w;
   });
   if (!why.empty()) return why;
   if (material.damping != "secant" && material.damping != "tangent")

@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <type_traits>
 
 #include "beadpack/contact.h"
 #include "beadpack/procedures.h"
@@ -149,6 +150,16 @@ void forEachStoredField(D& d, V&& v) {
   v("force_tolerance", d.control.forceTolerance, true);
   v("stress_tolerance", d.control.stressTolerance, true);
   v("move_threshold", d.control.moveThreshold, true);
+}
+
+/// Calls v(key, field) for every numeric stored field (those with a ParameterRange; not the
+/// strings and the bool), in forEachStoredField's order.
+template <class D, class V>
+void forEachNumericField(D& d, V&& v) {
+  forEachStoredField(d, [&](const char* key, auto& value, bool) {
+    using T = std::decay_t<decltype(value)>;
+    if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) v(key, value);
+  });
 }
 
 /// The contact law's definition (Eqs. 1–3) of a material.
