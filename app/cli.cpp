@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <regex>
 
@@ -138,18 +139,22 @@ namespace {
 // Shows the bound value as the default unless the flag defaults to another file's value.
 CLI::Option* shown(CLI::Option* o, bool show = true) { return show ? o->capture_default_str() : o; }
 std::string tail(const std::string& whose) { return whose.empty() ? "" : " " + whose; }
+// A flag bound to the run-description parameter `key`: its range (parameter()), its default
+// shown in --help unless `show` is false.
+template <class T>
+CLI::Option* flag(CLI::App* sub, const std::string& name, T& field, const char* key, const std::string& help,
+                  bool show = true) {
+  return shown(sub->add_option(name, field, help)->check(parameter(key)), show);
+}
 }  // namespace
 
 MaterialOptions addMaterial(CLI::App* sub, RunDescription::Material& m, unsigned flags, const std::string& whose) {
   MaterialOptions r;
   if (flags & kKappa)
-    r.kappa = shown(sub->add_option("--kappa", m.kappa, "stiffness number κ = (Ẽ/P)^(2/3)" + tail(whose) +
-                                                             " (39000: glass at 10 kPa; 8400: 100 kPa)")
-                        ->check(parameter("kappa")));
+    r.kappa = flag(sub, "--kappa", m.kappa, "kappa",
+                   "stiffness number κ = (Ẽ/P)^(2/3)" + tail(whose) + " (39000: glass at 10 kPa; 8400: 100 kPa)");
   if (flags & kZeta)
-    r.zeta = shown(sub->add_option("--zeta", m.zeta, "viscous damping ζ, fraction of critical" + tail(whose) +
-                                                         " (0.98: e_N ≈ 3e-3)")
-                       ->check(parameter("zeta")));
+    r.zeta = flag(sub, "--zeta", m.zeta, "zeta", "viscous damping ζ, fraction of critical" + tail(whose) + " (0.98: e_N ≈ 3e-3)");
   if (flags & kDamping)
     r.damping = shown(sub->add_option("--damping", m.damping,
                                       "stiffness in Eq. 3" + tail(whose) + ": secant (the paper's quoted e_N) or tangent (as printed)")
@@ -162,20 +167,14 @@ MaterialOptions addMaterial(CLI::App* sub, RunDescription::Material& m, unsigned
 CellOptions addCell(CLI::App* sub, RunDescription::Cell& c, unsigned flags, bool inherited) {
   CellOptions r;
   const std::string own = inherited ? " (default: the packing's)" : "";
-  if (flags & kN) r.n = shown(sub->add_option("--n", c.n, "number of beads (>= 2)")->check(parameter("n")));
-  if (flags & kSeed)
-    r.seed = shown(sub->add_option("--seed", c.seed, "random seed of the initial gas")->check(parameter("seed")));
-  if (flags & kPhi0)
-    r.phi0 = shown(sub->add_option("--phi0", c.phi0, "packing fraction of the initial gas")
-                       ->check(parameter("phi0")));
+  if (flags & kN) r.n = flag(sub, "--n", c.n, "n", "number of beads (>= 2)");
+  if (flags & kSeed) r.seed = flag(sub, "--seed", c.seed, "seed", "random seed of the initial gas");
+  if (flags & kPhi0) r.phi0 = flag(sub, "--phi0", c.phi0, "phi0", "packing fraction of the initial gas");
   if (flags & kDelta)
-    r.delta = shown(sub->add_option("--delta", c.timeStepFactor, "time-step factor δ of Eq. 4" + own)->check(parameter("time_step_factor")),
-                    !inherited);
+    r.delta = flag(sub, "--delta", c.timeStepFactor, "time_step_factor", "time-step factor δ of Eq. 4" + own, !inherited);
   if (flags & kCellMass)
-    r.cellMass = shown(sub->add_option("--cell-mass", c.cellMassFactor, "cell mass M in units of N m" + own)
-                           ->check(parameter("cell_mass_factor")), !inherited);
-  if (flags & kSkin)
-    r.skin = shown(sub->add_option("--skin", c.skin, "Verlet skin [a]" + own)->check(parameter("skin")), !inherited);
+    r.cellMass = flag(sub, "--cell-mass", c.cellMassFactor, "cell_mass_factor", "cell mass M in units of N m" + own, !inherited);
+  if (flags & kSkin) r.skin = flag(sub, "--skin", c.skin, "skin", "Verlet skin [a]" + own, !inherited);
   return r;
 }
 
@@ -183,27 +182,22 @@ ControlOptions addControl(CLI::App* sub, RunDescription::Control& c, unsigned fl
   ControlOptions r;
   // Required flags (I, the strain, Δγ) have no default to show: 0 means "not given".
   if (flags & kInertia)
-    r.inertia = sub->add_option("--inertia", c.inertia, "inertial number I = shear rate in reduced units (> 0)")
-                    ->check(parameter("inertia"));
+    r.inertia = flag(sub, "--inertia", c.inertia, "inertia", "inertial number I = shear rate in reduced units (> 0)", false);
   if (flags & kStrain)
-    r.strain = sub->add_option("--strain", c.targetStrain, "total shear strain to reach (> 0)")->check(parameter("target_strain"));
-  if (flags & kSigma22)
-    r.sigma22 = shown(sub->add_option("--sigma22", c.pressure, "imposed sigma22 [P]")->check(parameter("pressure")));
-  if (flags & kTauStep)
-    r.tauStep = shown(sub->add_option("--dtau", c.tauStep, "shear stress increment δτ [P], in (0, 1)")
-                          ->check(parameter("tau_step")));
+    r.strain = flag(sub, "--strain", c.targetStrain, "target_strain", "total shear strain to reach (> 0)", false);
+  if (flags & kSigma22) r.sigma22 = flag(sub, "--sigma22", c.pressure, "pressure", "imposed sigma22 [P]");
+  if (flags & kTauStep) r.tauStep = flag(sub, "--dtau", c.tauStep, "tau_step", "shear stress increment δτ [P], in (0, 1)");
   if (flags & kStrainStep)  // its range is procedure Q's (app/quasistatic.h), checked with a named message
     r.strainStep = sub->add_option("--dgamma", c.strainStep, "strain step (0 < dgamma <= 0.01)")->check(finite());
   if (flags & kTolerances) {
-    r.forceTol = shown(sub->add_option("--force-tol", c.forceTolerance, "equilibrium: every bead's net force below this [P a^2]")
-                           ->check(parameter("force_tolerance")));
-    r.stressTol = shown(sub->add_option("--stress-tol", c.stressTolerance, "equilibrium: |sigma22 - P| below this times P")
-                            ->check(parameter("stress_tolerance")));
+    r.forceTol = flag(sub, "--force-tol", c.forceTolerance, "force_tolerance",
+                      "equilibrium: every bead's net force below this [P a^2]");
+    r.stressTol = flag(sub, "--stress-tol", c.stressTolerance, "stress_tolerance",
+                       "equilibrium: |sigma22 - P| below this times P");
   }
   if (flags & kMoveThreshold)
-    r.moveThreshold = shown(sub->add_option("--move-threshold", c.moveThreshold,
-                                            "non-affine displacement that counts a bead as moved [a]")
-                                ->check(parameter("move_threshold")));
+    r.moveThreshold = flag(sub, "--move-threshold", c.moveThreshold, "move_threshold",
+                           "non-affine displacement that counts a bead as moved [a]");
   if (flags & kStepBudget) {
     if (c.stepBudget == 0) c.stepBudget = defaultStepBudget(procedure);
     // One stored budget, one flag per procedure.
@@ -217,8 +211,7 @@ ControlOptions addControl(CLI::App* sub, RunDescription::Control& c, unsigned fl
     for (const BudgetFlag& b : kBudgetFlags)
       if (procedure == b.procedure) f = &b;
     if (!f) throw std::logic_error("addControl: no step budget flag for procedure '" + procedure + "'");
-    r.stepBudget = sub->add_option(f->name, c.stepBudget, f->help)->check(parameter("max_steps_per_increment"));
-    r.stepBudget->capture_default_str();
+    r.stepBudget = flag(sub, f->name, c.stepBudget, "max_steps_per_increment", f->help);
   }
   return r;
 }
@@ -226,15 +219,39 @@ ControlOptions addControl(CLI::App* sub, RunDescription::Control& c, unsigned fl
 OutputOptions addOutput(CLI::App* sub, RunDescription::Output& o, unsigned flags) {
   OutputOptions r;
   if (flags & kSampleEvery)
-    r.sampleEvery = shown(sub->add_option("--sample-every", o.sampleEvery, "steps between time-series rows (0: every strain 0.002)")
-                              ->check(parameter("sample_every")));
+    r.sampleEvery = flag(sub, "--sample-every", o.sampleEvery, "sample_every", "steps between time-series rows (0: every strain 0.002)");
   if (flags & kSnapshotEvery)
-    r.snapshotEvery = shown(sub->add_option("--snapshot-every-strain", o.snapshotEveryStrain,
-                                            "strain between snapshots (0: start and end only)")
-                                ->check(parameter("snapshot_every_strain")));
+    r.snapshotEvery = flag(sub, "--snapshot-every-strain", o.snapshotEveryStrain, "snapshot_every_strain",
+                           "strain between snapshots (0: start and end only)");
   if (flags & kCheckpointEvery)
     r.checkpointEvery = shown(sub->add_option("--checkpoint-every", o.checkpointSeconds, "seconds between checkpoints")
                                   ->check(physical(Quantity::Seconds)));
+  return r;
+}
+
+void addStart(CLI::App* sub, std::string& packing, std::string& resume, const std::string& resumeHow) {
+  sub->add_option("packing", packing, "packing file from 'beadpack prepare'");
+  sub->add_option("--resume", resume, "continue this run file in place (" + resumeHow + ")");
+}
+
+SliderFlags addSlider(CLI::App* sub, SliderParameters& p, const std::string& prefix) {
+  SliderFlags r;
+  r.height = shown(
+      sub->add_option("--height", p.height, prefix + "peak-to-trough height H (sine, sawtooth)")
+          ->check(physical(Quantity::Length)));
+  r.wavelength = shown(sub->add_option("--wavelength", p.wavelength, prefix + "wavelength λ")
+                           ->check(physical(Quantity::Length)));
+  shown(
+      sub->add_option("--velocity", p.velocity, prefix + "piston velocity V (I_toy = (V/λ)√(MH/W))")
+          ->check(physical(Quantity::SliderVelocity)));
+  shown(sub->add_option(
+               "--damping", p.damping,
+               prefix +
+                   "dimensionless viscous damping c: tangential force −c (M/t0) v_t, t0 = √(MH/W)")
+            ->check(physical(Quantity::SliderDamping)));
+  shown(sub->add_option("--friction", p.friction,
+                        prefix + "Coulomb friction μ0 = tan φ0 at the surface")
+            ->check(physical(Quantity::Zeta)));
   return r;
 }
 
@@ -245,6 +262,17 @@ void requireStepEstimate(double steps, const std::string& what, double limit) {
     throw InputError(what + " would need about " + std::string(std::isfinite(steps) ? buf : "infinitely many") +
                      " time steps (more than " + CLI::detail::to_string(limit) + "): choose values in range");
   }
+}
+
+std::string commandLine() {
+  std::ifstream f("/proc/self/cmdline", std::ios::binary);
+  std::string s, a;
+  bool first = true;
+  while (std::getline(f, a, '\0')) {
+    s += first ? std::string("beadpack") : " " + a;
+    first = false;
+  }
+  return s;
 }
 
 void printJson(const nlohmann::json& j) { std::cout << j.dump(2) << std::endl; }

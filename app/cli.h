@@ -4,9 +4,12 @@
 
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "beadpack/run_description.h"
@@ -123,9 +126,32 @@ enum OutputFlag : unsigned { kSampleEvery = 1, kSnapshotEvery = 2, kCheckpointEv
 struct OutputOptions { CLI::Option *sampleEvery = nullptr, *snapshotEvery = nullptr, *checkpointEvery = nullptr; };
 OutputOptions addOutput(CLI::App* sub, RunDescription::Output& o, unsigned flags);
 
+/// Where a procedure starts: the positional packing (from `beadpack prepare`) or --resume
+/// FILE, a run of the same procedure continued in place (`resumeHow` says up to where).
+void addStart(CLI::App* sub, std::string& packing, std::string& resume, const std::string& resumeHow);
+
+/// The bumpy slider of the toy model (toymodel/, Fig. 12), in its units M = W = 1: --height,
+/// --wavelength, --velocity, --damping, --friction. `prefix` starts each help text ("--slider: "
+/// where the command does more than the slider); the defaults shown are the fields' values.
+struct SliderParameters {
+  double height = 0.1;      ///< peak-to-trough height H of sine and sawtooth profiles
+  double wavelength = 1.0;  ///< wavelength λ
+  double velocity = 3e-4;   ///< piston velocity V
+  double damping = 0.1;     ///< dimensionless viscous damping c
+  double friction = 0.0;    ///< Coulomb friction μ0 at the surface
+};
+struct SliderFlags {
+  CLI::Option *height = nullptr, *wavelength = nullptr;
+};
+SliderFlags addSlider(CLI::App* sub, SliderParameters& p, const std::string& prefix = "");
+
 /// Refuses a run whose estimated step count is not finite or above `limit` (default 1e11:
 /// about a year at 3000 steps/s), before it starts: InputError naming the estimate.
 void requireStepEstimate(double steps, const std::string& what, double limit = 1e11);
+
+/// The command line as typed ("beadpack sweep --inertia 0.1 ..."), for the records a command
+/// writes (a sweep's plan, a report's header); read from /proc/self/cmdline.
+std::string commandLine();
 
 /// Print a JSON document on stdout (2-space indent, newline).
 void printJson(const nlohmann::json& j);
@@ -163,26 +189,32 @@ std::vector<size_t> parseFrames(const std::string& spec, size_t count);
 /// The signature of a subcommand's body, run after a successful parse.
 using CommandBody = std::function<int()>;
 
+/// Declares subcommand `name` over a fresh Options: `declare(sub, options)` gives its one-line
+/// description and adds its flags, bound to the fields (a flag whose presence matters keeps
+/// its CLI::Option*). Once the parse
+/// succeeds the body becomes `run(options)`, or `run(options, *sub)` when run also asks the
+/// parser (which flags were given).
+template <class Options, class Run>
+void addCommand(CLI::App& app, CommandBody& body, const std::string& name,
+                void (*declare)(CLI::App*, Options&), Run run) {
+  auto o = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand(name);
+  declare(sub, *o);
+  sub->callback([o, sub, run, &body] {
+    if constexpr (std::is_invocable_v<Run, const Options&, const CLI::App&>)
+      body = [o, sub, run] { return run(*o, *sub); };
+    else
+      body = [o, run] { return run(*o); };
+  });
+}
+
 }  // namespace bp::cli
 
-// Each subcommand adds itself to the app; the body is stored and run by main().
+// Each subcommand adds itself to the app (cmd_*.cpp, with cli::addCommand); main() lists them in
+// the order --help shows and runs the body the parse chose.
 namespace bp::app {
-void addCollide(CLI::App& app, bp::cli::CommandBody& body);
-void addSweep(CLI::App& app, bp::cli::CommandBody& body);
-void addReport(CLI::App& app, bp::cli::CommandBody& body);
-void addExportLammps(CLI::App& app, bp::cli::CommandBody& body);
-void addImportLammps(CLI::App& app, bp::cli::CommandBody& body);
-void addExport(CLI::App& app, bp::cli::CommandBody& body);
-void addInfo(CLI::App& app, bp::cli::CommandBody& body);
-void addPrepare(CLI::App& app, bp::cli::CommandBody& body);
-void addShear(CLI::App& app, bp::cli::CommandBody& body);
-void addAnalyze(CLI::App& app, bp::cli::CommandBody& body);
-void addProfile(CLI::App& app, bp::cli::CommandBody& body);
-void addStatic(CLI::App& app, bp::cli::CommandBody& body);
-void addCompare(CLI::App& app, bp::cli::CommandBody& body);
-void addBench(CLI::App& app, bp::cli::CommandBody& body);
-void addSlider(CLI::App& app, bp::cli::CommandBody& body);
-void addRender(CLI::App& app, bp::cli::CommandBody& body);
-void addDemo(CLI::App& app, bp::cli::CommandBody& body);
-void addQuasistatic(CLI::App& app, bp::cli::CommandBody& body);
+using AddCommand = void(CLI::App& app, bp::cli::CommandBody& body);
+AddCommand addCollide, addSweep, addReport, addLammps /* export-lammps, import-lammps */, addExport, addInfo,
+    addPrepare, addShear, addAnalyze, addProfile, addStatic, addCompare, addBench, addSlider, addRender, addDemo,
+    addQuasistatic;
 }  // namespace bp::app

@@ -21,6 +21,21 @@ struct AnalyzeOptions {
   bool noMicrostructure = false;
 };
 
+/// The flags of `beadpack analyze`, bound to the fields above.
+void declareFlags(CLI::App* sub, AnalyzeOptions& o) {
+  sub->description("Steady-state averages with blocking error bars, microstructure");
+  sub->add_option("file", o.input, "run or packing file")->required();
+  sub->add_option("--from-strain", o.fromStrain, "start of the steady part (default: detected)")->check(cli::physical(cli::Quantity::StrainStep));
+  sub->add_option("--force-bins", o.forceBins, "bins of the force distribution")->check(CLI::Range(2, 10000))->capture_default_str();
+  sub->add_option("--force-max", o.forceMax, "upper end of the force histogram, in units of <F_N>")
+      ->check(cli::physical(cli::Quantity::ForceRatio))->capture_default_str();
+  sub->add_option("--drop-threshold", o.dropThreshold, "procedure Q: a fall of mu larger than this is a stress drop")
+      ->check(cli::physical(cli::Quantity::Friction))->capture_default_str();
+  sub->add_flag("--no-microstructure", o.noMicrostructure,
+                "skip the per-snapshot analyses (forces, fabric, bond order): fast on runs with many snapshots");
+  cli::addJson(sub, o.json);
+}
+
 int runAnalyze(const AnalyzeOptions& o) {
   io::RunData run = readRunOrFail(o.input);
   AnalysisOptions ao;
@@ -82,19 +97,7 @@ int runAnalyze(const AnalyzeOptions& o) {
 }  // namespace
 
 void addAnalyze(CLI::App& app, cli::CommandBody& body) {
-  auto o = std::make_shared<AnalyzeOptions>();
-  auto* sub = app.add_subcommand("analyze", "Steady-state averages with blocking error bars, microstructure");
-  sub->add_option("file", o->input, "run or packing file")->required();
-  sub->add_option("--from-strain", o->fromStrain, "start of the steady part (default: detected)")->check(cli::physical(cli::Quantity::StrainStep));
-  sub->add_option("--force-bins", o->forceBins, "bins of the force distribution")->check(CLI::Range(2, 10000))->capture_default_str();
-  sub->add_option("--force-max", o->forceMax, "upper end of the force histogram, in units of <F_N>")
-      ->check(cli::physical(cli::Quantity::ForceRatio))->capture_default_str();
-  sub->add_option("--drop-threshold", o->dropThreshold, "procedure Q: a fall of mu larger than this is a stress drop")
-      ->check(cli::physical(cli::Quantity::Friction))->capture_default_str();
-  sub->add_flag("--no-microstructure", o->noMicrostructure,
-                "skip the per-snapshot analyses (forces, fabric, bond order): fast on runs with many snapshots");
-  cli::addJson(sub, o->json);
-  sub->callback([o, &body] { body = [o] { return runAnalyze(*o); }; });
+  cli::addCommand<AnalyzeOptions>(app, body, "analyze", declareFlags, runAnalyze);
 }
 
 }  // namespace bp::app

@@ -39,6 +39,25 @@ struct BenchOptions {
   bool json = false;
 };
 
+/// The flags of `beadpack bench`, bound to the fields above.
+void declareFlags(CLI::App* sub, BenchOptions& o) {
+  sub->description("Engine throughput on a standard dense packing (particle-steps/s)");
+  cli::addCell(sub, o.run.cell, cli::kN).n->description("beads in the standard packing");
+  sub->add_option("--steps", o.steps, "time steps to time")->check(CLI::Range(uint64_t(1), uint64_t(1) << 40))->capture_default_str();
+  sub->add_option("--repeat", o.repeat, "time this many times, report the fastest")->check(CLI::Range(1, 1000))->capture_default_str();
+  cli::addThreads(sub, o.run.threads);
+  cli::addMaterial(sub, o.run.material, cli::kKappa).kappa->description("stiffness number of the standard packing");
+  sub->add_option("--dt", o.dt, "time step (default: δ rule of Eq. 4)")->check(cli::physical(cli::Quantity::TimeStep));
+  o.skin = cli::addCell(sub, o.run.cell, cli::kSkin, /*inherited=*/true).skin;
+  sub->add_option("--experiment", o.experiment, "shear (procedure D, sigma22 held) or nve (fixed cell, no shear)")
+      ->check(CLI::IsMember({"shear", "nve"}))->capture_default_str();
+  cli::addControl(sub, o.run.control, cli::kInertia).inertia->description("shear rate during the timing")->capture_default_str();
+  sub->add_option("--simd", o.simd, "contact-kernel instruction set: auto, scalar (the reference), avx512, avx2, sse4")
+      ->check(CLI::IsMember(simd::knownNames()))->capture_default_str();
+  sub->add_option("--packing", o.packing, "use this packing (run file) instead of the cached standard one");
+  cli::addJson(sub, o.json);
+}
+
 // CPU seconds used by the process so far (all threads): on a loaded machine a steadier
 // measure than the wall clock of how much work a run took.
 double cpuSeconds() {
@@ -180,23 +199,7 @@ int runBench(const BenchOptions& o) {
 }  // namespace
 
 void addBench(CLI::App& app, cli::CommandBody& body) {
-  auto o = std::make_shared<BenchOptions>();
-  auto* sub = app.add_subcommand("bench", "Engine throughput on a standard dense packing (particle-steps/s)");
-  cli::addCell(sub, o->run.cell, cli::kN).n->description("beads in the standard packing");
-  sub->add_option("--steps", o->steps, "time steps to time")->check(CLI::Range(uint64_t(1), uint64_t(1) << 40))->capture_default_str();
-  sub->add_option("--repeat", o->repeat, "time this many times, report the fastest")->check(CLI::Range(1, 1000))->capture_default_str();
-  cli::addThreads(sub, o->run.threads);
-  cli::addMaterial(sub, o->run.material, cli::kKappa).kappa->description("stiffness number of the standard packing");
-  sub->add_option("--dt", o->dt, "time step (default: δ rule of Eq. 4)")->check(cli::physical(cli::Quantity::TimeStep));
-  o->skin = cli::addCell(sub, o->run.cell, cli::kSkin, /*inherited=*/true).skin;
-  sub->add_option("--experiment", o->experiment, "shear (procedure D, sigma22 held) or nve (fixed cell, no shear)")
-      ->check(CLI::IsMember({"shear", "nve"}))->capture_default_str();
-  cli::addControl(sub, o->run.control, cli::kInertia).inertia->description("shear rate during the timing")->capture_default_str();
-  sub->add_option("--simd", o->simd, "contact-kernel instruction set: auto, scalar (the reference), avx512, avx2, sse4")
-      ->check(CLI::IsMember(simd::knownNames()))->capture_default_str();
-  sub->add_option("--packing", o->packing, "use this packing (run file) instead of the cached standard one");
-  cli::addJson(sub, o->json);
-  sub->callback([o, &body] { body = [o] { return runBench(*o); }; });
+  cli::addCommand<BenchOptions>(app, body, "bench", declareFlags, runBench);
 }
 
 }  // namespace bp::app

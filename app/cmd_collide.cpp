@@ -16,6 +16,17 @@ struct CollideOptions {
   bool json = false;
 };
 
+/// The flags of `beadpack collide`, bound to the fields above.
+void declareFlags(CLI::App* sub, CollideOptions& o) {
+  sub->description("Head-on collision of two beads: restitution coefficient e_N");
+  cli::addMaterial(sub, o.material, cli::kMaterial | cli::kClampTensile);
+  sub->add_option("--velocity", o.velocity, "impact (relative normal) velocity, in sqrt(P a/m)... reduced units, > 0")
+      ->check(cli::physical(cli::Quantity::ImpactVelocity))->capture_default_str();
+  sub->add_option("--delta", o.delta, "time-step factor δ of Eq. 4 (0 < δ <= 0.2)")
+      ->check(cli::inRange(1e-5, 0.2))->capture_default_str();
+  cli::addJson(sub, o.json);
+}
+
 int runCollide(const CollideOptions& o) {
   CollisionDef def;
   def.material = materialDef(o.material);
@@ -54,15 +65,7 @@ int runCollide(const CollideOptions& o) {
 }  // namespace
 
 void addCollide(CLI::App& app, cli::CommandBody& body) {
-  auto opts = std::make_shared<CollideOptions>();
-  auto* sub = app.add_subcommand("collide", "Head-on collision of two beads: restitution coefficient e_N");
-  cli::addMaterial(sub, opts->material, cli::kMaterial | cli::kClampTensile);
-  sub->add_option("--velocity", opts->velocity, "impact (relative normal) velocity, in sqrt(P a/m)... reduced units, > 0")
-      ->check(cli::physical(cli::Quantity::ImpactVelocity))->capture_default_str();
-  sub->add_option("--delta", opts->delta, "time-step factor δ of Eq. 4 (0 < δ <= 0.2)")
-      ->check(cli::inRange(1e-5, 0.2))->capture_default_str();
-  cli::addJson(sub, opts->json);
-  sub->callback([opts, &body] { body = [opts] { return runCollide(*opts); }; });
+  cli::addCommand<CollideOptions>(app, body, "collide", declareFlags, runCollide);
 }
 
 }  // namespace bp::app

@@ -17,6 +17,18 @@ struct CompareOptions {
   bool json = false;
 };
 
+/// The flags of `beadpack compare`, bound to the fields above.
+void declareFlags(CLI::App* sub, CompareOptions& o) {
+  sub->description("Kolmogorov-Smirnov test of the force distributions of two runs");
+  sub->add_option("a", o.a, "first run or packing file")->required();
+  sub->add_option("b", o.b, "second run or packing file")->required();
+  sub->add_option("--from-strain", o.fromStrain, "procedure D: use snapshots from this strain on")
+      ->check(cli::physical(cli::Quantity::StrainStep))->capture_default_str();
+  sub->add_flag("--with-crystal", o.withCrystal,
+                "procedure S: also use the increments that ended crystallised (default: the random packing's only)");
+  cli::addJson(sub, o.json);
+}
+
 // The configurations that represent a run's state: procedure D (and Q), snapshots at strain ≥
 // fromStrain; S, one per equilibrated τ of the random packing (increments that ended
 // crystallised, Appendix C, only with withCrystal); otherwise the last snapshot.
@@ -78,16 +90,7 @@ int runCompare(const CompareOptions& o) {
 }  // namespace
 
 void addCompare(CLI::App& app, cli::CommandBody& body) {
-  auto o = std::make_shared<CompareOptions>();
-  auto* sub = app.add_subcommand("compare", "Kolmogorov-Smirnov test of the force distributions of two runs");
-  sub->add_option("a", o->a, "first run or packing file")->required();
-  sub->add_option("b", o->b, "second run or packing file")->required();
-  sub->add_option("--from-strain", o->fromStrain, "procedure D: use snapshots from this strain on")
-      ->check(cli::physical(cli::Quantity::StrainStep))->capture_default_str();
-  sub->add_flag("--with-crystal", o->withCrystal,
-                "procedure S: also use the increments that ended crystallised (default: the random packing's only)");
-  cli::addJson(sub, o->json);
-  sub->callback([o, &body] { body = [o] { return runCompare(*o); }; });
+  cli::addCommand<CompareOptions>(app, body, "compare", declareFlags, runCompare);
 }
 
 }  // namespace bp::app

@@ -44,13 +44,38 @@ struct DemoOptions {
   bool bands = false;
 };
 
+/// The flags of `beadpack demo`, bound to the fields above.
+void declareFlags(CLI::App* sub, DemoOptions& o) {
+  sub->description("Assemble, shear and film a small bead pack (what `make demo` runs)");
+  // The shared flags with the demo's own, narrower ranges (a classroom run) and its --bands values.
+  cli::addCell(sub, o.run.cell, cli::kN).n->check(CLI::Range(50u, 5000u))->description("beads (--bands: 1000)");
+  cli::addMaterial(sub, o.run.material, cli::kKappa).kappa->description("stiffness number (--bands: 1000)");
+  const cli::ControlOptions c = cli::addControl(sub, o.run.control, cli::kInertia | cli::kStrain);
+  c.inertia->check(cli::inRange(1e-4, 1.0))->description("inertial number I (--bands: 0.001)")->capture_default_str();
+  c.strain->check(cli::inRange(0.01, 100))->description("shear strain (--bands: 0.6)")->capture_default_str();
+  sub->add_option("--frames", o.frames, "movie frames")->check(CLI::Range(1, 10000))->capture_default_str();
+  sub->add_option("--size", o.size, "frame size WxH (even)")->capture_default_str();
+  cli::addThreads(sub, o.run.threads);
+  sub->add_option("-o,--out", o.out, "output folder")->capture_default_str();
+  sub->add_flag("--bands", o.bands,
+                "the shear-band regime: low I, soft beads, a 1:3:1 cell; writes shear-bands.mp4 and shear-bands.png");
+  cli::addJson(sub, o.json);
+}
+
 // The --bands regime (docs/validation.md, "Shear bands"): what is used unless given.
 constexpr uint32_t kBandsN = 1000;
 constexpr double kBandsKappa = 1000, kBandsInertia = 1e-3, kBandsStrain = 0.6;
 constexpr int kBandsFrames = 120;
 const Vec3 kBandsAspect{1, 3, 1};
 
-int runDemo(const DemoOptions& o) {
+int runDemo(DemoOptions o, const CLI::App& sub) {
+  if (o.bands) {  // the regime's values, unless given
+    if (!sub.count("--n")) o.run.cell.n = kBandsN;
+    if (!sub.count("--kappa")) o.run.material.kappa = kBandsKappa;
+    if (!sub.count("--inertia")) o.run.control.inertia = kBandsInertia;
+    if (!sub.count("--strain")) o.run.control.targetStrain = kBandsStrain;
+    if (!sub.count("--frames")) o.frames = kBandsFrames;
+  }
   namespace fs = std::filesystem;
   // The output guard (io/output_guard.h): a folder (created if its parent exists) whose two
   // files are regular or new.
@@ -144,31 +169,7 @@ int runDemo(const DemoOptions& o) {
 }  // namespace
 
 void addDemo(CLI::App& app, cli::CommandBody& body) {
-  auto o = std::make_shared<DemoOptions>();
-  auto* sub = app.add_subcommand("demo", "Assemble, shear and film a small bead pack (what `make demo` runs)");
-  // The shared flags with the demo's own, narrower ranges (a classroom run) and its --bands values.
-  auto* n = cli::addCell(sub, o->run.cell, cli::kN).n->check(CLI::Range(50u, 5000u))->description("beads (--bands: 1000)");
-  auto* kappa = cli::addMaterial(sub, o->run.material, cli::kKappa).kappa->description("stiffness number (--bands: 1000)");
-  const cli::ControlOptions c = cli::addControl(sub, o->run.control, cli::kInertia | cli::kStrain);
-  auto* inertia = c.inertia->check(cli::inRange(1e-4, 1.0))->description("inertial number I (--bands: 0.001)")->capture_default_str();
-  auto* strain = c.strain->check(cli::inRange(0.01, 100))->description("shear strain (--bands: 0.6)")->capture_default_str();
-  auto* frames = sub->add_option("--frames", o->frames, "movie frames")->check(CLI::Range(1, 10000))->capture_default_str();
-  sub->add_option("--size", o->size, "frame size WxH (even)")->capture_default_str();
-  cli::addThreads(sub, o->run.threads);
-  sub->add_option("-o,--out", o->out, "output folder")->capture_default_str();
-  sub->add_flag("--bands", o->bands,
-                "the shear-band regime: low I, soft beads, a 1:3:1 cell; writes shear-bands.mp4 and shear-bands.png");
-  cli::addJson(sub, o->json);
-  sub->callback([o, n, kappa, inertia, strain, frames, &body] {
-    if (o->bands) {  // the regime's values, unless given
-      if (!n->count()) o->run.cell.n = kBandsN;
-      if (!kappa->count()) o->run.material.kappa = kBandsKappa;
-      if (!inertia->count()) o->run.control.inertia = kBandsInertia;
-      if (!strain->count()) o->run.control.targetStrain = kBandsStrain;
-      if (!frames->count()) o->frames = kBandsFrames;
-    }
-    body = [o] { return runDemo(*o); };
-  });
+  cli::addCommand<DemoOptions>(app, body, "demo", declareFlags, runDemo);
 }
 
 }  // namespace bp::app

@@ -27,6 +27,26 @@ struct ExportRunOptions {
   bool json = false;
 };
 
+/// The flags of `beadpack export`, bound to the fields above.
+void declareFlags(CLI::App* sub, ExportRunOptions& o) {
+  sub->description("Write a run's snapshots for ParaView (vtk), OVITO/ASE (xyz) or LAMMPS tools (lammps-dump)");
+  sub->add_option("run", o.input, "run file (.h5) with snapshots (a packing: its final configuration)")->required();
+  sub->add_option("-o,--output", o.output, "output folder (created if its parent exists; files in it are replaced)")
+      ->required();
+  sub->add_option("--format", o.format,
+                  "vtk: .vtu per snapshot (beads, force network, cell) + .pvd series; xyz: extended XYZ; "
+                  "lammps-dump: LAMMPS custom dump")
+      ->required()
+      ->check(CLI::IsMember({"vtk", "xyz", "lammps-dump"}));
+  sub->add_option("--frames", o.frames, "snapshots: all, last, an index, or a:b:step (b exclusive)")
+      ->capture_default_str();
+  sub->add_option("--vtk-encoding", o.encoding,
+                  "vtk data arrays: raw (appended binary, compact) or ascii (inline text, plain XML)")
+      ->check(CLI::IsMember({"raw", "ascii"}))
+      ->capture_default_str();
+  cli::addJson(sub, o.json, "print what was written (files, per-frame contacts) as JSON on stdout");
+}
+
 // Writes one file of the export (into the temporary folder); InputError when it fails.
 void writeFile(const fs::path& path, const std::function<void(std::ostream&)>& fill) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
@@ -164,25 +184,7 @@ int runExportRun(const ExportRunOptions& o) {
 }  // namespace
 
 void addExport(CLI::App& app, cli::CommandBody& body) {
-  auto o = std::make_shared<ExportRunOptions>();
-  auto* sub = app.add_subcommand(
-      "export", "Write a run's snapshots for ParaView (vtk), OVITO/ASE (xyz) or LAMMPS tools (lammps-dump)");
-  sub->add_option("run", o->input, "run file (.h5) with snapshots (a packing: its final configuration)")->required();
-  sub->add_option("-o,--output", o->output, "output folder (created if its parent exists; files in it are replaced)")
-      ->required();
-  sub->add_option("--format", o->format,
-                  "vtk: .vtu per snapshot (beads, force network, cell) + .pvd series; xyz: extended XYZ; "
-                  "lammps-dump: LAMMPS custom dump")
-      ->required()
-      ->check(CLI::IsMember({"vtk", "xyz", "lammps-dump"}));
-  sub->add_option("--frames", o->frames, "snapshots: all, last, an index, or a:b:step (b exclusive)")
-      ->capture_default_str();
-  sub->add_option("--vtk-encoding", o->encoding,
-                  "vtk data arrays: raw (appended binary, compact) or ascii (inline text, plain XML)")
-      ->check(CLI::IsMember({"raw", "ascii"}))
-      ->capture_default_str();
-  cli::addJson(sub, o->json, "print what was written (files, per-frame contacts) as JSON on stdout");
-  sub->callback([o, &body] { body = [o] { return runExportRun(*o); }; });
+  cli::addCommand<ExportRunOptions>(app, body, "export", declareFlags, runExportRun);
 }
 
 }  // namespace bp::app

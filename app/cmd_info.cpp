@@ -15,6 +15,15 @@ struct InfoOptions {
   bool json = false;
 };
 
+/// The flags of `beadpack info`, bound to the fields above.
+void declareFlags(CLI::App* sub, InfoOptions& o) {
+  sub->description("Show what a run file holds: procedure, parameters, series, checkpoint");
+  // No CLI::ExistingFile check: the io layer gives the one-line reason (missing,
+  // not HDF5, truncated, not a beadpack run file, other schema version).
+  sub->add_option("FILE", o.file, "a beadpack run file (.h5)")->required();
+  cli::addJson(sub, o.json, "print a JSON object on stdout");
+}
+
 nlohmann::json range(const double r[2]) {
   return nlohmann::json::array({r[0], r[1]});
 }
@@ -86,14 +95,7 @@ int runInfo(const InfoOptions& o) {
 }  // namespace
 
 void addInfo(CLI::App& app, cli::CommandBody& body) {
-  auto opts = std::make_shared<InfoOptions>();
-  auto* sub = app.add_subcommand(
-      "info", "Show what a run file holds: procedure, parameters, series, checkpoint");
-  // No CLI::ExistingFile check: the io layer gives the one-line reason (missing,
-  // not HDF5, truncated, not a beadpack run file, other schema version).
-  sub->add_option("FILE", opts->file, "a beadpack run file (.h5)")->required();
-  cli::addJson(sub, opts->json, "print a JSON object on stdout");
-  sub->callback([opts, &body] { body = [opts] { return runInfo(*opts); }; });
+  cli::addCommand<InfoOptions>(app, body, "info", declareFlags, runInfo);
 }
 
 }  // namespace bp::app

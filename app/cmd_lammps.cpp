@@ -30,6 +30,34 @@ struct ExportOptions {
   bool zeroVelocities = false, json = false;
 };
 
+/// The flags of `beadpack export-lammps`, bound to the fields above.
+void declareFlags(CLI::App* sub, ExportOptions& o) {
+  sub->description("Write a packing and the experiment as a LAMMPS data file and input deck");
+  sub->add_option("packing", o.input, "run file holding the configuration (e.g. from 'beadpack prepare')")->required();
+  sub->add_option("-o,--output", o.output, "output folder (created if its parent exists)")->required();
+  sub->add_option("--run", o.run, "experiment in the deck: prepare (procedure O control), shear (procedure D), "
+                                   "none (forces and stress only)")
+      ->check(CLI::IsMember({"prepare", "shear", "none"}))->capture_default_str();
+  sub->add_option("--snapshot", o.snapshot, "which snapshot to export (negative: from the end)")->capture_default_str();
+  sub->add_option("--dt", o.dt, "time step (default: the run's own)")->check(cli::physical(cli::Quantity::TimeStep));
+  sub->add_option("--inertia", o.inertia, "shear: inertial number I = shear rate (default: the run's, else 0.01)")
+      ->check(cli::physical(cli::Quantity::Inertia));
+  sub->add_option("--strain", o.strain, "shear: total strain")->check(cli::physical(cli::Quantity::Strain))->capture_default_str();
+  sub->add_option("--steps", o.steps, "prepare: step budget")->check(CLI::Range(uint64_t(1), uint64_t(1) << 50))
+      ->capture_default_str();
+  sub->add_option("--pressure", o.pressure, "imposed P (default: the run's)")->check(cli::physical(cli::Quantity::Stress));
+  sub->add_option("--dump-every-strain", o.dumpStrain, "shear: strain between dump frames")
+      ->check(cli::physical(cli::Quantity::Strain))->capture_default_str();
+  sub->add_option("--dump-every", o.dumpEvery, "steps between dump frames (overrides --dump-every-strain)")
+      ->check(CLI::Range(uint64_t(1), uint64_t(1) << 50));
+  sub->add_option("--thermo-every", o.thermoEvery, "steps between thermo lines")
+      ->check(CLI::Range(uint64_t(1), uint64_t(1) << 50));
+  sub->add_option("--cell-mass", o.cellMass, "barostat mass M in units of N m (default: the run's)")
+      ->check(cli::physical(cli::Quantity::CellMass));
+  sub->add_flag("--zero-velocities", o.zeroVelocities, "export the configuration at rest (no Velocities section)");
+  cli::addJson(sub, o.json, "print what was written as JSON on stdout");
+}
+
 void writeText(const std::string& path, const std::string& text) { io::writeTextAtomically(path, text); }
 
 // pair style, neighbour settings: shared by every deck (and bench/lammps-compare).
@@ -275,6 +303,21 @@ struct ImportOptions {
   bool json = false;
 };
 
+/// The flags of `beadpack import-lammps`, bound to the fields above.
+void declareFlags(CLI::App* sub, ImportOptions& o) {
+  sub->description("Turn LAMMPS custom dumps (id x y z vx vy vz, xy tilt) into a run file");
+  sub->add_option("dumps", o.dumps, "LAMMPS dump files (frames ordered by step)")->required();
+  sub->add_option("-o,--output", o.output, "output run file (HDF5)")->required();
+  cli::addMaterial(sub, o.material, cli::kMaterial, "of the LAMMPS run");
+  sub->add_option("--inertia", o.inertia, "imposed shear rate I (default: from the tilt history)")
+      ->check(cli::physical(cli::Quantity::Inertia));
+  sub->add_option("--pressure", o.pressure, "imposed sigma22 P")->check(cli::physical(cli::Quantity::Stress))->capture_default_str();
+  sub->add_option("--dt", o.dt, "time step, when the dumps have no ITEM: TIME")->check(cli::physical(cli::Quantity::TimeStep));
+  sub->add_option("--snapshot-every", o.snapshotEvery, "keep every k-th frame as a snapshot (all go to the series)")
+      ->check(CLI::Range(1, 1 << 30))->capture_default_str();
+  cli::addJson(sub, o.json, "print a summary as JSON on stdout");
+}
+
 // The frames of every dump, in step order; a frame repeated at a file boundary (a restarted
 // run) is kept once. firstSource is the first file's path.
 std::vector<io::DumpFrame> readSortedFrames(const ImportOptions& o, std::string& firstSource) {
@@ -410,51 +453,10 @@ int runImport(const ImportOptions& o) {
 
 }  // namespace
 
-void addExportLammps(CLI::App& app, cli::CommandBody& body) {
-  auto o = std::make_shared<ExportOptions>();
-  auto* sub = app.add_subcommand("export-lammps",
-                                 "Write a packing and the experiment as a LAMMPS data file and input deck");
-  sub->add_option("packing", o->input, "run file holding the configuration (e.g. from 'beadpack prepare')")->required();
-  sub->add_option("-o,--output", o->output, "output folder (created if its parent exists)")->required();
-  sub->add_option("--run", o->run, "experiment in the deck: prepare (procedure O control), shear (procedure D), "
-                                   "none (forces and stress only)")
-      ->check(CLI::IsMember({"prepare", "shear", "none"}))->capture_default_str();
-  sub->add_option("--snapshot", o->snapshot, "which snapshot to export (negative: from the end)")->capture_default_str();
-  sub->add_option("--dt", o->dt, "time step (default: the run's own)")->check(cli::physical(cli::Quantity::TimeStep));
-  sub->add_option("--inertia", o->inertia, "shear: inertial number I = shear rate (default: the run's, else 0.01)")
-      ->check(cli::physical(cli::Quantity::Inertia));
-  sub->add_option("--strain", o->strain, "shear: total strain")->check(cli::physical(cli::Quantity::Strain))->capture_default_str();
-  sub->add_option("--steps", o->steps, "prepare: step budget")->check(CLI::Range(uint64_t(1), uint64_t(1) << 50))
-      ->capture_default_str();
-  sub->add_option("--pressure", o->pressure, "imposed P (default: the run's)")->check(cli::physical(cli::Quantity::Stress));
-  sub->add_option("--dump-every-strain", o->dumpStrain, "shear: strain between dump frames")
-      ->check(cli::physical(cli::Quantity::Strain))->capture_default_str();
-  sub->add_option("--dump-every", o->dumpEvery, "steps between dump frames (overrides --dump-every-strain)")
-      ->check(CLI::Range(uint64_t(1), uint64_t(1) << 50));
-  sub->add_option("--thermo-every", o->thermoEvery, "steps between thermo lines")
-      ->check(CLI::Range(uint64_t(1), uint64_t(1) << 50));
-  sub->add_option("--cell-mass", o->cellMass, "barostat mass M in units of N m (default: the run's)")
-      ->check(cli::physical(cli::Quantity::CellMass));
-  sub->add_flag("--zero-velocities", o->zeroVelocities, "export the configuration at rest (no Velocities section)");
-  cli::addJson(sub, o->json, "print what was written as JSON on stdout");
-  sub->callback([o, &body] { body = [o] { return runExport(*o); }; });
-}
-
-void addImportLammps(CLI::App& app, cli::CommandBody& body) {
-  auto o = std::make_shared<ImportOptions>();
-  auto* sub = app.add_subcommand("import-lammps",
-                                 "Turn LAMMPS custom dumps (id x y z vx vy vz, xy tilt) into a run file");
-  sub->add_option("dumps", o->dumps, "LAMMPS dump files (frames ordered by step)")->required();
-  sub->add_option("-o,--output", o->output, "output run file (HDF5)")->required();
-  cli::addMaterial(sub, o->material, cli::kMaterial, "of the LAMMPS run");
-  sub->add_option("--inertia", o->inertia, "imposed shear rate I (default: from the tilt history)")
-      ->check(cli::physical(cli::Quantity::Inertia));
-  sub->add_option("--pressure", o->pressure, "imposed sigma22 P")->check(cli::physical(cli::Quantity::Stress))->capture_default_str();
-  sub->add_option("--dt", o->dt, "time step, when the dumps have no ITEM: TIME")->check(cli::physical(cli::Quantity::TimeStep));
-  sub->add_option("--snapshot-every", o->snapshotEvery, "keep every k-th frame as a snapshot (all go to the series)")
-      ->check(CLI::Range(1, 1 << 30))->capture_default_str();
-  cli::addJson(sub, o->json, "print a summary as JSON on stdout");
-  sub->callback([o, &body] { body = [o] { return runImport(*o); }; });
+void addLammps(CLI::App& app, cli::CommandBody& body) {
+  // The way out (a data file and an input deck) and the way back (dumps into a run file).
+  cli::addCommand<ExportOptions>(app, body, "export-lammps", declareFlags, runExport);
+  cli::addCommand<ImportOptions>(app, body, "import-lammps", declareFlags, runImport);
 }
 
 }  // namespace bp::app

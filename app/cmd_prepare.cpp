@@ -21,6 +21,20 @@ struct PrepareOptions {
   std::string aspect = "1,1,1";
 };
 
+/// The flags of `beadpack prepare`, bound to the fields above.
+void declareFlags(CLI::App* sub, PrepareOptions& o) {
+  sub->description("Procedure O: assemble an isotropic random close packing under P");
+  cli::addMaterial(sub, o.run.material);
+  cli::addCell(sub, o.run.cell, cli::kGas | cli::kNumerics);
+  cli::addControl(sub, o.run.control, cli::kStepBudget, "O");
+  cli::addThreads(sub, o.run.threads);
+  cli::addOutput(sub, o.run.output, cli::kCheckpointEvery);
+  sub->add_option("--aspect", o.aspect, "relative cell edge lengths A1,A2,A3 (e.g. 1,3,1: tall along x2, the gradient direction)")
+      ->capture_default_str();
+  sub->add_option("-o,--output", o.output, "output packing file (HDF5)")->required();
+  cli::addJson(sub, o.json);
+}
+
 // --aspect A1,A2,A3: relative edge lengths of the cell (three numbers in [1e-3, 1e3]).
 Vec3 parseAspect(const std::string& text) {
   Vec3 a{};
@@ -130,18 +144,7 @@ int runPrepare(const PrepareOptions& o) {
 }  // namespace
 
 void addPrepare(CLI::App& app, cli::CommandBody& body) {
-  auto o = std::make_shared<PrepareOptions>();
-  auto* sub = app.add_subcommand("prepare", "Procedure O: assemble an isotropic random close packing under P");
-  cli::addMaterial(sub, o->run.material);
-  cli::addCell(sub, o->run.cell, cli::kGas | cli::kNumerics);
-  cli::addControl(sub, o->run.control, cli::kStepBudget, "O");
-  cli::addThreads(sub, o->run.threads);
-  cli::addOutput(sub, o->run.output, cli::kCheckpointEvery);
-  sub->add_option("--aspect", o->aspect, "relative cell edge lengths A1,A2,A3 (e.g. 1,3,1: tall along x2, the gradient direction)")
-      ->capture_default_str();
-  sub->add_option("-o,--output", o->output, "output packing file (HDF5)")->required();
-  cli::addJson(sub, o->json);
-  sub->callback([o, &body] { body = [o] { return runPrepare(*o); }; });
+  cli::addCommand<PrepareOptions>(app, body, "prepare", declareFlags, runPrepare);
 }
 
 }  // namespace bp::app

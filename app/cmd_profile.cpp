@@ -23,6 +23,23 @@ struct ProfileOptions {
   bool json = false, csv = false;
 };
 
+/// The flags of `beadpack profile`, bound to the fields above.
+void declareFlags(CLI::App* sub, ProfileOptions& o) {
+  sub->description("Velocity profile v1(x2), local shear rate and localization of a run (Figs. 4-5)");
+  sub->add_option("file", o.input, "run file with snapshots (from 'beadpack shear')")->required();
+  sub->add_option("--at-strain", o.atStrain, "start at the snapshot nearest to this strain (default: the last that fits the window)")
+      ->check(cli::finite());
+  sub->add_option("--snapshot", o.snapshot, "start at this snapshot index instead")->check(CLI::Range(0L, 1L << 40));
+  sub->add_flag("--most-localized", o.mostLocalized,
+                "start at the snapshot of largest instantaneous localization, after strain 0.2 and >= 0.1 before the end (Fig. 5)");
+  sub->add_option("--window", o.window, "average over this strain window after the start (0: instantaneous)")
+      ->check(cli::physical(cli::Quantity::StrainStep))->capture_default_str();
+  sub->add_option("--slice-width", o.sliceWidth, "slice width in units of a (slices = round(L2/width))")
+      ->check(cli::inRange(0.01, 1e3))->capture_default_str();
+  cli::addJson(sub, o.json, "print the profile as JSON on stdout");
+  sub->add_flag("--csv", o.csv, "print the profile as CSV on stdout");
+}
+
 // The snapshot to start from when --most-localized: the largest instantaneous L among the
 // snapshots that leave room after them for the window and for Fig. 5's longest window
 // (kFig5Room), so that the windows 0, 0.004, 0.02 and 0.1 all start at the same instant.
@@ -147,21 +164,7 @@ int runProfile(const ProfileOptions& o) {
 }  // namespace
 
 void addProfile(CLI::App& app, cli::CommandBody& body) {
-  auto o = std::make_shared<ProfileOptions>();
-  auto* sub = app.add_subcommand("profile", "Velocity profile v1(x2), local shear rate and localization of a run (Figs. 4-5)");
-  sub->add_option("file", o->input, "run file with snapshots (from 'beadpack shear')")->required();
-  sub->add_option("--at-strain", o->atStrain, "start at the snapshot nearest to this strain (default: the last that fits the window)")
-      ->check(cli::finite());
-  sub->add_option("--snapshot", o->snapshot, "start at this snapshot index instead")->check(CLI::Range(0L, 1L << 40));
-  sub->add_flag("--most-localized", o->mostLocalized,
-                "start at the snapshot of largest instantaneous localization, after strain 0.2 and >= 0.1 before the end (Fig. 5)");
-  sub->add_option("--window", o->window, "average over this strain window after the start (0: instantaneous)")
-      ->check(cli::physical(cli::Quantity::StrainStep))->capture_default_str();
-  sub->add_option("--slice-width", o->sliceWidth, "slice width in units of a (slices = round(L2/width))")
-      ->check(cli::inRange(0.01, 1e3))->capture_default_str();
-  cli::addJson(sub, o->json, "print the profile as JSON on stdout");
-  sub->add_flag("--csv", o->csv, "print the profile as CSV on stdout");
-  sub->callback([o, &body] { body = [o] { return runProfile(*o); }; });
+  cli::addCommand<ProfileOptions>(app, body, "profile", declareFlags, runProfile);
 }
 
 }  // namespace bp::app

@@ -27,6 +27,20 @@ struct QuasistaticOptions {
   bool json = false;
 };
 
+/// The flags of `beadpack quasistatic`, bound to the fields above.
+void declareFlags(CLI::App* sub, QuasistaticOptions& o) {
+  sub->description("Procedure Q: athermal quasistatic shear (strain steps, enthalpy minimised at sigma22 = P)");
+  cli::addStart(sub, o.input, o.resume, "up to --strain, default its target");
+  cli::addControl(sub, o.run.control, cli::kStrain | cli::kStrainStep | cli::kSigma22 | cli::kTolerances |
+                                         cli::kStepBudget | cli::kMoveThreshold, "Q");
+  cli::addOutput(sub, o.run.output, cli::kSnapshotEvery);
+  cli::addThreads(sub, o.run.threads);
+  cli::addOutput(sub, o.run.output, cli::kCheckpointEvery);
+  sub->add_flag("--force", o.force, "shear a packing that is not an equilibrated procedure-O packing");
+  sub->add_option("-o,--output", o.output, "output run file (HDF5)");
+  cli::addJson(sub, o.json);
+}
+
 // The flags' defaults: the run description's, except snapshots every 0.05 of strain (a
 // command-level default: a Q run has no time series of snapshots otherwise).
 RunDescription quasistaticDescription() {
@@ -231,20 +245,7 @@ void requireQuasistaticStrainStep(double dgamma, const std::string& flag) {
 }
 
 void addQuasistatic(CLI::App& app, cli::CommandBody& body) {
-  auto o = std::make_shared<QuasistaticOptions>();
-  auto* sub = app.add_subcommand(
-      "quasistatic", "Procedure Q: athermal quasistatic shear (strain steps, enthalpy minimised at sigma22 = P)");
-  sub->add_option("packing", o->input, "packing file from 'beadpack prepare'");
-  sub->add_option("--resume", o->resume, "continue this run file in place (up to --strain, default its target)");
-  cli::addControl(sub, o->run.control, cli::kStrain | cli::kStrainStep | cli::kSigma22 | cli::kTolerances |
-                                         cli::kStepBudget | cli::kMoveThreshold, "Q");
-  cli::addOutput(sub, o->run.output, cli::kSnapshotEvery);
-  cli::addThreads(sub, o->run.threads);
-  cli::addOutput(sub, o->run.output, cli::kCheckpointEvery);
-  sub->add_flag("--force", o->force, "shear a packing that is not an equilibrated procedure-O packing");
-  sub->add_option("-o,--output", o->output, "output run file (HDF5)");
-  cli::addJson(sub, o->json);
-  sub->callback([o, sub, &body] { body = [o, sub] { return runQuasistatic(*o, *sub); }; });
+  cli::addCommand<QuasistaticOptions>(app, body, "quasistatic", declareFlags, runQuasistatic);
 }
 
 }  // namespace bp::app

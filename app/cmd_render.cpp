@@ -53,14 +53,61 @@ struct RenderOptions {
   // --slider: simulate the toy model (piston drive) and render it.
   bool slider = false;
   std::string profile = "sine";
-  double height = 0.1, wavelength = 1.0, velocity = 3e-3, damping = 0.1, friction = 0;
+  cli::SliderParameters toy{.velocity = 3e-3};  ///< --slider: a movie moves faster than a measurement
   int periods = 4;
-  bool profileGiven = false;
+  const CLI::Option* profileFlag = nullptr;  ///< --profile (given: the analogy view takes it)
   // --view analogy: the equivalent slider's μ_S (S run or value), μ_D (default: the D run's μ*)
   // and the strain per slider wavelength (0: the mean spacing of the packing's stress drops).
   std::string staticFile;
   double muStatic = 0, muDynamic = 0, strainPeriod = 0;
 };
+
+/// The flags of `beadpack render`, bound to the fields above.
+void declareFlags(CLI::App* sub, RenderOptions& o) {
+  sub->description("Render a run file: packing, force chains, profiles, bands, series, dashboard");
+  sub->add_option("run", o.input, "run file (.h5); with --live, a packing from 'beadpack prepare'");
+  sub->add_option("--view", o.view, "view: " + viewNames())->capture_default_str();
+  sub->add_option("--size", o.size, "frame size WxH in pixels (32..8192 each)")->capture_default_str();
+  sub->add_option("--frames", o.frames,
+                  "snapshots to render: all, last, an index, or a:b:step (b exclusive); default last for .png, all otherwise");
+  sub->add_option("-o,--output", o.output, "out.png (one frame), frames_dir/ (PNG per frame) or out.mp4 (H.264)")
+      ->required();
+  sub->add_option("--color-by", o.colorBy, "bead colour in the packing view: velocity (non-affine), contacts, force, uniform")
+      ->capture_default_str();
+  sub->add_option("--camera", o.camera, "camera preset: oblique, front (shear plane), side, top")->capture_default_str();
+  sub->add_option("--orbit", o.orbit, "camera orbit in degrees per frame")->check(cli::inRange(-360, 360))->capture_default_str();
+  sub->add_option("--threshold", o.threshold, "force chains drawn for f = F_N/<F_N> above this")
+      ->check(cli::inRange(0, 1000))->capture_default_str();
+  sub->add_option("--slice-width", o.sliceWidth, "slice width of the velocity field in units of a (slices = round(L2/width))")
+      ->check(cli::positive())->capture_default_str();
+  sub->add_option("--slices", o.slices, "exact number of x2 slices instead of --slice-width")->check(CLI::Range(3, 1000));
+  sub->add_option("--windows", o.windows, "--view profile: also the profiles averaged over these strain windows (Fig. 5: 0.004,0.02,0.1)")
+      ->delimiter(',')->check(cli::positive());
+  sub->add_option("--fps", o.fps, "movie frame rate")->check(CLI::Range(1, 240))->capture_default_str();
+  sub->add_option("--hold", o.hold, "seconds each snapshot stays on screen in an .mp4 (frames repeated at --fps; default one frame)")
+      ->check(cli::inRange(0, 3600));
+  sub->add_flag("--hide-rattlers", o.hideRattlers, "hide rattlers (default: drawn dimmed)");
+  sub->add_flag("--bench", o.bench, "print ms per frame (build and render) on stderr");
+  sub->add_flag("--live", o.live, "simulate procedure D from the packing and render as it runs (no big run file)");
+  const cli::ControlOptions live = cli::addControl(sub, o.liveRun.control, cli::kInertia | cli::kStrain);
+  live.inertia->description("--live: inertial number I");
+  live.strain->description("--live: shear strain to reach");
+  sub->add_option("--live-frames", o.liveFrames, "--live / --slider: frames to render")->check(CLI::Range(1, 100000))->capture_default_str();
+  cli::addThreads(sub, o.liveRun.threads, "--live: OpenMP threads");
+  sub->add_flag("--slider", o.slider, "render the bumpy slider pushed by a piston (toy model) instead of a run");
+  o.profileFlag = sub->add_option("--profile", o.profile,
+                                  "--slider / --view analogy: sine, sawtooth, fourier:a1,b1,..., equivalent:muS,muD, table:FILE.csv")
+                      ->capture_default_str();
+  sub->add_option("--static", o.staticFile, "--view analogy: a completed procedure-S run; its mu_stat is the slider's μ_S");
+  sub->add_option("--mu-static", o.muStatic, "--view analogy: μ_S of the equivalent slider")->check(cli::physical(cli::Quantity::Friction));
+  sub->add_option("--mu-dynamic", o.muDynamic, "--view analogy: μ_D of the equivalent slider (default: the run's μ*)")
+      ->check(cli::physical(cli::Quantity::Friction));
+  sub->add_option("--strain-period", o.strainPeriod,
+                  "--view analogy: strain per slider wavelength (default: mean spacing of the stress drops; --live: 0.05)")
+      ->check(cli::physical(cli::Quantity::Strain));
+  cli::addSlider(sub, o.toy, "--slider: ");
+  sub->add_option("--periods", o.periods, "--slider: wavelengths of piston travel")->check(CLI::Range(1, 10000))->capture_default_str();
+}
 
 // The slider beside the packing in the analogy view.
 //  - --profile P: that profile (any kind), H and λ from --height / --wavelength;
@@ -88,10 +135,10 @@ AnalogyChoice chooseAnalogySlider(const RenderOptions& o, const std::function<do
   c.muStatic = o.staticFile.empty() ? o.muStatic : staticFrictionOf(o.staticFile);
   char buf[160];
   try {
-    if (o.profileGiven) {
+    if (o.profileFlag->count()) {
       ProfileDef pd = parseProfileSpec(o.profile);
-      pd.height = o.height;
-      pd.wavelength = o.wavelength;
+      pd.height = o.toy.height;
+      pd.wavelength = o.toy.wavelength;
       c.profile = makeProfile(pd);
       c.muDynamic = o.muDynamic;
       std::snprintf(buf, sizeof buf, "slider: %s, μ_S = %.3f, μ_D = %.3f", c.profile->describe().c_str(),
@@ -108,19 +155,19 @@ AnalogyChoice chooseAnalogySlider(const RenderOptions& o, const std::function<do
       pd.kind = "equivalent";
       pd.muStatic = c.muStatic;
       pd.muDynamic = c.muDynamic;
-      pd.wavelength = o.wavelength;
+      pd.wavelength = o.toy.wavelength;
       c.profile = makeProfile(pd);
       c.note = "the packing's equivalent slider (Fig. 12b)";
       return c;
     }
     ProfileDef pd;
     pd.kind = "sawtooth";
-    pd.height = o.height;
-    pd.wavelength = o.wavelength;
+    pd.height = o.toy.height;
+    pd.wavelength = o.toy.wavelength;
     c.profile = makeProfile(pd);
     c.muDynamic = o.muDynamic;
     std::snprintf(buf, sizeof buf, "no μ_S given: default sawtooth H/λ = %.3g, not the packing's equivalent slider",
-                  o.height / o.wavelength);
+                  o.toy.height / o.toy.wavelength);
     c.note = buf;
     std::fprintf(stderr, "beadpack render: %s (give --static S.h5 or --mu-static for it)\n", c.note.c_str());
     return c;
@@ -206,7 +253,7 @@ int runLive(const RenderOptions& o, View view, const ViewDef& def, int width, in
   LiveRecorder rec(view, def, width, height, o.output, info, o.liveRun.control.targetStrain, o.fps);
   if (view == View::Analogy) {
     // μ* is not known before the run ends: the equivalent slider needs --mu-dynamic here.
-    if ((o.muStatic > 0 || !o.staticFile.empty()) && !o.profileGiven && !(o.muDynamic > 0))
+    if ((o.muStatic > 0 || !o.staticFile.empty()) && !o.profileFlag->count() && !(o.muDynamic > 0))
       throw cli::InputError("--live --view analogy: the equivalent slider needs --mu-dynamic (the run's μ* is not known before it ends)");
     AnalogyChoice c = chooseAnalogySlider(o, [] { return 0.0; });
     // Stress drops are not known in advance: a fixed strain per wavelength, from γ = 0.
@@ -241,13 +288,13 @@ int runSliderMovie(const RenderOptions& o, int width, int height, OutputKind kin
   using namespace bp::toy;
   std::shared_ptr<const Profile> profile;
   SliderDef sdef;
-  sdef.damping = o.damping;
-  sdef.friction = o.friction;
-  sdef.pistonVelocity = o.velocity;
+  sdef.damping = o.toy.damping;
+  sdef.friction = o.toy.friction;
+  sdef.pistonVelocity = o.toy.velocity;
   try {
     ProfileDef pd = parseProfileSpec(o.profile);
-    pd.height = o.height;
-    pd.wavelength = o.wavelength;
+    pd.height = o.toy.height;
+    pd.wavelength = o.toy.wavelength;
     profile = makeProfile(pd);
   } catch (const std::invalid_argument& e) {
     throw cli::InputError(e.what());
@@ -260,7 +307,7 @@ int runSliderMovie(const RenderOptions& o, int width, int height, OutputKind kin
   }
   slider->startPiston();
   const double L = profile->wavelength();
-  const double tEnd = o.periods * L / o.velocity;
+  const double tEnd = o.periods * L / o.toy.velocity;
   const int nFrames = kind == OutputKind::Png ? 1 : o.liveFrames;
   OffscreenRenderer renderer;
   std::unique_ptr<FrameSink> sink;
@@ -533,58 +580,7 @@ int runRender(const RenderOptions& o) {
 }  // namespace
 
 void addRender(CLI::App& app, cli::CommandBody& body) {
-  auto o = std::make_shared<RenderOptions>();
-  auto* sub = app.add_subcommand("render", "Render a run file: packing, force chains, profiles, bands, series, dashboard");
-  sub->add_option("run", o->input, "run file (.h5); with --live, a packing from 'beadpack prepare'");
-  sub->add_option("--view", o->view, "view: " + viewNames())->capture_default_str();
-  sub->add_option("--size", o->size, "frame size WxH in pixels (32..8192 each)")->capture_default_str();
-  sub->add_option("--frames", o->frames,
-                  "snapshots to render: all, last, an index, or a:b:step (b exclusive); default last for .png, all otherwise");
-  sub->add_option("-o,--output", o->output, "out.png (one frame), frames_dir/ (PNG per frame) or out.mp4 (H.264)")
-      ->required();
-  sub->add_option("--color-by", o->colorBy, "bead colour in the packing view: velocity (non-affine), contacts, force, uniform")
-      ->capture_default_str();
-  sub->add_option("--camera", o->camera, "camera preset: oblique, front (shear plane), side, top")->capture_default_str();
-  sub->add_option("--orbit", o->orbit, "camera orbit in degrees per frame")->check(cli::inRange(-360, 360))->capture_default_str();
-  sub->add_option("--threshold", o->threshold, "force chains drawn for f = F_N/<F_N> above this")
-      ->check(cli::inRange(0, 1000))->capture_default_str();
-  sub->add_option("--slice-width", o->sliceWidth, "slice width of the velocity field in units of a (slices = round(L2/width))")
-      ->check(cli::positive())->capture_default_str();
-  sub->add_option("--slices", o->slices, "exact number of x2 slices instead of --slice-width")->check(CLI::Range(3, 1000));
-  sub->add_option("--windows", o->windows, "--view profile: also the profiles averaged over these strain windows (Fig. 5: 0.004,0.02,0.1)")
-      ->delimiter(',')->check(cli::positive());
-  sub->add_option("--fps", o->fps, "movie frame rate")->check(CLI::Range(1, 240))->capture_default_str();
-  sub->add_option("--hold", o->hold, "seconds each snapshot stays on screen in an .mp4 (frames repeated at --fps; default one frame)")
-      ->check(cli::inRange(0, 3600));
-  sub->add_flag("--hide-rattlers", o->hideRattlers, "hide rattlers (default: drawn dimmed)");
-  sub->add_flag("--bench", o->bench, "print ms per frame (build and render) on stderr");
-  sub->add_flag("--live", o->live, "simulate procedure D from the packing and render as it runs (no big run file)");
-  const cli::ControlOptions live = cli::addControl(sub, o->liveRun.control, cli::kInertia | cli::kStrain);
-  live.inertia->description("--live: inertial number I");
-  live.strain->description("--live: shear strain to reach");
-  sub->add_option("--live-frames", o->liveFrames, "--live / --slider: frames to render")->check(CLI::Range(1, 100000))->capture_default_str();
-  cli::addThreads(sub, o->liveRun.threads, "--live: OpenMP threads");
-  sub->add_flag("--slider", o->slider, "render the bumpy slider pushed by a piston (toy model) instead of a run");
-  auto* profile = sub->add_option("--profile", o->profile,
-                                  "--slider / --view analogy: sine, sawtooth, fourier:a1,b1,..., equivalent:muS,muD, table:FILE.csv")
-                      ->capture_default_str();
-  sub->add_option("--static", o->staticFile, "--view analogy: a completed procedure-S run; its mu_stat is the slider's μ_S");
-  sub->add_option("--mu-static", o->muStatic, "--view analogy: μ_S of the equivalent slider")->check(cli::physical(cli::Quantity::Friction));
-  sub->add_option("--mu-dynamic", o->muDynamic, "--view analogy: μ_D of the equivalent slider (default: the run's μ*)")
-      ->check(cli::physical(cli::Quantity::Friction));
-  sub->add_option("--strain-period", o->strainPeriod,
-                  "--view analogy: strain per slider wavelength (default: mean spacing of the stress drops; --live: 0.05)")
-      ->check(cli::physical(cli::Quantity::Strain));
-  sub->add_option("--height", o->height, "--slider: peak-to-trough height H")->check(cli::physical(cli::Quantity::Length))->capture_default_str();
-  sub->add_option("--wavelength", o->wavelength, "--slider: wavelength λ")->check(cli::physical(cli::Quantity::Length))->capture_default_str();
-  sub->add_option("--velocity", o->velocity, "--slider: piston velocity V")->check(cli::physical(cli::Quantity::SliderVelocity))->capture_default_str();
-  sub->add_option("--damping", o->damping, "--slider: dimensionless damping c")->check(cli::physical(cli::Quantity::SliderDamping))->capture_default_str();
-  sub->add_option("--friction", o->friction, "--slider: Coulomb friction μ0 at the surface")->check(cli::physical(cli::Quantity::Zeta))->capture_default_str();
-  sub->add_option("--periods", o->periods, "--slider: wavelengths of piston travel")->check(CLI::Range(1, 10000))->capture_default_str();
-  sub->callback([o, profile, &body] {
-    o->profileGiven = profile->count() > 0;
-    body = [o] { return runRender(*o); };
-  });
+  cli::addCommand<RenderOptions>(app, body, "render", declareFlags, runRender);
 }
 
 }  // namespace bp::app

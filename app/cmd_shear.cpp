@@ -22,10 +22,26 @@ struct ShearOptions {
   RunDescription run;
   cli::CellOptions numerics;
   std::string start = kAffineStartDefault ? "affine" : "rest";
-  bool startGiven = false;
+  const CLI::Option* startFlag = nullptr;  ///< --start (given: a fresh run only)
   std::string output;
   bool json = false;
 };
+
+/// The flags of `beadpack shear`, bound to the fields above.
+void declareFlags(CLI::App* sub, ShearOptions& o) {
+  sub->description("Procedure D: shear a packing at constant inertial number I under sigma22 = P");
+  cli::addStart(sub, o.input, o.resume, "up to --strain, default its target");
+  cli::addControl(sub, o.run.control, cli::kInertia | cli::kStrain | cli::kSigma22);
+  cli::addOutput(sub, o.run.output, cli::kSampleEvery | cli::kSnapshotEvery);
+  cli::addThreads(sub, o.run.threads);
+  o.numerics = cli::addCell(sub, o.run.cell, cli::kDelta | cli::kCellMass, /*inherited=*/true);
+  cli::addOutput(sub, o.run.output, cli::kCheckpointEvery);
+  o.startFlag = sub->add_option("--start", o.start,
+                                "initial bead velocities: affine (v1 = shear rate (x2 - L2/2), the images' flow) or rest")
+                    ->check(CLI::IsMember({"affine", "rest"}))->capture_default_str();
+  sub->add_option("-o,--output", o.output, "output run file (HDF5)");
+  cli::addJson(sub, o.json);
+}
 
 // The run to shear and where it goes: resumed in place (only --strain may extend it), or
 // started from a packing with the request's control and output settings.
@@ -34,7 +50,7 @@ io::RunData openShearRun(const ShearOptions& o, io::OutputLock& lock, std::strin
   io::RunData run;
   if (!o.resume.empty()) {
     if (!o.input.empty() || !o.output.empty() || req.control.inertia > 0 || req.output.sampleEvery > 0 ||
-        req.output.snapshotEveryStrain > 0 || o.numerics.delta->count() || o.numerics.cellMass->count() || o.startGiven)
+        req.output.snapshotEveryStrain > 0 || o.numerics.delta->count() || o.numerics.cellMass->count() || o.startFlag->count())
       throw cli::InputError("--resume continues a run in place: only --strain, --threads and --json may be given");
     lock = guardOutput(o.resume);  // a second writer or resumer of the same run is refused
     run = readRunOrFail(o.resume);
@@ -142,24 +158,7 @@ int runShear(const ShearOptions& o) {
 }  // namespace
 
 void addShear(CLI::App& app, cli::CommandBody& body) {
-  auto o = std::make_shared<ShearOptions>();
-  auto* sub = app.add_subcommand("shear", "Procedure D: shear a packing at constant inertial number I under sigma22 = P");
-  sub->add_option("packing", o->input, "packing file from 'beadpack prepare'");
-  sub->add_option("--resume", o->resume, "continue this run file in place (up to --strain, default its target)");
-  cli::addControl(sub, o->run.control, cli::kInertia | cli::kStrain | cli::kSigma22);
-  cli::addOutput(sub, o->run.output, cli::kSampleEvery | cli::kSnapshotEvery);
-  cli::addThreads(sub, o->run.threads);
-  o->numerics = cli::addCell(sub, o->run.cell, cli::kDelta | cli::kCellMass, /*inherited=*/true);
-  cli::addOutput(sub, o->run.output, cli::kCheckpointEvery);
-  auto* start = sub->add_option("--start", o->start,
-                                "initial bead velocities: affine (v1 = shear rate (x2 - L2/2), the images' flow) or rest")
-                    ->check(CLI::IsMember({"affine", "rest"}))->capture_default_str();
-  sub->add_option("-o,--output", o->output, "output run file (HDF5)");
-  cli::addJson(sub, o->json);
-  sub->callback([o, start, &body] {
-    o->startGiven = start->count() > 0;
-    body = [o] { return runShear(*o); };
-  });
+  cli::addCommand<ShearOptions>(app, body, "shear", declareFlags, runShear);
 }
 
 }  // namespace bp::app

@@ -18,22 +18,41 @@ namespace bp::app {
 namespace {
 struct SliderOptions {
   std::string profile;
-  double height = 0.1;
-  double wavelength = 1.0;
+  cli::SliderParameters toy;
   std::string mode = "both";
-  double velocity = 3e-4;
-  double damping = 0.1;
-  double friction = 0.0;
   int periods = 10;
   bool json = false;
   std::string sweep;
-  bool heightGiven = false;
-  bool wavelengthGiven = false;
+  const CLI::Option* heightFlag = nullptr;      ///< --height (given: refused where H is derived)
+  const CLI::Option* wavelengthFlag = nullptr;  ///< --wavelength
   // The equivalent slider of a packing (paper Fig. 12b): from a D run (μ*) and an S run (μ_stat),
   // or given directly.
   std::string fromRun, staticFile;
   double muStatic = 0, muDynamic = 0;
 };
+
+/// The flags of `beadpack slider`, bound to the fields above.
+void declareFlags(CLI::App* sub, SliderOptions& o) {
+  sub->description("Bumpy slider toy model (Fig. 12): static μ_S, dynamic μ_D, friction without dilatancy");
+  sub->add_option("--profile", o.profile,
+                  "sine | sawtooth | fourier:a1,b1,a2,b2,... (lengths) | table:FILE.csv (x,h over one period)")
+      ;
+  sub->add_option("--from-run", o.fromRun, "equivalent slider: μ_D = μ* of this procedure-D run");
+  sub->add_option("--static", o.staticFile, "equivalent slider: μ_S = μ_stat of this procedure-S run");
+  sub->add_option("--mu-static", o.muStatic, "equivalent slider: μ_S given directly")->check(cli::physical(cli::Quantity::Friction));
+  sub->add_option("--mu-dynamic", o.muDynamic, "equivalent slider: μ_D given directly")->check(cli::physical(cli::Quantity::Friction));
+  const cli::SliderFlags given = cli::addSlider(sub, o.toy);
+  o.heightFlag = given.height;
+  o.wavelengthFlag = given.wavelength;
+  sub->add_option("--mode", o.mode, "force (μ_S), piston (μ_D) or both")
+      ->check(CLI::IsMember({"force", "piston", "both"}))->capture_default_str();
+  sub->add_option("--periods", o.periods, "periods averaged over (after 2 transient ones), >= 1")
+      ->check(CLI::Range(1, 100000))->capture_default_str();
+  sub->add_option("--sweep-velocity", o.sweep,
+                  "v1,v2,...: μ_D and δe_c/(MV²) against I_toy (the slider's Fig. 3 / Fig. 6)")
+      ->check(cli::nonEmpty());
+  cli::addJson(sub, o.json);
+}
 
 // μ* of a procedure-D run: the steady part's mean of -σ12/σ22, `beadpack analyze`'s.
 double dynamicFrictionOf(const std::string& path, double& err) {
@@ -81,7 +100,7 @@ std::vector<double> parseVelocities(const std::string& list) {
 // JSON block that describes it.
 nlohmann::json equivalentSlider(SliderOptions& o) {
   if (!o.profile.empty()) throw cli::InputError("--profile cannot be combined with --from-run / --mu-static / --mu-dynamic");
-  if (o.heightGiven) throw cli::InputError("--height is not allowed for the equivalent slider: H = μ_D λ");
+  if (o.heightFlag->count()) throw cli::InputError("--height is not allowed for the equivalent slider: H = μ_D λ");
   double muD = o.muDynamic, muS = o.muStatic, muDErr = 0;
   if (!o.fromRun.empty()) {
     if (o.muDynamic > 0) throw cli::InputError("give --from-run or --mu-dynamic, not both");
@@ -100,8 +119,8 @@ nlohmann::json equivalentSlider(SliderOptions& o) {
   std::snprintf(spec, sizeof spec, "equivalent:%.17g,%.17g", muS, muD);
   o.profile = spec;
   return {{"mu_static_packing", muS}, {"mu_dynamic_packing", muD}, {"mu_dynamic_packing_err", muDErr},
-          {"slope", muS}, {"rising_fraction", muD / muS}, {"drop_height", muD * o.wavelength},
-          {"wavelength", o.wavelength},
+          {"slope", muS}, {"rising_fraction", muD / muS}, {"drop_height", muD * o.toy.wavelength},
+          {"wavelength", o.toy.wavelength},
           {"note", "as N grows mu_stat -> mu* (paper Table VII, Eq. 20): f -> 1 and the profile tends to the sawtooth"}};
 }
 
@@ -110,14 +129,14 @@ nlohmann::json equivalentSlider(SliderOptions& o) {
 std::shared_ptr<const toy::Profile> sliderProfile(const SliderOptions& o) {
   try {
     toy::ProfileDef pd = toy::parseProfileSpec(o.profile);
-    if ((pd.kind == "fourier" || pd.kind == "table") && o.heightGiven)
+    if ((pd.kind == "fourier" || pd.kind == "table") && o.heightFlag->count())
       throw cli::InputError("--height is not allowed with a " + pd.kind +
                             " profile: H follows from the " +
                             (pd.kind == "fourier" ? "coefficients" : "table"));
-    if (pd.kind == "table" && o.wavelengthGiven)
+    if (pd.kind == "table" && o.wavelengthFlag->count())
       throw cli::InputError("--wavelength is not allowed with a table profile: λ is its x range");
-    pd.height = o.height;
-    pd.wavelength = o.wavelength;
+    pd.height = o.toy.height;
+    pd.wavelength = o.toy.wavelength;
     return toy::makeProfile(pd);
   } catch (const std::invalid_argument& e) {
     throw cli::InputError(e.what());
@@ -168,7 +187,7 @@ int runVelocitySweep(const SliderRun& R, const std::vector<double>& sweep, nlohm
     return 0;
   }
   std::printf("Bumpy slider, %s; damping c = %g, μ0 = %g, %d periods per velocity\n",
-              R.profile->describe().c_str(), o.damping, o.friction, o.periods);
+              R.profile->describe().c_str(), o.toy.damping, o.toy.friction, o.periods);
   if (R.doForce) std::printf("μ_S = %.6f  (expected %.6f)\n", R.st.muStatic, R.muSExp);
   std::printf("μ_D → %.6f in the slow, damped limit (total rise / λ)\n", R.muDExp);
   std::printf("%12s %12s %12s %14s %10s\n", "V", "I_toy", "μ_D", "δe_c/(MV²)", "take-offs");
@@ -183,17 +202,17 @@ void printSliderRun(const SliderRun& R, const toy::DynamicResult& dy, const nloh
   const SliderOptions& o = R.o;
   const toy::Profile& profile = *R.profile;
   std::printf("Bumpy slider (M = W = 1), %s; damping c = %g, μ0 = %g\n",
-              profile.describe().c_str(), o.damping, o.friction);
-  const char* sExpr = o.friction > 0 ? "tan(φ0 + ψ_max)" : "max h′";
+              profile.describe().c_str(), o.toy.damping, o.toy.friction);
+  const char* sExpr = o.toy.friction > 0 ? "tan(φ0 + ψ_max)" : "max h′";
   if (R.doForce)
     std::printf("  static  (force ramp):  μ_S = %.6f   expected %s = %.6f\n", R.st.muStatic, sExpr, R.muSExp);
   if (R.doPiston) {
     std::printf("  dynamic (piston V = %g, I_toy = %.3g, %d periods):  μ_D = %.6f   expected "
                 "rise/λ = %.6f%s\n",
-                o.velocity, dy.inertia, o.periods, dy.muDynamic, R.muDExp,
+                o.toy.velocity, dy.inertia, o.periods, dy.muDynamic, R.muDExp,
                 profile.stats().humps == 1 ? " (= H/λ)" : "");
     std::printf("  mean vertical velocity  %.3g  (%.2g V; while pushed uphill %.3g: friction, no dilatancy)\n",
-                dy.meanVerticalVelocity, dy.meanVerticalVelocity / o.velocity, dy.meanRiseVelocity);
+                dy.meanVerticalVelocity, dy.meanVerticalVelocity / o.toy.velocity, dy.meanRiseVelocity);
     std::printf("  δe_c/(M V²)             %.6g\n", dy.fluctEnergy);
     std::printf("  I_toy = (V/λ)√(MH/W)    %.6g\n", dy.inertia);
     std::printf("  take-offs               %ld\n", dy.takeoffs);
@@ -205,7 +224,7 @@ void printSliderRun(const SliderRun& R, const toy::DynamicResult& dy, const nloh
   const double muS = equivalent["mu_static_packing"], muD = equivalent["mu_dynamic_packing"];
   std::printf("Equivalent slider of the packing (Fig. 12b): slope s = μ_S = %.4f over a fraction f = μ_D/μ_S = %.3f\n"
               "  of the wavelength, then a drop H = μ_D λ = %.4f. Measured back: μ_S %.4f (%+.1f %%), μ_D %.4f (%+.1f %%).\n",
-              muS, muD / muS, muD * o.wavelength, R.st.muStatic, 100 * (R.st.muStatic / muS - 1), dy.muDynamic,
+              muS, muD / muS, muD * o.toy.wavelength, R.st.muStatic, 100 * (R.st.muStatic / muS - 1), dy.muDynamic,
               100 * (dy.muDynamic / muD - 1));
   std::printf("  As N grows, μ_stat → μ* (paper Table VII): f → 1 and the profile tends to the sawtooth.\n");
 }
@@ -220,9 +239,9 @@ int runSlider(const SliderOptions& opt) {
   SliderRun R(o, sliderProfile(o));
   R.doForce = o.mode != "piston";
   R.doPiston = o.mode != "force";
-  R.def.damping = o.damping;
-  R.def.friction = o.friction;
-  R.def.pistonVelocity = o.velocity;
+  R.def.damping = o.toy.damping;
+  R.def.friction = o.toy.friction;
+  R.def.pistonVelocity = o.toy.velocity;
   try {
     Slider probe(R.profile, R.def);  // validates μ0 against the steepest slope
   } catch (const std::invalid_argument& e) {
@@ -234,33 +253,33 @@ int runSlider(const SliderOptions& opt) {
   // √(MH/W), stiffened by the damping) before starting: --wavelength 1e4 --velocity 1e-4 ...
   if (R.doPiston) {
     const double t0 = std::sqrt(H);
-    for (double V : sweep.empty() ? std::vector<double>{o.velocity} : sweep)
-      cli::requireStepEstimate(10.0 * (o.periods + 2) * L / (V * t0) * std::max(1.0, o.damping) + 50.0 * (o.periods + 2),
+    for (double V : sweep.empty() ? std::vector<double>{o.toy.velocity} : sweep)
+      cli::requireStepEstimate(10.0 * (o.periods + 2) * L / (V * t0) * std::max(1.0, o.toy.damping) + 50.0 * (o.periods + 2),
                                "the piston run at V = " + CLI::detail::to_string(V), 1e9);
   }
   if (R.doForce) R.st = measureStaticFriction(R.profile, R.def);
-  R.muSExp = expectedStaticFriction(*R.profile, o.friction);
+  R.muSExp = expectedStaticFriction(*R.profile, o.toy.friction);
   R.muDExp = expectedDynamicFriction(*R.profile);
 
   nlohmann::json j;
   j["profile"] = R.profile->describe();
   j["height"] = H;
   j["wavelength"] = L;
-  j["damping"] = o.damping;
-  j["friction"] = o.friction;
+  j["damping"] = o.toy.damping;
+  j["friction"] = o.toy.friction;
   j["mu_static"] = num(R.st.muStatic, R.doForce);
   j["mu_static_expected"] = num(R.muSExp);
   j["mu_dynamic_expected"] = num(R.muDExp);
   if (!sweep.empty()) return runVelocitySweep(R, sweep, j);
 
   DynamicResult dy;
-  if (R.doPiston) dy = R.piston(o.velocity, "slider piston");
+  if (R.doPiston) dy = R.piston(o.toy.velocity, "slider piston");
   j["mu_dynamic"] = num(dy.muDynamic, R.doPiston);
   j["mean_vertical_velocity"] = num(dy.meanVerticalVelocity, R.doPiston);
   j["fluct_energy"] = num(dy.fluctEnergy, R.doPiston);
   j["inertia"] = num(inertiaNumber(*R.profile, R.def));
   j["takeoffs"] = R.doPiston ? dy.takeoffs : R.st.takeoffs;
-  j["velocity"] = o.velocity;
+  j["velocity"] = o.toy.velocity;
   j["periods"] = o.periods;
   j["energy_balance_error"] = num(dy.energyBalanceError, R.doPiston);
   if (fromPacking) {
@@ -278,40 +297,7 @@ int runSlider(const SliderOptions& opt) {
 }  // namespace
 
 void addSlider(CLI::App& app, cli::CommandBody& body) {
-  auto opts = std::make_shared<SliderOptions>();
-  auto* sub = app.add_subcommand(
-      "slider", "Bumpy slider toy model (Fig. 12): static μ_S, dynamic μ_D, friction without dilatancy");
-  sub->add_option("--profile", opts->profile,
-                  "sine | sawtooth | fourier:a1,b1,a2,b2,... (lengths) | table:FILE.csv (x,h over one period)")
-      ;
-  sub->add_option("--from-run", opts->fromRun, "equivalent slider: μ_D = μ* of this procedure-D run");
-  sub->add_option("--static", opts->staticFile, "equivalent slider: μ_S = μ_stat of this procedure-S run");
-  sub->add_option("--mu-static", opts->muStatic, "equivalent slider: μ_S given directly")->check(cli::physical(cli::Quantity::Friction));
-  sub->add_option("--mu-dynamic", opts->muDynamic, "equivalent slider: μ_D given directly")->check(cli::physical(cli::Quantity::Friction));
-  auto* hOpt = sub->add_option("--height", opts->height, "peak-to-trough height H (sine, sawtooth), > 0")
-                   ->check(cli::physical(cli::Quantity::Length))->capture_default_str();
-  auto* lOpt = sub->add_option("--wavelength", opts->wavelength, "wavelength λ, > 0")
-                   ->check(cli::physical(cli::Quantity::Length))->capture_default_str();
-  sub->add_option("--mode", opts->mode, "force (μ_S), piston (μ_D) or both")
-      ->check(CLI::IsMember({"force", "piston", "both"}))->capture_default_str();
-  sub->add_option("--velocity", opts->velocity, "piston velocity V, > 0 (I_toy = (V/λ)√(MH/W), M = W = 1)")
-      ->check(cli::physical(cli::Quantity::SliderVelocity))->capture_default_str();
-  sub->add_option("--damping", opts->damping,
-                  "dimensionless viscous damping c > 0: tangential force −c (M/t0) v_t, t0 = √(MH/W)")
-      ->check(cli::physical(cli::Quantity::SliderDamping))->capture_default_str();
-  sub->add_option("--friction", opts->friction, "Coulomb friction μ0 = tan φ0 at the surface, >= 0")
-      ->check(cli::physical(cli::Quantity::Zeta))->capture_default_str();
-  sub->add_option("--periods", opts->periods, "periods averaged over (after 2 transient ones), >= 1")
-      ->check(CLI::Range(1, 100000))->capture_default_str();
-  sub->add_option("--sweep-velocity", opts->sweep,
-                  "v1,v2,...: μ_D and δe_c/(MV²) against I_toy (the slider's Fig. 3 / Fig. 6)")
-      ->check(cli::nonEmpty());
-  cli::addJson(sub, opts->json);
-  sub->callback([opts, hOpt, lOpt, &body] {
-    opts->heightGiven = hOpt->count() > 0;
-    opts->wavelengthGiven = lOpt->count() > 0;
-    body = [opts] { return runSlider(*opts); };
-  });
+  cli::addCommand<SliderOptions>(app, body, "slider", declareFlags, runSlider);
 }
 
 }  // namespace bp::app

@@ -26,6 +26,29 @@ struct StaticOptions {
   bool json = false;
 };
 
+/// The flags of `beadpack static`, bound to the fields above.
+void declareFlags(CLI::App* sub, StaticOptions& o) {
+  sub->description("Procedure S: stepwise shear stress, static friction mu_stat");
+  cli::addStart(sub, o.input, o.resume, "a procedure-S run, from its last checkpoint");
+  cli::addControl(sub, o.run.control, cli::kTauStep | cli::kStepBudget, "S");
+  sub->add_option("--max-strain-per-increment", o.maxStrain,
+                  "opt-in, not in the paper: an increment straining more than this fails at once (default: no cap)")
+      ->check(cli::physical(cli::Quantity::Strain));
+  sub->add_option("--flow-strain", o.flowStrain,
+                  "an increment straining more than this has flowed (recorded; defines mu_first_flow)")
+      ->check(cli::physical(cli::Quantity::Strain))->capture_default_str();
+  sub->add_option("--crystal-threshold", o.crystalThreshold,
+                  "fcc-like plus hcp-like bead fraction above which the sample counts as crystallised (Appendix C), in (0, 1)")
+      ->check(cli::physical(cli::Quantity::Fraction))->capture_default_str();
+  sub->add_flag("--stop-at-crystal", o.stopAtCrystal,
+                "opt-in, not in the paper: end the run at the first increment that equilibrates crystallised "
+                "(mu_stat is fixed by then; the crystal's own tau_max is not measured). Also allowed with --resume");
+  cli::addThreads(sub, o.run.threads);
+  cli::addOutput(sub, o.run.output, cli::kCheckpointEvery);
+  sub->add_option("-o,--output", o.output, "output file (HDF5)");
+  cli::addJson(sub, o.json);
+}
+
 nlohmann::json incrementLogJson(const std::vector<StaticIncrementRecord>& log) {
   nlohmann::json a = nlohmann::json::array();
   for (const auto& r : log)
@@ -206,28 +229,7 @@ int runStatic(const StaticOptions& o, const CLI::App& sub) {
 }  // namespace
 
 void addStatic(CLI::App& app, cli::CommandBody& body) {
-  auto o = std::make_shared<StaticOptions>();
-  auto* sub = app.add_subcommand("static", "Procedure S: stepwise shear stress, static friction mu_stat");
-  sub->add_option("packing", o->input, "packing file from 'beadpack prepare'");
-  sub->add_option("--resume", o->resume, "continue this procedure-S run file in place (from its last checkpoint)");
-  cli::addControl(sub, o->run.control, cli::kTauStep | cli::kStepBudget, "S");
-  sub->add_option("--max-strain-per-increment", o->maxStrain,
-                  "opt-in, not in the paper: an increment straining more than this fails at once (default: no cap)")
-      ->check(cli::physical(cli::Quantity::Strain));
-  sub->add_option("--flow-strain", o->flowStrain,
-                  "an increment straining more than this has flowed (recorded; defines mu_first_flow)")
-      ->check(cli::physical(cli::Quantity::Strain))->capture_default_str();
-  sub->add_option("--crystal-threshold", o->crystalThreshold,
-                  "fcc-like plus hcp-like bead fraction above which the sample counts as crystallised (Appendix C), in (0, 1)")
-      ->check(cli::physical(cli::Quantity::Fraction))->capture_default_str();
-  sub->add_flag("--stop-at-crystal", o->stopAtCrystal,
-                "opt-in, not in the paper: end the run at the first increment that equilibrates crystallised "
-                "(mu_stat is fixed by then; the crystal's own tau_max is not measured). Also allowed with --resume");
-  cli::addThreads(sub, o->run.threads);
-  cli::addOutput(sub, o->run.output, cli::kCheckpointEvery);
-  sub->add_option("-o,--output", o->output, "output file (HDF5)");
-  cli::addJson(sub, o->json);
-  sub->callback([o, sub, &body] { body = [o, sub] { return runStatic(*o, *sub); }; });
+  cli::addCommand<StaticOptions>(app, body, "static", declareFlags, runStatic);
 }
 
 }  // namespace bp::app

@@ -1,10 +1,10 @@
-// beadpack sweep / beadpack report: a parameter sweep of procedure D over inertial numbers
+// beadpack sweep: a parameter sweep of procedure D over inertial numbers
 // (and seeds, or sizes), resumable point by point, with fits of Eqs. 12 and 17 (and of the
 // N^{-1/2} size effects) and a markdown report with figures next to the paper's numbers.
 //
-// This file is the sweep runner and the two subcommands; the folder and its points are
+// This file is the sweep runner and its subcommand; the folder and its points are
 // app/sweep.h (sweep_folder.cpp), the report's tables sweep_report.cpp, its figures
-// sweep_figures.cpp.
+// sweep_figures.cpp, `beadpack report` cmd_report.cpp.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -51,6 +51,35 @@ struct SweepOptions {
   double discard = 1.0;  // strain always left out of the averages
   double rate = kFirstEstimateRate;  // assumed particle-steps/s per thread for the first estimate
 };
+
+/// The flags of `beadpack sweep`, bound to the fields above.
+void declareFlags(CLI::App* sub, SweepOptions& o) {
+  sub->description("Sweep procedure D over inertial numbers (or sizes), resumable; fits and report");
+  sub->add_option("--preset", o.preset, "take the lists from a preset's [sweep], [cell] and [material] tables (flags override)");
+  sub->add_option("--inertia", o.inertia, "comma-separated inertial numbers, e.g. 0.3,0.1,0.032,0.01,0.0032");
+  cli::addCell(sub, o.run.cell, cli::kN);
+  sub->add_option("--sizes", o.sizes, "comma-separated N values (instead of --n), e.g. 500,1372,4000");
+  cli::addMaterial(sub, o.run.material, cli::kKappa | cli::kZeta);
+  sub->add_option("--seeds", o.seeds, "comma-separated packing seeds (default 1)");
+  sub->add_option("--strain", o.strain, "strain per point: 'auto' (10 (I/0.0032)^0.2 within [5, 30]) or a number");
+  cli::addThreads(sub, o.run.threads);
+  cli::addOutput(sub, o.run.output, cli::kCheckpointEvery);
+  sub->add_option("--rate", o.rate, "assumed particle-steps/s per thread for the first time estimate")
+      ->check(cli::inRange(1e3, 1e12))->capture_default_str();
+  sub->add_option("--discard", o.discard, "strain left out of every average, at least (the start-up transient)")
+      ->check(cli::physical(cli::Quantity::StrainStep))->capture_default_str();
+  sub->add_flag("--static", o.statics, "also run procedure S on each packing (Table VII, Fig. 10)");
+  sub->add_flag("--quasistatic", o.quasistatic,
+                "also run procedure Q (beadpack quasistatic) on each packing: the I = 0 point of the report and its fits");
+  sub->add_option("--q-dgamma", o.qDgamma, "--quasistatic: strain step of procedure Q (0 < dgamma <= 0.01)")
+      ->check(cli::finite())->capture_default_str();
+  sub->add_option("--q-strain", o.qStrain, "--quasistatic: strain of each Q run (at least 40 steps; averaged from min(0.2, 0.4 strain))")
+      ->check(cli::physical(cli::Quantity::Strain))->capture_default_str();
+  sub->add_flag("--dry-run", o.dryRun, "check the input, print the plan and the time estimate, run nothing");
+  sub->add_flag("--no-report", o.noReport, "do not write the report at the end");
+  cli::addJson(sub, o.json, "print the report's results (points, fits; also DIR/report.json) as JSON on stdout");
+  sub->add_option("-o,--output", o.output, "sweep folder (created; reused to resume or extend)")->required();
+}
 
 /// `text` read whole as a double (std::stod); false when it is not a number or has a tail.
 bool parseWhole(const std::string& text, double& v) {
@@ -745,75 +774,18 @@ int runSweep(const SweepOptions& o0, const std::set<std::string>& given, const s
   return R.failed ? 3 : 0;
 }
 
-std::string joinArgs() {
-  std::ifstream f("/proc/self/cmdline", std::ios::binary);
-  std::string s, a;
-  bool first = true;
-  while (std::getline(f, a, '\0')) {
-    if (first) { s = "beadpack"; first = false; continue; }
-    s += " " + a;
-  }
-  return s;
+// The sweep as the command line asks it: the list flags given override the preset's.
+int runSweepCommand(const SweepOptions& o, const CLI::App& sub) {
+  std::set<std::string> given;
+  for (const char* f : {"--inertia", "--n", "--sizes", "--kappa", "--zeta", "--seeds", "--strain", "--q-dgamma", "--q-strain"})
+    if (sub.count(f) > 0) given.insert(f);
+  return runSweep(o, given, cli::commandLine());
 }
 
 }  // namespace
 
 void addSweep(CLI::App& app, cli::CommandBody& body) {
-  auto o = std::make_shared<SweepOptions>();
-  auto* sub = app.add_subcommand("sweep", "Sweep procedure D over inertial numbers (or sizes), resumable; fits and report");
-  sub->add_option("--preset", o->preset, "take the lists from a preset's [sweep], [cell] and [material] tables (flags override)");
-  sub->add_option("--inertia", o->inertia, "comma-separated inertial numbers, e.g. 0.3,0.1,0.032,0.01,0.0032");
-  cli::addCell(sub, o->run.cell, cli::kN);
-  sub->add_option("--sizes", o->sizes, "comma-separated N values (instead of --n), e.g. 500,1372,4000");
-  cli::addMaterial(sub, o->run.material, cli::kKappa | cli::kZeta);
-  sub->add_option("--seeds", o->seeds, "comma-separated packing seeds (default 1)");
-  sub->add_option("--strain", o->strain, "strain per point: 'auto' (10 (I/0.0032)^0.2 within [5, 30]) or a number");
-  cli::addThreads(sub, o->run.threads);
-  cli::addOutput(sub, o->run.output, cli::kCheckpointEvery);
-  sub->add_option("--rate", o->rate, "assumed particle-steps/s per thread for the first time estimate")
-      ->check(cli::inRange(1e3, 1e12))->capture_default_str();
-  sub->add_option("--discard", o->discard, "strain left out of every average, at least (the start-up transient)")
-      ->check(cli::physical(cli::Quantity::StrainStep))->capture_default_str();
-  sub->add_flag("--static", o->statics, "also run procedure S on each packing (Table VII, Fig. 10)");
-  sub->add_flag("--quasistatic", o->quasistatic,
-                "also run procedure Q (beadpack quasistatic) on each packing: the I = 0 point of the report and its fits");
-  sub->add_option("--q-dgamma", o->qDgamma, "--quasistatic: strain step of procedure Q (0 < dgamma <= 0.01)")
-      ->check(cli::finite())->capture_default_str();
-  sub->add_option("--q-strain", o->qStrain, "--quasistatic: strain of each Q run (at least 40 steps; averaged from min(0.2, 0.4 strain))")
-      ->check(cli::physical(cli::Quantity::Strain))->capture_default_str();
-  sub->add_flag("--dry-run", o->dryRun, "check the input, print the plan and the time estimate, run nothing");
-  sub->add_flag("--no-report", o->noReport, "do not write the report at the end");
-  cli::addJson(sub, o->json, "print the report's results (points, fits; also DIR/report.json) as JSON on stdout");
-  sub->add_option("-o,--output", o->output, "sweep folder (created; reused to resume or extend)")->required();
-  sub->callback([o, sub, &body] {
-    std::set<std::string> given;
-    for (const char* f : {"--inertia", "--n", "--sizes", "--kappa", "--zeta", "--seeds", "--strain", "--q-dgamma", "--q-strain"})
-      if (sub->count(f) > 0) given.insert(f);
-    const std::string cmd = joinArgs();
-    body = [o, given, cmd] { return runSweep(*o, given, cmd); };
-  });
-}
-
-void addReport(CLI::App& app, cli::CommandBody& body) {
-  auto dir = std::make_shared<std::string>();
-  auto discard = std::make_shared<double>(1.0);
-  auto json = std::make_shared<bool>(false);
-  auto* sub = app.add_subcommand("report", "Rebuild DIR/report.md and its figures from a sweep's finished runs");
-  cli::addJson(sub, *json, "print the results (points, fits; also DIR/report.json) as JSON on stdout");
-  sub->add_option("dir", *dir, "sweep folder (from beadpack sweep)")->required();
-  sub->add_option("--discard", *discard, "strain left out of every average, at least (the start-up transient)")
-      ->check(cli::physical(cli::Quantity::StrainStep))->capture_default_str();
-  sub->callback([dir, discard, json, &body] {
-    body = [dir, discard, json] {
-      Folder F{fs::path(*dir)};
-      if (!fs::is_directory(F.dir)) throw cli::InputError("'" + *dir + "' is not a folder");
-      for (const fs::path& f : {F.dir / "report.md", F.dir / "report.json"}) io::checkOutputFile(f.string());
-      nlohmann::json j = writeReport(F, joinArgs(), *discard);
-      std::fprintf(*json ? stderr : stdout, "wrote %s\n", (F.dir / "report.md").string().c_str());
-      if (*json) cli::printJson(j);
-      return 0;
-    };
-  });
+  cli::addCommand<SweepOptions>(app, body, "sweep", declareFlags, runSweepCommand);
 }
 
 }  // namespace bp::app

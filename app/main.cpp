@@ -18,26 +18,16 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("beadpack ") + bp::kVersion);
   bp::cli::CommandBody body;
-  bp::app::addCollide(app, body);
-  bp::app::addSweep(app, body);
-  bp::app::addReport(app, body);
-  bp::app::addExportLammps(app, body);
-  bp::app::addImportLammps(app, body);
-  bp::app::addExport(app, body);
-  bp::app::addInfo(app, body);
-  bp::app::addPrepare(app, body);
-  bp::app::addShear(app, body);
-  bp::app::addAnalyze(app, body);
-  bp::app::addProfile(app, body);
-  bp::app::addStatic(app, body);
-  bp::app::addCompare(app, body);
-  bp::app::addBench(app, body);
-  bp::app::addSlider(app, body);
-  bp::app::addQuasistatic(app, body);
+  {
+    using namespace bp::app;
+    for (AddCommand* add : {addCollide, addSweep, addReport, addLammps, addExport, addInfo, addPrepare, addShear,
+                            addAnalyze, addProfile, addStatic, addCompare, addBench, addSlider, addQuasistatic})
+      add(app, body);
 #ifdef BEADPACK_WITH_RENDER
-  bp::app::addRender(app, body);
-  bp::app::addDemo(app, body);
+    addRender(app, body);
+    addDemo(app, body);
 #endif
+  }
 
   // Over `ulimit -f` a write must fail with EFBIG (a one-line error, the old file kept),
   // not kill the process with SIGXFSZ.
