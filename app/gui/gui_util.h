@@ -79,6 +79,18 @@ inline std::string fitTitle(const std::vector<std::string>& candidates, float fo
 
 /// The width a plot's title has: addPlot centres it over the plot area (right of the y
 /// labels), so it may reach only as far on the left as on the right of that centre.
+/// A plot filling the panel r at font size fs, with its title and axis labels.
+inline render::PlotDef panelPlot(const render::Rect& r, float fs, std::string title = "", std::string xLabel = "",
+                                 std::string yLabel = "") {
+  render::PlotDef p;
+  p.rect = r;
+  p.fontSize = fs;
+  p.title = std::move(title);
+  p.x.label = std::move(xLabel);
+  p.y.label = std::move(yLabel);
+  return p;
+}
+
 inline float titleRoom(const render::PlotDef& p) {
   const render::PlotArea pa = render::layoutPlot(p);
   const float c = pa.area.x + pa.area.w / 2;

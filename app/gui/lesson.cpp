@@ -10,6 +10,16 @@
 
 namespace bp::gui {
 
+void readLessonRunFile(LessonRunFile& r, const std::string& path, bool usable) {
+  r.path = path;
+  try {
+    r.run = usable ? io::readUsableRunFile(path) : io::readRunFile(path);
+  } catch (const std::exception& e) {
+    throw SettingError(std::string("file: ") + e.what());
+  }
+  r.law = std::make_unique<ContactLaw>(materialDef(r.run.params.material));
+}
+
 namespace {
 std::vector<LessonEntry>& registry() {
   static std::vector<LessonEntry> r;

@@ -16,6 +16,8 @@
 #include <utility>
 #include <vector>
 
+#include "beadpack/contact.h"
+#include "beadpack/io/run_file.h"
 #include "beadpack/render/frame.h"
 #include "presets.h"
 #include "sim_thread.h"
@@ -26,6 +28,16 @@ namespace bp::gui {
 struct SettingError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+/// A run file a lesson shows: its path, its data and the contact law of its material.
+struct LessonRunFile {
+  std::string path;
+  io::RunData run;
+  std::unique_ptr<ContactLaw> law;
+};
+/// Reads `path` into r (io::readUsableRunFile when `usable`: its values checked; else
+/// io::readRunFile); SettingError "file: <why>" (one line) if it cannot be read.
+void readLessonRunFile(LessonRunFile& r, const std::string& path, bool usable);
 
 /// `key=value` settings of a lesson, in the order Set() should take them.
 using SettingList = std::vector<std::pair<std::string, std::string>>;
@@ -72,8 +84,12 @@ class Lesson {
   /// The lesson's chosen settings as `key=value` pairs that Set() takes back, so that
   /// Set(k, v) for each pair on a fresh lesson reproduces them (File → Save settings).
   virtual SettingList Settings() const = 0;
-  /// Starts the worker with the current settings.
-  virtual void Start() = 0;
+  /// Starts the worker with the current settings: by default a loop of Tick() on the worker
+  /// thread, then Reset() posts the first job.
+  virtual void Start() {
+    sim_.start([this] { Tick(); });
+    Reset();
+  }
   /// Per frame, UI thread: take the worker's newest data (the sync point). Never blocks.
   virtual void Step() = 0;
   /// The lesson's ImGui controls (inside the control panel).
@@ -97,6 +113,9 @@ class Lesson {
   void stopWorker() { sim_.stop(); }
 
  protected:
+  /// One turn of the worker's loop (worker thread), for the default Start.
+  virtual void Tick() {}
+
   SimThread sim_;
 };
 

@@ -54,10 +54,7 @@ struct AnalogySettings {
 };
 
 /// A run file replayed by the lesson: its series and snapshots, the analysis's μ, the drops.
-struct AnalogyRun {
-  std::string path;
-  io::RunData run;
-  std::unique_ptr<ContactLaw> law;
+struct AnalogyRun : LessonRunFile {
   double mu = 0;                   ///< μ of `beadpack analyze` (0: too few samples to analyse)
   bool steady = false;             ///< analyze detected a steady part (else μ is over its fallback window)
   std::vector<double> dropStrains; ///< strains of the stress drops (render::analogyStressDrops)
@@ -67,18 +64,12 @@ struct AnalogyRun {
 /// read, is not a sheared run (D, Q or imported), or has no snapshot to show.
 std::shared_ptr<AnalogyRun> loadAnalogyRun(const std::string& path) {
   auto r = std::make_shared<AnalogyRun>();
-  r->path = path;
-  try {
-    r->run = io::readUsableRunFile(path);
-  } catch (const std::exception& e) {
-    throw SettingError(std::string("file: ") + e.what());
-  }
+  readLessonRunFile(*r, path, true);
   const std::string& proc = r->run.params.control.procedure;
   if (proc != "D" && proc != "Q" && proc != "imported")
     throw SettingError("file: " + path + " is a procedure-" + proc + " run; the analogy needs a sheared one (D or Q)");
   if (r->run.snapshots.empty() || r->run.series.size() < 3)
     throw SettingError("file: " + path + " needs snapshots and a series (shear with --snapshot-every-strain)");
-  r->law = std::make_unique<ContactLaw>(materialDef(r->run.params.material));
   try {
     app::AnalysisOptions o;
     o.microstructure = false;
@@ -213,11 +204,6 @@ class AnalogyLesson : public Lesson {
            "camera (oblique|front|side|top), orbit (deg), zoom";
   }
 
-  void Start() override {
-    sim_.start([this] { tick(); });
-    Reset();
-  }
-
   void Reset() override {
     AnalogySettings s = pending_;
     std::shared_ptr<const AnalogyRun> file = s.file.empty() ? nullptr : file_;
@@ -343,7 +329,7 @@ class AnalogyLesson : public Lesson {
 
  private:
   // ---- worker side ----
-  void tick() {
+  void Tick() override {
     if (fileW_) return tickFile();
     if (!run_.sys) return;
     run_.tick();

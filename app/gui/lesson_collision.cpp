@@ -61,10 +61,6 @@ class CollisionLesson : public Lesson {
             {"velocity", settingNumber(pending_.velocity)}};
   }
   std::string Keys() const override { return "kappa (κ), zeta (ζ, 0..2), velocity (impact speed V, 1e-4..1)"; }
-  void Start() override {
-    sim_.start([this] { tick(); });
-    Reset();
-  }
   void Reset() override {
     CollisionSettings s = pending_;
     sim_.post([this, s] { compute(s); });
@@ -118,12 +114,8 @@ class CollisionLesson : public Lesson {
     drawAnimation(f, anim, d, fs);
     // Contact history: F_N(t) and h(t), normalised, with the current instant marked.
     {
-      render::PlotDef p;
-      p.rect = hist;
-      p.fontSize = fs;
-      p.title = "During the contact";
-      p.x.label = "t / contact time";
-      p.y.label = "normalised";
+      render::PlotDef p =
+          panelPlot(hist, fs, "During the contact", "t / contact time", "normalised");
       p.legend = render::Legend::TopRight;
       render::Curve cf, ch;
       cf.color = kRed, cf.label = "F_N / max F_N";
@@ -141,12 +133,8 @@ class CollisionLesson : public Lesson {
       if (u >= 0 && u <= 1) f.line(pa.map(u, pa.y0), pa.map(u, pa.y1), kInk, 1.5f, pa.area);
     }
     {
-      render::PlotDef p;
-      p.rect = pv;
-      p.fontSize = fs;
-      p.title = "e_N against impact speed (one curve per ζ)";
-      p.x.label = "log₁₀ V";
-      p.y.label = "e_N";
+      render::PlotDef p =
+          panelPlot(pv, fs, "e_N against impact speed (one curve per ζ)", "log₁₀ V", "e_N");
       p.y.autoRange = false, p.y.min = 0, p.y.max = 1.05;
       p.legend = render::Legend::TopRight;
       const render::Rgba cols[] = {kBlue, kGreen, kOrange, kRed, kInk};
@@ -164,12 +152,8 @@ class CollisionLesson : public Lesson {
       f.line(pa.map(lv, 0), pa.map(lv, 1.05), kGrey, 1.2f, pa.area);
     }
     {
-      render::PlotDef p;
-      p.rect = pz;
-      p.fontSize = fs;
-      p.title = fmt("e_N against ζ at V = %g", d.s.velocity);
-      p.x.label = "ζ";
-      p.y.label = "e_N";
+      render::PlotDef p =
+          panelPlot(pz, fs, fmt("e_N against ζ at V = %g", d.s.velocity), "ζ", "e_N");
       p.y.autoRange = false, p.y.min = 0, p.y.max = 1.05;
       p.legend = render::Legend::TopRight;
       render::Curve c, paper, you;
@@ -276,7 +260,7 @@ class CollisionLesson : public Lesson {
     }
   }
 
-  void tick() {
+  void Tick() override {
     anim_ += 1.0 / 60;
     if (anim_ >= kCycle) anim_ -= kCycle;
     if (current_.valid) {

@@ -179,6 +179,15 @@ class FrictionLesson : public Lesson {
     }
   }
 
+  std::string Keys() const override {
+    return "n (50..4000), kappa (κ), zeta (ζ), seed, phi0, ladder (I values, e.g. 0.1,0.03,0.01: "
+           "sheared in turn from one\n"
+           "packing), strain (per I, 0.1..20), speed (steps per tick), threads, runs (run files or "
+           "folders, e.g. a sweep's\n"
+           "runs/: their points are shown too; a procedure-Q run gives the I = 0 point), live "
+           "(off: only the files' points, no simulation)";
+  }
+
   SettingList Settings() const override {
     const ShearSettings& s = pending_.shear;
     std::string ladder, runs;
@@ -193,17 +202,6 @@ class FrictionLesson : public Lesson {
     l.push_back({"live", settingBool(pending_.live)});
     if (!runs.empty()) l.push_back({"runs", runs});
     return l;
-  }
-
-  std::string Keys() const override {
-    return "n (50..4000), kappa (κ), zeta (ζ), seed, phi0, ladder (I values, e.g. 0.1,0.03,0.01: sheared in turn from one\n"
-           "packing), strain (per I, 0.1..20), speed (steps per tick), threads, runs (run files or folders, e.g. a sweep's\n"
-           "runs/: their points are shown too; a procedure-Q run gives the I = 0 point), live (off: only the files' points, no simulation)";
-  }
-
-  void Start() override {
-    sim_.start([this] { tick(); });
-    Reset();
   }
 
   void Reset() override {
@@ -244,7 +242,7 @@ class FrictionLesson : public Lesson {
   }
 
   // ---- worker side ----
-  void tick();
+  void Tick() override;
   void publish(bool force);
   io::RunData runData() const;
 
@@ -279,7 +277,7 @@ io::RunData FrictionLesson::runData() const {
   return d;
 }
 
-void FrictionLesson::tick() {
+void FrictionLesson::Tick() {
   if (settingsW_.live && !run_.sys) return;  // before the first Reset has reached the worker
   if (!settingsW_.live || rung_ >= settingsW_.ladder.size()) {
     publish(true);
@@ -422,14 +420,10 @@ void FrictionLesson::drawLawPlot(render::Frame& f, const render::Rect& r, bool m
   using render::Curve;
   const int k = paper::kappaLevel(settings_.shear.run.material.kappa);
   const FrictionData& d = shown_;
-  render::PlotDef p;
-  p.rect = r;
-  p.fontSize = fs;
-  p.title = mu ? fitTitle({"μ*(I): friction of frictionless beads (Eq. 12)", "μ*(I), Eq. 12"}, fs, r.w - fs)
-               : fitTitle({"Φ(I): no dilatancy (Eq. 17)", "Φ(I), Eq. 17"}, fs, r.w - fs);
-  p.x.label = "inertial number I";
+  const std::string title = mu ? fitTitle({"μ*(I): friction of frictionless beads (Eq. 12)", "μ*(I), Eq. 12"}, fs, r.w - fs)
+                               : fitTitle({"Φ(I): no dilatancy (Eq. 17)", "Φ(I), Eq. 17"}, fs, r.w - fs);
+  render::PlotDef p = panelPlot(r, fs, title, "inertial number I", mu ? "μ*" : "Φ");
   p.x.log = true;
-  p.y.label = mu ? "μ*" : "Φ";
   double lo = 1e-3, hi = 0.5;
   for (const LawPoint& q : d.points)
     if (!q.quasistatic) lo = std::min(lo, 0.5 * q.inertia), hi = std::max(hi, 2 * q.inertia);
@@ -498,12 +492,9 @@ void FrictionLesson::drawStrainPlot(render::Frame& f, const render::Rect& r, flo
     placeholder(f, r, "Φ against strain", d.phase == 'O' ? "procedure O: compressing the gas" : "no sheared run yet", fs);
     return;
   }
-  render::PlotDef p;
-  p.rect = r;
-  p.fontSize = fs;
-  p.title = fitTitle({"Φ(γ) at each I: the inertial dilation", "Φ(γ) at each I"}, fs, r.w - fs);
-  p.x.label = "strain γ";
-  p.y.label = "Φ";
+  render::PlotDef p = panelPlot(
+      r, fs, fitTitle({"Φ(γ) at each I: the inertial dilation", "Φ(γ) at each I"}, fs, r.w - fs),
+      "strain γ", "Φ");
   const render::Rgba colors[] = {kRed, kOrange, kBlue, kGreen, kInk, kGrey, kRed, kBlue};
   double gmax = settings_.shear.run.control.targetStrain;
   for (size_t c = 0; c < d.curves.size(); ++c) {

@@ -32,24 +32,14 @@ namespace {
 /// Playback rate at speed 1× [snapshots per wall-clock second].
 constexpr double kSnapshotsPerSecond = 4;
 
-struct ReplayFile {
-  std::string path;
-  io::RunData run;
-  std::unique_ptr<ContactLaw> law;
-};
+using ReplayFile = LessonRunFile;
 
 /// Reads a run file for replay; SettingError (one line) if it cannot be read or has no snapshot.
 std::shared_ptr<ReplayFile> loadReplay(const std::string& path) {
   auto r = std::make_shared<ReplayFile>();
-  r->path = path;
-  try {
-    r->run = io::readRunFile(path);
-  } catch (const std::exception& e) {
-    throw SettingError(std::string("file: ") + e.what());
-  }
+  readLessonRunFile(*r, path, false);
   if (r->run.snapshots.empty())
     throw SettingError("file: " + path + " has no snapshots to replay (shear with --snapshot-every-strain, or a packing)");
-  r->law = std::make_unique<ContactLaw>(materialDef(r->run.params.material));
   return r;
 }
 

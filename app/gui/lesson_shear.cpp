@@ -2,16 +2,17 @@
 // random close packing) runs first, then procedure D (constant inertial number I) or S
 // (stepwise imposed shear stress). The worker thread owns the System; the UI receives a
 // ShearData (analysed snapshot, series, band columns, averages) at the sync point.
+#include <imgui.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
 
-#include <imgui.h>
-
 #include "beadpack/analysis/run_analysis.h"
 #include "beadpack/procedures.h"
 #include "beadpack/reference/paper.h"
+#include "beadpack/reference/units.h"
 #include "beadpack/render/plot.h"
 #include "beadpack/render/views.h"
 #include "gui_util.h"
@@ -115,7 +116,7 @@ class ShearLesson : public Lesson {
 
   void Start() override {
     settings_ = pending_;
-    sim_.start([this] { tick(); });
+    sim_.start([this] { Tick(); });
     post(settings_);
   }
 
@@ -327,7 +328,7 @@ class ShearLesson : public Lesson {
   }
 
   // ---- worker side ----
-  void tick() {
+  void Tick() override {
     if (!run_.sys) return;
     run_.tick();
     // The band map's columns: the same field and slice width as `beadpack render --view
@@ -417,9 +418,8 @@ class ShearLesson : public Lesson {
   }
 
   static double packingFraction(const ShearData& d) {
-    const auto& L = d.view->snapshot.cell;
-    double vol = L.L[0] * L.L[1] * L.L[2];
-    return double(d.view->snapshot.positions.size()) * M_PI / 6.0 / vol;
+    const Snapshot& s = d.view->snapshot;
+    return units::packingFraction(double(s.positions.size()), s.cell.volume());
   }
 
   // Panel i of three side by side in r (its background drawn): a plot filling it.
@@ -427,9 +427,7 @@ class ShearLesson : public Lesson {
     const float gap = 0.5f * fs, w = (r.w - 2 * gap) / 3;
     const render::Rect pr{r.x + float(i) * (w + gap), r.y, w, r.h};
     panelBackground(f, pr);
-    render::PlotDef p;
-    p.rect = pr;
-    p.fontSize = fs;
+    render::PlotDef p = panelPlot(pr, fs);
     return p;
   }
 

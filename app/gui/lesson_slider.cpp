@@ -165,11 +165,6 @@ class SliderLesson : public Lesson {
            "drawn_points (the drawn profile: 8 heights h0,...,h7 over one period)";
   }
 
-  void Start() override {
-    sim_.start([this] { tick(); });
-    Reset();
-  }
-
   void Reset() override {
     cancel_ = true;  // stop a sweep in progress
     SliderSettings s = pending_;
@@ -307,12 +302,8 @@ class SliderLesson : public Lesson {
                     const std::vector<double>& ys, const render::Rgba& c) {
       Rect pr{x, by, w, bh};
       panelBackground(f, pr);
-      render::PlotDef p;
-      p.rect = pr;
-      p.fontSize = fs;
-      p.x.label = "time t / √(Mλ/W)";
-      p.y.label = ylab;
-      p.title = fitTitle(titles, fs, titleRoom(p));
+      render::PlotDef p = panelPlot(pr, fs, "", "time t / √(Mλ/W)", ylab);
+      p.title = fitTitle(titles, fs, titleRoom(p));  // the room the labels leave
       p.legend = render::Legend::None;
       render::Curve cv;
       cv.x = xs, cv.y = ys, cv.color = c;
@@ -335,11 +326,7 @@ class SliderLesson : public Lesson {
   /// limit μ_D → total rise / λ marked. Before a sweep the lines alone show μ_S > μ_D.
   static void drawFriction(render::Frame& f, const render::Rect& pr, const SliderData& d, float fs) {
     panelBackground(f, pr);
-    render::PlotDef p;
-    p.rect = pr;
-    p.fontSize = fs;
-    p.x.label = "log₁₀ I_toy";  // I_toy = (V/λ)√(MH/W) (docs/gui.md)
-    p.y.label = "μ";
+    render::PlotDef p = panelPlot(pr, fs, "", "log₁₀ I_toy", "μ");  // I_toy = (V/λ)√(MH/W) (docs/gui.md)
     p.title = fitTitle({"μ_S and μ_D vs speed", "μ_S, μ_D vs speed", "μ_S, μ_D"}, fs, titleRoom(p));
     // Room above μ_S for its label; zero at the bottom; lines labelled at their ends (no
     // legend over the data).
@@ -446,7 +433,7 @@ class SliderLesson : public Lesson {
     publish();
   }
 
-  void tick() {
+  void Tick() override {
     auto now = std::chrono::steady_clock::now();
     double wall = std::min(0.05, std::chrono::duration<double>(now - last_).count());
     last_ = now;
