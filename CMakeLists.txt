@@ -48,6 +48,12 @@ configure_file(cmake/version.h.in ${CMAKE_BINARY_DIR}/generated/beadpack/version
 add_library(beadpack_version INTERFACE)
 target_include_directories(beadpack_version INTERFACE ${CMAKE_BINARY_DIR}/generated)
 
+# A layer's static library: its sources, its public headers in include/ and private ones in src/.
+function(beadpack_layer_library name)
+  add_library(${name} STATIC ${ARGN})
+  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+endfunction()
+
 # The paper's tables and fit laws, and the reduced units (header-only, no dependencies).
 add_subdirectory(reference)
 set(BEADPACK_FUZZ_ENGINE "" CACHE FILEPATH

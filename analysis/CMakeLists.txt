@@ -2,11 +2,10 @@
 # the step (the coarse-grained velocity field, shear localization, the run analysis behind
 # `beadpack analyze`). No GL, no HDF5, no JSON: the layer between the engine and io/render/app
 # (docs/ARCHITECTURE.md).
-add_library(beadpack_analysis STATIC
+beadpack_layer_library(beadpack_analysis
   src/velocity_field.cpp
   src/localization.cpp
   src/run_analysis.cpp
   src/stress_drops.cpp
 )
-target_include_directories(beadpack_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(beadpack_analysis PUBLIC beadpack_engine PRIVATE beadpack_warnings)

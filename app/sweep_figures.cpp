@@ -49,14 +49,8 @@ FigureSeries ourCurve(const std::function<double(double)>& f, double lo, double 
 /// A log-x report figure (the common set-up of Figs. 6-16).
 Figure logFigure(const fs::path& file, const std::string& title, const std::string& xLabel,
                  const std::string& yLabel, const std::string& legend) {
-  Figure f;
-  f.file = file.string();
-  f.title = title;
-  f.xLabel = xLabel;
-  f.yLabel = yLabel;
-  f.xLog = true;
-  f.legend = legend;
-  return f;
+  return {.file = file.string(), .title = title, .xLabel = xLabel, .yLabel = yLabel, .xLog = true, .legend = legend,
+          .series = {}};
 }
 
 /// What every figure shares: the folder's points, the I range of the curves, the size whose

@@ -1,5 +1,5 @@
 # beadpack_engine: the DEM physics. Links no GL, GLFW, ImGui or HDF5.
-add_library(beadpack_engine STATIC
+beadpack_layer_library(beadpack_engine
   src/cell.cpp
   src/neighbor_list.cpp
   src/system.cpp
@@ -15,8 +15,6 @@ add_library(beadpack_engine STATIC
   src/quasistatic.cpp
   src/run_description.cpp
 )
-target_include_directories(beadpack_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 find_package(Eigen3 REQUIRED NO_MODULE)
 # Google Highway (Debian libhwy-dev): the contact kernel and the Gear passes are compiled for AVX-512,
 # AVX2 and SSE4 in one portable binary and dispatched at run time (src/contact_kernel.cpp,

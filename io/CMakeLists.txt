@@ -1,15 +1,13 @@
 # beadpack_io: HDF5 run files laid out after H5MD 1.1. The only library that links HDF5.
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(nlohmann_json REQUIRED)
-add_library(beadpack_io STATIC
+beadpack_layer_library(beadpack_io
   src/hdf5_util.cpp
   src/run_file.cpp
   src/lammps.cpp
   src/export.cpp
   src/output_guard.cpp
 )
-target_include_directories(beadpack_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # The io headers include no HDF5 header; the HDF5 include path is public only so that
 # tests/test_run_file.cpp can craft foreign HDF5 files with the C API.
 target_include_directories(beadpack_io SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})

@@ -141,6 +141,10 @@ void expectSame(const io::RunDescription& a, const io::RunDescription& b) {
   EXPECT_BITS(a.control.targetStrain, b.control.targetStrain);
   EXPECT_BITS(a.control.tauStep, b.control.tauStep);
   EXPECT_EQ(a.control.stepBudget, b.control.stepBudget);
+  EXPECT_BITS(a.control.strainStep, b.control.strainStep);
+  EXPECT_BITS(a.control.forceTolerance, b.control.forceTolerance);
+  EXPECT_BITS(a.control.stressTolerance, b.control.stressTolerance);
+  EXPECT_BITS(a.control.moveThreshold, b.control.moveThreshold);
   EXPECT_EQ(a.output.sampleEvery, b.output.sampleEvery);
   EXPECT_BITS(a.output.snapshotEveryStrain, b.output.snapshotEveryStrain);
   EXPECT_EQ(a.threads, b.threads);

@@ -107,63 +107,40 @@ uint64_t defaultStepBudget(const std::string& procedure) {
   return 0;
 }
 
+// The engine's Def of each layer, from the description. Designated initializers: a field not
+// named keeps the Def's own default.
 MaterialDef materialDef(const RunDescription::Material& m) {
-  MaterialDef d;
-  d.stiffnessNumber = m.kappa;
-  d.viscousDamping = m.zeta;
-  d.dampingForm = m.damping == "tangent" ? DampingForm::Tangent : DampingForm::Secant;
-  d.clampTensile = m.clampTensile;
-  return d;
+  return {.stiffnessNumber = m.kappa, .viscousDamping = m.zeta,
+          .dampingForm = m.damping == "tangent" ? DampingForm::Tangent : DampingForm::Secant,
+          .clampTensile = m.clampTensile};
 }
 
 SystemDef systemDef(const RunDescription& r) {
-  SystemDef d;
-  d.material = materialDef(r.material);
-  d.timeStepFactor = r.cell.timeStepFactor;
-  d.cellMassFactor = r.cell.cellMassFactor;
-  d.skin = r.cell.skin;
-  d.threads = r.threads;
-  return d;
+  return {.material = materialDef(r.material), .timeStepFactor = r.cell.timeStepFactor,
+          .cellMassFactor = r.cell.cellMassFactor, .skin = r.cell.skin, .threads = r.threads};
 }
 
 AssembleDef assembleDef(const RunDescription& r) {
-  AssembleDef a;
-  a.n = r.cell.n;
-  a.phi0 = r.cell.phi0;
-  a.seed = r.cell.seed;
-  a.pressure = r.control.pressure;
-  a.maxSteps = r.control.stepBudget;
-  return a;
+  return {.n = r.cell.n, .phi0 = r.cell.phi0, .seed = r.cell.seed, .pressure = r.control.pressure,
+          .maxSteps = r.control.stepBudget, .criteria = {}};
 }
 
 ShearDef shearDef(const RunDescription& r) {
-  ShearDef d;
-  d.inertia = r.control.inertia;
-  d.sigma22 = r.control.pressure;
-  d.targetStrain = r.control.targetStrain;
-  d.sampleEvery = r.output.sampleEvery;
-  d.snapshotEveryStrain = r.output.snapshotEveryStrain;
-  return d;
+  return {.inertia = r.control.inertia, .sigma22 = r.control.pressure, .targetStrain = r.control.targetStrain,
+          .sampleEvery = r.output.sampleEvery, .snapshotEveryStrain = r.output.snapshotEveryStrain};
 }
 
 StaticDef staticDef(const RunDescription& r) {
-  StaticDef d;
-  d.pressure = r.control.pressure;
-  d.tauStep = r.control.tauStep;
-  if (r.control.stepBudget > 0) d.maxStepsPerIncrement = r.control.stepBudget;
-  return d;
+  const uint64_t budget = r.control.stepBudget > 0 ? r.control.stepBudget : StaticDef{}.maxStepsPerIncrement;
+  return {.pressure = r.control.pressure, .tauStep = r.control.tauStep, .maxStepsPerIncrement = budget,
+          .criteria = {}};
 }
 
 QuasistaticDef quasistaticDef(const RunDescription& r) {
-  QuasistaticDef d;
-  d.sigma22 = r.control.pressure;
-  d.strainStep = r.control.strainStep;
-  d.targetStrain = r.control.targetStrain;
-  d.maxIterations = r.control.stepBudget;
-  d.criteria.force = r.control.forceTolerance;
-  d.criteria.stress = r.control.stressTolerance;
-  d.moveThreshold = r.control.moveThreshold;
-  return d;
+  const RunDescription::Control& c = r.control;
+  return {.sigma22 = c.pressure, .strainStep = c.strainStep, .targetStrain = c.targetStrain,
+          .maxIterations = c.stepBudget, .criteria = {.force = c.forceTolerance, .stress = c.stressTolerance},
+          .fire = {}, .moveThreshold = c.moveThreshold};
 }
 
 }  // namespace bp

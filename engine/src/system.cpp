@@ -204,14 +204,11 @@ double System::packingFraction() const {
 template <bool Predict>
 void System::kinematicsRange(const PeriodicCell& c, uint32_t b, uint32_t e, KinematicSums& acc) {
   if (predictFn_) {
-    kernel::GearArgs g;
-    gearArgs(c, b, e, g);
     kernel::KinematicOut out;
-    predictFn_(g, Predict, out);
-    KinematicSums a;
-    for (int k = 0; k < 3; ++k) a.u[k] = out.u[k];
-    for (int k = 0; k < 6; ++k) a.uu[k] = out.uu[k];
-    acc = a;
+    predictFn_(gearArgs(c, b, e), Predict, out);
+    acc = KinematicSums{};
+    std::copy_n(out.u, 3, acc.u);
+    std::copy_n(out.uu, 6, acc.uu);
     return;
   }
   const double idt = 1.0 / dt_;
@@ -345,14 +342,9 @@ void System::forceRowsSimd(int q, ContactSums& acc) {
 template <bool Correct>
 void System::reduceRange(const PeriodicCell& c, uint32_t b, uint32_t e, CorrectorMax& acc) {
   if (correctFn_) {
-    kernel::GearArgs g;
-    gearArgs(c, b, e, g);
     kernel::CorrectorOut out;
-    correctFn_(g, Correct, out);
-    CorrectorMax a;
-    a.force2 = out.force2;
-    a.disp2 = out.disp2;
-    acc = a;
+    correctFn_(gearArgs(c, b, e), Correct, out);
+    acc = CorrectorMax{.force2 = out.force2, .disp2 = out.disp2};
     return;
   }
   const int T = int(fbuf_.size());
@@ -384,7 +376,8 @@ void System::reduceRange(const PeriodicCell& c, uint32_t b, uint32_t e, Correcto
 }
 
 // The arguments of the dispatched Gear passes (gear_kernel.cpp) for beads [b, e) of the cell c.
-void System::gearArgs(const PeriodicCell& c, uint32_t b, uint32_t e, kernel::GearArgs& g) {
+kernel::GearArgs System::gearArgs(const PeriodicCell& c, uint32_t b, uint32_t e) {
+  kernel::GearArgs g;
   for (int a = 0; a < 3; ++a) {
     g.s[a] = s_[a].data();
     g.s1[a] = s1_[a].data();
@@ -405,6 +398,7 @@ void System::gearArgs(const PeriodicCell& c, uint32_t b, uint32_t e, kernel::Gea
   g.halfDt2 = 0.5 * dt_ * dt_;
   g.b = b;
   g.e = e;
+  return g;
 }
 
 void System::finishObservables(const PeriodicCell& c, const std::vector<KinematicSums>& kin,
@@ -790,28 +784,16 @@ size_t System::memoryBytes() const {
 }
 
 SystemState System::state() const {
-  SystemState st;
-  st.n = n_;
-  st.id = id_;
+  std::array<std::vector<double>, 12> gear;
   for (int a = 0; a < 3; ++a) {
-    st.gear[a] = s_[a];
-    st.gear[3 + a] = s1_[a];
-    st.gear[6 + a] = s2_[a];
-    st.gear[9 + a] = s3_[a];
+    gear[a] = s_[a];
+    gear[3 + a] = s1_[a];
+    gear[6 + a] = s2_[a];
+    gear[9 + a] = s3_[a];
   }
-  st.edges = edge_;
-  st.offset = offset_;
-  st.time = time_;
-  st.dt = dt_;
-  st.strain = strain_;
-  st.steps = steps_;
-  st.control = control_;
-  st.listPositions = sb_;
-  st.listEdges = Lbuild_;
-  st.listOffset = offsetBuild_;
-  st.listMaxDisp2 = maxDisp2_;
-  st.rebuilds = rebuilds_;
-  return st;
+  return {.n = n_, .id = id_, .gear = std::move(gear), .edges = edge_, .offset = offset_, .time = time_, .dt = dt_,
+          .strain = strain_, .steps = steps_, .control = control_, .listPositions = sb_, .listEdges = Lbuild_,
+          .listOffset = offsetBuild_, .listMaxDisp2 = maxDisp2_, .rebuilds = rebuilds_};
 }
 
 uint64_t System::stateHash() const {

@@ -240,7 +240,7 @@ struct AttrReader {
 };
 
 // The attributes of /checkpoint (the SystemState's clock and list bookkeeping) and of
-// /procedure_s (the StaticDef, then the StaticDriverState). S is the struct, const for the
+// /procedure_s (the StaticDef, then the StaticDriverState). The struct is const for the
 // writer.
 template <class S, class V>
 void forEachCheckpointAttr(S& st, V&& v) {
@@ -255,8 +255,12 @@ void forEachCheckpointAttr(S& st, V&& v) {
   v("list_max_disp2", st.listMaxDisp2, false);
 }
 
-template <class S, class V>
-void forEachStaticDefAttr(S& d, V&& v) {
+// P is RunData::StaticProgress: the StaticDef's attributes, then the driver state's.
+// stop_at_crystal is optional: files from before the opt-in rule ran without it.
+template <class P, class V>
+void forEachStaticProgressAttr(P& sp, V&& v) {
+  auto& d = sp.def;
+  auto& st = sp.state;
   v("tau_step", d.tauStep, false);
   v("pressure", d.pressure, false);
   v("max_steps_per_increment", d.maxStepsPerIncrement, false);
@@ -265,11 +269,7 @@ void forEachStaticDefAttr(S& d, V&& v) {
   v("max_strain_per_increment", d.maxStrainPerIncrement, false);
   v("flow_strain", d.flowStrain, false);
   v("crystal_threshold", d.crystalThreshold, false);
-  v("stop_at_crystal", d.stopAtCrystal, true);  // files from before the opt-in rule ran without it
-}
-
-template <class S, class V>
-void forEachStaticStateAttr(S& st, V&& v) {
+  v("stop_at_crystal", d.stopAtCrystal, true);
   v("k", st.k, false);
   v("increment_open", st.incrementOpen, false);
   v("increment_start_step", st.incrementStartStep, false);
@@ -335,9 +335,8 @@ void writeCheckpoint(hid_t file, const SystemState& st) {
 
 void writeStaticProgress(hid_t file, const RunData::StaticProgress& sp) {
   Handle g = h5::createGroup(file, "procedure_s");
-  forEachStaticDefAttr(sp.def, AttrWriter{g});
+  forEachStaticProgressAttr(sp, AttrWriter{g});
   const StaticDriverState& st = sp.state;
-  forEachStaticStateAttr(st, AttrWriter{g});
   const size_t K = st.log.size();
   std::vector<double> tau, s0, s1, fcc, hcp;
   std::vector<uint64_t> steps;
@@ -364,12 +363,11 @@ void writeStaticProgress(hid_t file, const RunData::StaticProgress& sp) {
 RunData::StaticProgress readStaticProgress(hid_t file) {
   Handle g = h5::openGroup(file, "/procedure_s");
   RunData::StaticProgress sp;
-  StaticDef& d = sp.def;
-  forEachStaticDefAttr(d, AttrReader{g});
+  forEachStaticProgressAttr(sp, AttrReader{g});
+  const StaticDef& d = sp.def;
   for (double v : {d.tauStep, d.pressure, d.maxTau, d.flowStrain, d.crystalThreshold, d.maxStrainPerIncrement})
     if (!std::isfinite(v) || v < 0) throw Error("/procedure_s: a driver setting is negative or not finite");
   StaticDriverState& st = sp.state;
-  forEachStaticStateAttr(st, AttrReader{g});
   std::vector<hsize_t> shape;
   std::vector<double> tau = h5::readDataset<double>(g, "tau", {-1}, &shape);
   const long long K = (long long)shape[0];

@@ -127,39 +127,33 @@ layout(location = 1) in vec4 sphere;   // centre, radius
 layout(location = 2) in vec4 color;
 uniform mat4 view;
 uniform mat4 proj;
-out vec3 vCentre;
-out float vRadius;
-out vec3 vPos;
-out vec4 vColor;
+out Sphere { vec3 centre; float radius; vec3 pos; vec4 color; } v;  // to the fragment shader
 void main() {
   vec3 c = (view * vec4(sphere.xyz, 1.0)).xyz;
   float r = sphere.w;
   // A quad facing the eye in front of the sphere: it covers the perspective silhouette.
   vec3 p = c + vec3(corner * r * 1.08, r);
-  vCentre = c; vRadius = r; vPos = p; vColor = color;
+  v.centre = c; v.radius = r; v.pos = p; v.color = color;
   gl_Position = proj * vec4(p, 1.0);
 }
 )";
 const char* kSphereFs = R"(#version 330 core
-in vec3 vCentre;
-in float vRadius;
-in vec3 vPos;
-in vec4 vColor;
+in Sphere { vec3 centre; float radius; vec3 pos; vec4 color; } v;
 uniform mat4 proj;
 out vec4 frag;
 void main() {
-  vec3 d = normalize(vPos);          // ray from the eye (origin of view space)
-  float b = dot(d, vCentre);
-  float disc = b * b - dot(vCentre, vCentre) + vRadius * vRadius;
+  vec3 d = normalize(v.pos);          // ray from the eye (origin of view space)
+  float b = dot(d, v.centre);
+  float disc = b * b - dot(v.centre, v.centre) + v.radius * v.radius;
   if (disc < 0.0) discard;
   vec3 hit = d * (b - sqrt(disc));
-  vec3 n = (hit - vCentre) / vRadius;
+  vec3 n = (hit - v.centre) / v.radius;
   vec3 l = normalize(vec3(0.35, 0.75, 0.55));
   float diff = max(dot(n, l), 0.0);
   float spec = pow(max(dot(reflect(-l, n), -d), 0.0), 40.0);
   vec4 clip = proj * vec4(hit, 1.0);
   gl_FragDepth = 0.5 * clip.z / clip.w + 0.5;
-  frag = vec4(vColor.rgb * (0.38 + 0.62 * diff) + vec3(0.22 * spec), 1.0);
+  frag = vec4(v.color.rgb * (0.38 + 0.62 * diff) + vec3(0.22 * spec), 1.0);
 }
 )";
 const char* kTubeVs = R"(#version 330 core
@@ -169,8 +163,7 @@ layout(location = 2) in vec3 endB;
 layout(location = 3) in vec4 color;
 uniform mat4 view;
 uniform mat4 proj;
-out float vSide;
-out vec4 vColor;
+out Tube { float side; vec4 color; } v;  // to the fragment shader
 void main() {
   vec3 a = (view * vec4(endA.xyz, 1.0)).xyz;
   vec3 b = (view * vec4(endB, 1.0)).xyz;
@@ -179,18 +172,17 @@ void main() {
   float len = length(side);
   side = len > 1e-12 ? side / len : vec3(1.0, 0.0, 0.0);
   p += side * corner.y * endA.w;
-  vSide = corner.y; vColor = color;
+  v.side = corner.y; v.color = color;
   gl_Position = proj * vec4(p, 1.0);
 }
 )";
 const char* kTubeFs = R"(#version 330 core
-in float vSide;
-in vec4 vColor;
+in Tube { float side; vec4 color; } v;
 out vec4 frag;
 void main() {
-  float s = sqrt(max(0.0, 1.0 - vSide * vSide));  // cosine of the cylinder normal to the eye
-  float hl = pow(max(0.0, 1.0 - abs(vSide + 0.35)), 12.0);
-  frag = vec4(vColor.rgb * (0.45 + 0.55 * s) + vec3(0.18 * hl), 1.0);
+  float s = sqrt(max(0.0, 1.0 - v.side * v.side));  // cosine of the cylinder normal to the eye
+  float hl = pow(max(0.0, 1.0 - abs(v.side + 0.35)), 12.0);
+  frag = vec4(v.color.rgb * (0.45 + 0.55 * s) + vec3(0.18 * hl), 1.0);
 }
 )";
 const char* k2dVs = R"(#version 330 core
@@ -198,22 +190,20 @@ layout(location = 0) in vec2 pos;    // pixels, y down
 layout(location = 1) in vec4 color;
 layout(location = 2) in vec2 uv;
 uniform vec2 size;
-out vec4 vColor;
-out vec2 vUv;
+out Flat { vec4 color; vec2 uv; } v;  // to the fragment shader
 void main() {
-  vColor = color; vUv = uv;
+  v.color = color; v.uv = uv;
   gl_Position = vec4(2.0 * pos.x / size.x - 1.0, 1.0 - 2.0 * pos.y / size.y, 0.0, 1.0);
 }
 )";
 const char* k2dFs = R"(#version 330 core
-in vec4 vColor;
-in vec2 vUv;
+in Flat { vec4 color; vec2 uv; } v;
 uniform int textured;
 uniform sampler2D atlas;
 out vec4 frag;
 void main() {
-  float a = textured == 1 ? texture(atlas, vUv).r : 1.0;
-  frag = vec4(vColor.rgb, vColor.a * a);
+  float a = textured == 1 ? texture(atlas, v.uv).r : 1.0;
+  frag = vec4(v.color.rgb, v.color.a * a);
 }
 )";
 
@@ -263,18 +253,23 @@ struct GlRenderer::Impl {
     gl.DeleteProgram(prog2d);
   }
 
+  // Throws GlError with the driver's log on one line when `status` (a shader's compile or a
+  // program's link status, read with getiv) is false.
+  template <class GetIv, class GetLog>
+  static void requireStatus(GLuint object, GLenum status, GetIv getiv, GetLog getLog, const char* what) {
+    GLint ok = 0;
+    getiv(object, status, &ok);
+    if (ok) return;
+    char log[2048] = {};
+    getLog(object, sizeof log, nullptr, log);
+    for (char& c : log) if (c == '\n') c = ' ';
+    throw GlError(std::string(what) + log);
+  }
   GLuint shader(GLenum type, const char* src) {
     GLuint s = gl.CreateShader(type);
     gl.ShaderSource(s, 1, &src, nullptr);
     gl.CompileShader(s);
-    GLint ok = 0;
-    gl.GetShaderiv(s, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-      char log[2048] = {};
-      gl.GetShaderInfoLog(s, sizeof log, nullptr, log);
-      for (char& c : log) if (c == '\n') c = ' ';
-      throw GlError(std::string("shader compile error: ") + log);
-    }
+    requireStatus(s, GL_COMPILE_STATUS, gl.GetShaderiv, gl.GetShaderInfoLog, "shader compile error: ");
     return s;
   }
   GLuint program(const char* vs, const char* fs) {
@@ -285,13 +280,7 @@ struct GlRenderer::Impl {
     gl.LinkProgram(p);
     gl.DeleteShader(v);
     gl.DeleteShader(f);
-    GLint ok = 0;
-    gl.GetProgramiv(p, GL_LINK_STATUS, &ok);
-    if (!ok) {
-      char log[2048] = {};
-      gl.GetProgramInfoLog(p, sizeof log, nullptr, log);
-      throw GlError(std::string("shader link error: ") + log);
-    }
+    requireStatus(p, GL_LINK_STATUS, gl.GetProgramiv, gl.GetProgramInfoLog, "shader link error: ");
     return p;
   }
 

@@ -191,7 +191,7 @@ class System {
   void kinematicsRange(const PeriodicCell& c, uint32_t b, uint32_t e, KinematicSums& acc);
   void forceRows(const ImageTable& S, const ImageTable& V, int part, ContactSums& acc);
   void forceRowsSimd(int part, ContactSums& acc);
-  void gearArgs(const PeriodicCell& c, uint32_t b, uint32_t e, kernel::GearArgs& g);
+  kernel::GearArgs gearArgs(const PeriodicCell& c, uint32_t b, uint32_t e);
   template <bool Correct>
   void reduceRange(const PeriodicCell& c, uint32_t b, uint32_t e, CorrectorMax& acc);
   template <bool Integrate>
