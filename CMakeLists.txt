@@ -66,7 +66,7 @@ if(BEADPACK_FUZZ AND BEADPACK_FUZZ_ENGINE)
   add_library(beadpack_engine STATIC IMPORTED GLOBAL)
   set_target_properties(beadpack_engine PROPERTIES IMPORTED_LOCATION ${BEADPACK_FUZZ_ENGINE}
                         INTERFACE_INCLUDE_DIRECTORIES ${CMAKE_CURRENT_SOURCE_DIR}/engine/include
-                        INTERFACE_LINK_LIBRARIES "OpenMP::OpenMP_CXX;hwy::hwy")
+                        INTERFACE_LINK_LIBRARIES "OpenMP::OpenMP_CXX;hwy::hwy;beadpack_reference")
 else()
   add_subdirectory(engine)
 endif()

@@ -20,7 +20,7 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 # AVX2 and SSE4 in one portable binary and dispatched at run time (src/contact_kernel.cpp,
 # src/gear_kernel.cpp, include/beadpack/simd.h).
 find_package(hwy REQUIRED)
-target_link_libraries(beadpack_engine PUBLIC OpenMP::OpenMP_CXX PRIVATE beadpack_reference beadpack_warnings Eigen3::Eigen hwy::hwy)
+target_link_libraries(beadpack_engine PUBLIC OpenMP::OpenMP_CXX beadpack_reference PRIVATE beadpack_warnings Eigen3::Eigen hwy::hwy)
 # sqrt without errno: lets the contact kernel's sqrt be vectorised (results are unchanged:
 # IEEE sqrt either way; only the errno side effect for negative arguments is dropped).
 # No contraction into FMA: the SIMD paths (compiled with FMA available) must round exactly as

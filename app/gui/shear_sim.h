@@ -21,7 +21,7 @@ namespace bp::gui {
 // The GUI's own limits on top of the parameters' ranges (bp::parameterRange), docs/gui.md:
 inline constexpr unsigned kMaxBeads = 4000;  ///< a packing stays interactive
 inline constexpr unsigned kMinBeads = 50;
-inline constexpr unsigned long long kMinSBudget = 1000, kMaxSBudget = 50000000;  ///< S: steps per increment, up to the paper's 5e7
+inline constexpr unsigned long long kMinSBudget = 1000, kMaxSBudget = reference::kStaticStepBudget;  ///< S: steps per increment, up to the paper's (§II B 3)
 
 /// The run description of the shear lessons (N = 400 at I = 0.02 to strain 2, the classroom
 /// preset's; S with δτ = 0.02 P and 4e5 steps per increment); κ, ζ, the seed and Φ0 are the

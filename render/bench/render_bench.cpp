@@ -8,6 +8,7 @@
 #include <cstring>
 #include <string>
 
+#include "beadpack/reference/paper.h"
 #include "beadpack/render/image_io.h"
 #include "beadpack/render/offscreen.h"
 #include "beadpack/render/views.h"
@@ -47,7 +48,7 @@ int main(int argc, char** argv) {
     snap.velocities.push_back({0.01 * (q[1] - snap.cell.L[1] / 2) + 0.002 * (rng.uniform() - 0.5), 0, 0});
   }
   bp::MaterialDef mat;
-  mat.stiffnessNumber = 39000;
+  mat.stiffnessNumber = bp::reference::kKappa1;
   bp::render::SnapshotView sv = bp::render::analyseSnapshot(snap, bp::ContactLaw(mat), 20);
   std::vector<bp::render::BandColumn> bands;
   std::vector<bp::Sample> series;
@@ -63,7 +64,7 @@ int main(int argc, char** argv) {
     series.push_back(s);
   }
   bp::render::FrameData d;
-  d.info = {uint32_t(snap.positions.size()), 0.01, 39000, 0.98, "D"};
+  d.info = {uint32_t(snap.positions.size()), 0.01, bp::reference::kKappa1, 0.98, "D"};
   d.snapshot = &sv;
   d.bands = bands;
   d.series = series;

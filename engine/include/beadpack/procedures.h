@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "beadpack/measure.h"
+#include "beadpack/reference/paper.h"
 #include "beadpack/scene.h"
 #include "beadpack/system.h"
 
@@ -162,7 +163,7 @@ struct StaticDef {
   /// Budget per τ increment [steps]: the paper's 5×10⁷ (§II B 3). Nothing else ends an
   /// increment: a sample may flow a long way and re-jam at the same τ, which counts as
   /// equilibrium (the search §III E 1 describes).
-  uint64_t maxStepsPerIncrement = 50000000;
+  uint64_t maxStepsPerIncrement = reference::kStaticStepBudget;
   uint64_t checkEvery = 200;  ///< equilibrium test interval [steps]
   double maxTau = 2.0;        ///< stop raising τ beyond this [P] (safety)
   /// Opt-in rule the paper does not have: an increment whose strain grows by more than this

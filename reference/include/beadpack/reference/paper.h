@@ -18,6 +18,8 @@ inline constexpr double kKappa[2] = {kKappa1, kKappa2};
 /// The sizes of the paper's reference runs: Tables III, V, VI and IX are for N = 4000,
 /// Table VIII for N = 1372.
 inline constexpr unsigned kTable3N = 4000, kTable8N = 1372;
+/// Procedure S's budget per stress increment (§II B 3): 5×10⁷ time steps.
+inline constexpr unsigned long long kStaticStepBudget = 50000000;
 /// The paper fits Eqs. 12 and 17 for I ≤ 0.01 and notes that Eq. 12 is not accurate above.
 inline constexpr double kFitMaxInertia = 0.01;
 
