@@ -219,6 +219,10 @@ TEST(LammpsDump, BadFilesGiveOneLineErrors) {
             "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS xy xz yz pp pp pp\n"
             "0 5 0\n0 4 0.5\n0 4 0\nITEM: ATOMS id x y z\n1 1 1 1\n");
   expectOneLineError(scratch("xz.lammpstrj"));
+  // "ITEM: ATOMS" with nothing after it (found by fuzz_dump: it used to throw out_of_range).
+  writeFile(scratch("bareatoms.lammpstrj"), "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS pp pp pp\n"
+                                            "0 4\n0 4\n0 4\nITEM: ATOMS\n1 1 1 1\n");
+  expectOneLineError(scratch("bareatoms.lammpstrj"));
   writeFile(scratch("changingN.lammpstrj"), good + dumpFrame(1, 1, 4, 4, 4, 0, {{1, 1, 1, 1, 0, 0, 0}}));
   expectOneLineError(scratch("changingN.lammpstrj"));
   EXPECT_NO_THROW(io::readLammpsDump(scratch("good.lammpstrj"), 2));

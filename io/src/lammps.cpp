@@ -290,6 +290,11 @@ struct DumpReader {
   bool item(std::string_view expect) const {
     return line.rfind("ITEM: ", 0) == 0 && line.substr(6, expect.size()) == expect;
   }
+  /// What follows "ITEM: <expect> " on the line (empty when the line ends there).
+  std::string_view after(std::string_view expect) const {
+    const size_t n = 6 + expect.size() + 1;
+    return n < line.size() ? line.substr(n) : std::string_view{};
+  }
   [[noreturn]] void fail(const std::string& what) const { bp::io::fail(path, L.lineNo, what); }
 };
 
@@ -373,7 +378,7 @@ struct DumpColumns {
 DumpColumns readColumns(DumpReader& R, DumpFrame& fr) {
   R.need("ITEM: ATOMS");
   if (!R.item("ATOMS")) R.fail("expected 'ITEM: ATOMS'");
-  auto cols = fields(R.line.substr(12));
+  auto cols = fields(R.after("ATOMS"));
   DumpColumns C;
   C.count = cols.size();
   for (size_t k = 0; k < cols.size(); ++k) {
@@ -393,7 +398,7 @@ DumpColumns readColumns(DumpReader& R, DumpFrame& fr) {
     }
   }
   if (C.id < 0 || C.x[0] < 0 || C.x[1] < 0 || C.x[2] < 0)
-    R.fail("dump lacks the columns id x y z (has: " + std::string(trim(R.line.substr(12))) + ")");
+    R.fail("dump lacks the columns id x y z (has: " + std::string(trim(R.after("ATOMS"))) + ")");
   // Mixed scaled / unscaled coordinates are not supported.
   C.scaled = C.rank[0] >= 2;
   if ((C.rank[1] >= 2) != C.scaled || (C.rank[2] >= 2) != C.scaled)
