@@ -146,6 +146,10 @@ CLI::Option* flag(CLI::App* sub, const std::string& name, T& field, const char* 
                   bool show = true) {
   return shown(sub->add_option(name, field, help)->check(parameter(key)), show);
 }
+// A flag of a Quantity (physical()), its default shown in --help.
+CLI::Option* flag(CLI::App* sub, const std::string& name, double& field, Quantity q, const std::string& help) {
+  return shown(sub->add_option(name, field, help)->check(physical(q)));
+}
 }  // namespace
 
 MaterialOptions addMaterial(CLI::App* sub, RunDescription::Material& m, unsigned flags, const std::string& whose) {
@@ -224,8 +228,7 @@ OutputOptions addOutput(CLI::App* sub, RunDescription::Output& o, unsigned flags
     r.snapshotEvery = flag(sub, "--snapshot-every-strain", o.snapshotEveryStrain, "snapshot_every_strain",
                            "strain between snapshots (0: start and end only)");
   if (flags & kCheckpointEvery)
-    r.checkpointEvery = shown(sub->add_option("--checkpoint-every", o.checkpointSeconds, "seconds between checkpoints")
-                                  ->check(physical(Quantity::Seconds)));
+    r.checkpointEvery = flag(sub, "--checkpoint-every", o.checkpointSeconds, Quantity::Seconds, "seconds between checkpoints");
   return r;
 }
 
@@ -236,22 +239,12 @@ void addStart(CLI::App* sub, std::string& packing, std::string& resume, const st
 
 SliderFlags addSlider(CLI::App* sub, SliderParameters& p, const std::string& prefix) {
   SliderFlags r;
-  r.height = shown(
-      sub->add_option("--height", p.height, prefix + "peak-to-trough height H (sine, sawtooth)")
-          ->check(physical(Quantity::Length)));
-  r.wavelength = shown(sub->add_option("--wavelength", p.wavelength, prefix + "wavelength λ")
-                           ->check(physical(Quantity::Length)));
-  shown(
-      sub->add_option("--velocity", p.velocity, prefix + "piston velocity V (I_toy = (V/λ)√(MH/W))")
-          ->check(physical(Quantity::SliderVelocity)));
-  shown(sub->add_option(
-               "--damping", p.damping,
-               prefix +
-                   "dimensionless viscous damping c: tangential force −c (M/t0) v_t, t0 = √(MH/W)")
-            ->check(physical(Quantity::SliderDamping)));
-  shown(sub->add_option("--friction", p.friction,
-                        prefix + "Coulomb friction μ0 = tan φ0 at the surface")
-            ->check(physical(Quantity::Zeta)));
+  r.height = flag(sub, "--height", p.height, Quantity::Length, prefix + "peak-to-trough height H (sine, sawtooth)");
+  r.wavelength = flag(sub, "--wavelength", p.wavelength, Quantity::Length, prefix + "wavelength λ");
+  flag(sub, "--velocity", p.velocity, Quantity::SliderVelocity, prefix + "piston velocity V (I_toy = (V/λ)√(MH/W))");
+  flag(sub, "--damping", p.damping, Quantity::SliderDamping,
+       prefix + "dimensionless viscous damping c: tangential force −c (M/t0) v_t, t0 = √(MH/W)");
+  flag(sub, "--friction", p.friction, Quantity::Zeta, prefix + "Coulomb friction μ0 = tan φ0 at the surface");
   return r;
 }
 

@@ -191,9 +191,8 @@ using CommandBody = std::function<int()>;
 
 /// Declares subcommand `name` over a fresh Options: `declare(sub, options)` gives its one-line
 /// description and adds its flags, bound to the fields (a flag whose presence matters keeps
-/// its CLI::Option*). Once the parse
-/// succeeds the body becomes `run(options)`, or `run(options, *sub)` when run also asks the
-/// parser (which flags were given).
+/// its CLI::Option*). Once the parse succeeds the body becomes `run(options)`, or
+/// `run(options, *sub)` when run also asks the parser (which flags were given).
 template <class Options, class Run>
 void addCommand(CLI::App& app, CommandBody& body, const std::string& name,
                 void (*declare)(CLI::App*, Options&), Run run) {

@@ -427,8 +427,7 @@ class ShearLesson : public Lesson {
     const float gap = 0.5f * fs, w = (r.w - 2 * gap) / 3;
     const render::Rect pr{r.x + float(i) * (w + gap), r.y, w, r.h};
     panelBackground(f, pr);
-    render::PlotDef p = panelPlot(pr, fs);
-    return p;
+    return panelPlot(pr, fs);
   }
 
   void drawSeries(render::Frame& f, const render::Rect& r, const ShearData& d, float fs) {
